@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(granflux VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(GRANFLUX_WERROR "Treat warnings as errors" OFF)
+option(GRANFLUX_SANITIZE "Build with ASan/UBSan" OFF)
+option(GRANFLUX_BENCH "Build benchmarks" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(GRANFLUX_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(GRANFLUX_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(SUNDIALS 6 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+configure_file(core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/granflux/version.hpp @ONLY)
+
+add_subdirectory(core)
+add_subdirectory(continuum)
+add_subdirectory(app)
+
+enable_testing()
+add_subdirectory(tests)
+if(GRANFLUX_BENCH)
+  add_subdirectory(bench)
+endif()

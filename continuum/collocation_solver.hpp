@@ -1,0 +1,18 @@
+// Global method: 3-stage Lobatto IIIA (Hermite-Simpson) collocation, 4th order, solved by KINSOL
+// Newton with a banded exact Jacobian; the mesh is refined until the two-mesh (h, h/2) Richardson
+// error estimate of T, n, q, P is below the tolerance.
+#pragma once
+#include "continuum/solution.hpp"
+
+namespace granflux {
+
+struct CollocationOptions {
+  double tol = 1e-8;
+  int initial_intervals = 24;
+  int max_intervals = 40000;
+  int max_newton = 60;
+};
+
+SolveReport solve_collocation(const EnergyBalance& model, const CollocationOptions& opt, const Guess* warm);
+
+}  // namespace granflux

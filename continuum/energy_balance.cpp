@@ -1,0 +1,251 @@
+// Right-hand side, wall conditions and scalings of the energy-balance BVP, with exact Jacobians
+// from forward-mode automatic differentiation in (ln T, P).
+#include "continuum/energy_balance.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "core/units.hpp"
+
+namespace granflux {
+
+double homogeneous_temperature(const Scene& scene, const Closure& closure) {
+  // (v_L + v_R)/2 * P = -integral zeta dx with n = n0 uniform; every closure here has zeta ~ T^{3/2}.
+  const double n0 = scene.line_density() / scene.Lx;
+  const double vbar = 0.5 * (scene.bc.eta_left * scene.v_left() + scene.bc.eta_right * scene.v_right());
+  const double Z = closure.eos().pstar(area_fraction(n0));
+  const double z1 = -closure.transport(n0, 1.0).zeta;  // -zeta at T = 1
+  if (!(z1 > 0.0) || !(vbar > 0.0)) return 0.0;
+  const double sqrtT = vbar * n0 * Z / (z1 * scene.Lx);
+  return sqrtT * sqrtT;
+}
+
+EnergyBalance::EnergyBalance(const Scene& scene, const Closure& closure)
+    : closure_(closure),
+      x_left_(scene.x_left()),
+      length_(scene.x_right() - scene.x_left()),
+      lambda_(scene.line_density()) {
+  if (scene.left.kind == WallKind::Periodic)
+    throw InputError("continuum: walls.left.kind = periodic: the 1D energy balance needs walls on both x sides");
+  const bool temp_family = scene.bc.family == "temperature" || scene.bc.family == "temperature-jump";
+  const Wall* walls[2] = {&scene.left, &scene.right};
+  const double eta[2] = {scene.bc.family == "flux-efficiency" ? scene.bc.eta_left : 1.0,
+                         scene.bc.family == "flux-efficiency" ? scene.bc.eta_right : 1.0};
+  const double Tw[2] = {scene.bc.T_left, scene.bc.T_right};
+  const double jump[2] = {scene.bc.jump_left, scene.bc.jump_right};
+  double Tsum = 0.0;
+  int nT = 0;
+  double input = 0.0;
+  for (int k = 0; k < 2; ++k) {
+    WallCondition& w = wall_[k];
+    if (temp_family) {
+      w.kind = scene.bc.family == "temperature" ? WallCondition::Temperature : WallCondition::Jump;
+      w.T_wall = Tw[k];
+      w.jump = jump[k];
+    } else if (walls[k]->kind == WallKind::Thermal) {
+      w.kind = WallCondition::Temperature;
+      w.T_wall = walls[k]->temperature;
+    } else {
+      w.kind = WallCondition::Flux;
+      w.v_eta = eta[k] * (walls[k]->kind == WallKind::Sawtooth ? walls[k]->v_drive : 0.0);
+      input += w.v_eta;
+    }
+    if (w.kind != WallCondition::Flux) {
+      Tsum += w.T_wall;
+      ++nT;
+    }
+  }
+  const bool lossless = closure.dissipationless();
+  if (nT == 0) {
+    if (input == 0.0 && lossless)
+      throw ComputeError("no steady state: no wall drives (v_drive = 0) and nothing dissipates; T is undetermined");
+    if (input == 0.0)
+      throw ComputeError("no steady state: no wall drives (v_drive = 0 on both walls); the gas cools to T = 0");
+    if (lossless)
+      throw ComputeError(
+          "no steady state: the walls inject energy but zeta = 0 (alpha = 1 or closure.zeta = false); T grows without "
+          "bound");
+  }
+  const double n0 = lambda_ / scene.Lx;
+  T_ref_ = nT > 0 ? Tsum / nT : homogeneous_temperature(scene, closure);
+  if (!(T_ref_ > 0.0) || !std::isfinite(T_ref_))
+    throw ComputeError(fmt::format("no reference temperature: homogeneous estimate T = {}", T_ref_));
+  P_ref_ = n0 * T_ref_ * closure.eos().pstar(area_fraction(n0));
+  if (input > 0.0) {
+    q_ref_ = 0.5 * input * P_ref_;
+  } else {
+    const double k = closure.transport(n0, T_ref_).kappa();
+    q_ref_ = std::max(k, 1e-300) * T_ref_ / length_;
+  }
+}
+
+template <class S>
+PointStatus EnergyBalance::local(const S& s, const S& Phat, S& T, S& n, Transport<S>& tr, S& keff) const {
+  using std::exp;
+  T = exp(s);
+  const S P = P_ref_ * Phat;
+  bool ok = true;
+  n = closure_.eos().density(T, P, &ok);
+  if (!ok) return PointStatus::DensityDiverges;
+  tr = closure_.transport(n, T);
+  keff = tr.kappa() + tr.mu * closure_.eos().dn_dT(n, T);
+  return PointStatus::Ok;
+}
+
+PointStatus EnergyBalance::rhs(const Vec4& y, Vec4& f, Mat4* J) const {
+  AD s(y[0], 2, 0), Ph(y[3], 2, 1), T, n, keff;
+  Transport<AD> tr;
+  PointStatus st = local(s, Ph, T, n, tr, keff);
+  if (st != PointStatus::Ok) return st;
+  if (!(keff.value() > 0.0)) return PointStatus::KappaEffNonPositive;
+  const AD g = -length_ * q_ref_ / (T * keff);
+  const AD fz = length_ * tr.zeta / q_ref_;
+  const AD fn = length_ * n / lambda_;
+  f << g.value() * y[1], fz.value(), fn.value(), 0.0;
+  if (!f.allFinite()) return PointStatus::NonFinite;
+  if (J) {
+    J->setZero();
+    (*J)(0, 0) = y[1] * g.derivatives()[0];
+    (*J)(0, 1) = g.value();
+    (*J)(0, 3) = y[1] * g.derivatives()[1];
+    (*J)(1, 0) = fz.derivatives()[0];
+    (*J)(1, 3) = fz.derivatives()[1];
+    (*J)(2, 0) = fn.derivatives()[0];
+    (*J)(2, 3) = fn.derivatives()[1];
+    if (!J->allFinite()) return PointStatus::NonFinite;
+  }
+  return PointStatus::Ok;
+}
+
+PointStatus EnergyBalance::bc(bool right, const Vec4& y, Vec2& g, Mat24* J) const {
+  const WallCondition& w = wall_[right ? 1 : 0];
+  const double sigma = right ? -1.0 : 1.0;  // inward normal along +x at the left wall
+  Mat24 D = Mat24::Zero();
+  switch (w.kind) {
+    case WallCondition::Flux:
+      g[0] = y[1] - sigma * w.v_eta * P_ref_ * y[3] / (2.0 * q_ref_);
+      D(0, 1) = 1.0;
+      D(0, 3) = -sigma * w.v_eta * P_ref_ / (2.0 * q_ref_);
+      break;
+    case WallCondition::Temperature:
+      g[0] = y[0] - std::log(w.T_wall);
+      D(0, 0) = 1.0;
+      break;
+    case WallCondition::Jump: {
+      // T - T_w = l dT/dn_in = -sigma l q / kappa_eff  (Smoluchowski form; see the closing note on the sign)
+      AD s(y[0], 2, 0), Ph(y[3], 2, 1), T, n, keff;
+      Transport<AD> tr;
+      PointStatus st = local(s, Ph, T, n, tr, keff);
+      if (st != PointStatus::Ok) return st;
+      if (!(keff.value() > 0.0)) return PointStatus::KappaEffNonPositive;
+      const AD a = T / w.T_wall;
+      const AD b = sigma * w.jump * q_ref_ / (keff * w.T_wall);
+      g[0] = a.value() + b.value() * y[1] - 1.0;
+      D(0, 0) = a.derivatives()[0] + b.derivatives()[0] * y[1];
+      D(0, 1) = b.value();
+      D(0, 3) = a.derivatives()[1] + b.derivatives()[1] * y[1];
+      break;
+    }
+  }
+  g[1] = y[2] - (right ? 1.0 : 0.0);
+  D(1, 2) = 1.0;
+  if (J) *J = D;
+  return g.allFinite() ? PointStatus::Ok : PointStatus::NonFinite;
+}
+
+LocalFields EnergyBalance::fields(double xi, const Vec4& y) const {
+  double T, n, keff;
+  Transport<double> tr;
+  LocalFields out{};
+  out.x = x_of(xi);
+  PointStatus st = local(y[0], y[3], T, n, tr, keff);
+  out.T = std::exp(y[0]);
+  out.P = P_ref_ * y[3];
+  out.q = q_ref_ * y[1];
+  if (st != PointStatus::Ok) {
+    out.n = out.phi = out.kappa = out.mu = out.zeta = out.kappa_eff = std::nan("");
+    return out;
+  }
+  out.n = n;
+  out.phi = area_fraction(n);
+  out.kappa_kinetic = tr.kappa_kinetic;
+  out.kappa_collisional = tr.kappa_collisional;
+  out.kappa = tr.kappa();
+  out.mu = tr.mu;
+  out.zeta = tr.zeta;
+  out.kappa_eff = keff;
+  return out;
+}
+
+std::string EnergyBalance::describe(PointStatus st, double xi, const Vec4& y) const {
+  LocalFields f = fields(xi, y);
+  switch (st) {
+    case PointStatus::KappaEffNonPositive:
+      return fmt::format("kappa_eff = kappa + mu (dn/dT)_P = {:.4g} <= 0 at x = {:.4g} (T = {:.4g}, n = {:.4g}, "
+                         "kappa = {:.4g}, mu = {:.4g}): the heat-flux law is ill-posed there",
+                         f.kappa_eff, f.x, f.T, f.n, f.kappa, f.mu);
+    case PointStatus::DensityDiverges:
+      return fmt::format("phi reaches the divergence of chi ({:.4g}) at x = {:.4g} (T = {:.4g}, P = {:.4g})",
+                         closure_.eos().phi_max(), f.x, f.T, f.P);
+    case PointStatus::NonFinite:
+      return fmt::format("non-finite value at x = {:.4g} (T = {:.4g}, P = {:.4g})", f.x, f.T, f.P);
+    case PointStatus::Ok: break;
+  }
+  return "ok";
+}
+
+Vec4 EnergyBalance::scaled(const Vec4& p) const { return Vec4(p[0], p[1] / q_ref_, p[2], p[3] / P_ref_); }
+Vec4 EnergyBalance::physical(const Vec4& y) const { return Vec4(y[0], y[1] * q_ref_, y[2], y[3] * P_ref_); }
+
+std::vector<Vec4> EnergyBalance::initial_guess(const std::vector<double>& xi) const {
+  std::vector<Vec4> y(xi.size());
+  const double qL = wall_[0].kind == WallCondition::Flux ? wall_[0].v_eta * P_ref_ / (2 * q_ref_) : 0.0;
+  const double qR = wall_[1].kind == WallCondition::Flux ? -wall_[1].v_eta * P_ref_ / (2 * q_ref_) : 0.0;
+  const double sL = wall_[0].kind == WallCondition::Flux ? std::log(T_ref_) : std::log(wall_[0].T_wall);
+  const double sR = wall_[1].kind == WallCondition::Flux ? std::log(T_ref_) : std::log(wall_[1].T_wall);
+  for (size_t i = 0; i < xi.size(); ++i) {
+    const double t = xi[i];
+    y[i] << sL + t * (sR - sL), qL + t * (qR - qL), t, 1.0;
+  }
+  return y;
+}
+
+std::vector<Vec4> EnergyBalance::from_guess(const Guess& g, const std::vector<double>& xi) const {
+  const size_t m = g.xi.size();
+  // Slopes from this problem's right-hand side make the interpolant 4th-order accurate on its own
+  // solutions; where the right-hand side is inadmissible, centred differences stand in.
+  std::vector<Vec4> slope(m);
+  for (size_t i = 0; i < m; ++i) {
+    Vec4 f;
+    if (rhs(scaled(g.phys[i]), f, nullptr) == PointStatus::Ok) {
+      slope[i] = physical(f);
+    } else {
+      size_t a = i == 0 ? 0 : i - 1, b = i + 1 == m ? i : i + 1;
+      slope[i] = (g.phys[b] - g.phys[a]) / (g.xi[b] - g.xi[a]);
+    }
+  }
+  std::vector<Vec4> out(xi.size());
+  size_t k = 0;
+  for (size_t j = 0; j < xi.size(); ++j) {
+    while (k + 2 < m && g.xi[k + 1] < xi[j]) ++k;
+    const double h = g.xi[k + 1] - g.xi[k];
+    const double t = std::clamp((xi[j] - g.xi[k]) / h, 0.0, 1.0);
+    const double h00 = (1 + 2 * t) * (1 - t) * (1 - t), h10 = t * (1 - t) * (1 - t);
+    const double h01 = t * t * (3 - 2 * t), h11 = t * t * (t - 1);
+    Vec4 p = h00 * g.phys[k] + h10 * h * slope[k] + h01 * g.phys[k + 1] + h11 * h * slope[k + 1];
+    out[j] = scaled(p);
+  }
+  return out;
+}
+
+Guess EnergyBalance::to_guess(const std::vector<double>& xi, const std::vector<Vec4>& y) const {
+  Guess g;
+  g.xi = xi;
+  for (const auto& v : y) g.phys.push_back(physical(v));
+  return g;
+}
+
+}  // namespace granflux

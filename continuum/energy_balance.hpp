@@ -1,0 +1,78 @@
+// The steady 1D energy balance of DESIGN.md §4 as a first-order BVP on xi = (x - x_L)/(x_R - x_L):
+//   s' = -Lc q / (T kappa_eff),  q' = Lc zeta,  m' = Lc n,  P' = 0,   s = ln T,
+// kappa_eff = kappa + mu (dn/dT)_P, n from p(n, T) = P; states scaled by T_ref, q_ref, lambda, P_ref.
+// Wall conditions (§5): exact-flux q = +-eta v P/2, temperature, temperature-jump; m(0) = 0, m(1) = lambda.
+#pragma once
+#include <Eigen/Dense>
+
+#include <string>
+#include <vector>
+
+#include "continuum/closure.hpp"
+#include "core/scene.hpp"
+
+namespace granflux {
+
+using Vec4 = Eigen::Matrix<double, 4, 1>;
+using Mat4 = Eigen::Matrix<double, 4, 4>;
+using Vec2 = Eigen::Matrix<double, 2, 1>;
+using Mat24 = Eigen::Matrix<double, 2, 4>;
+
+enum class PointStatus { Ok, KappaEffNonPositive, DensityDiverges, NonFinite };
+
+struct LocalFields {
+  double x, T, n, phi, q, P, kappa, kappa_kinetic, kappa_collisional, mu, zeta, kappa_eff;
+};
+
+// A solution sampled on xi in physical units (ln T, q, m/lambda, P): the currency of warm starts
+// between problems whose scalings differ (continuation, method cross-checks).
+struct Guess {
+  std::vector<double> xi;
+  std::vector<Vec4> phys;
+  bool empty() const { return xi.empty(); }
+};
+
+class EnergyBalance {
+ public:
+  // Throws ComputeError when the scene has no steady state (named cause), InputError for periodic walls.
+  EnergyBalance(const Scene& scene, const Closure& closure);
+
+  PointStatus rhs(const Vec4& y, Vec4& f, Mat4* J) const;
+  PointStatus bc(bool right, const Vec4& y, Vec2& g, Mat24* J) const;
+  LocalFields fields(double xi, const Vec4& y) const;
+
+  Vec4 scaled(const Vec4& phys) const;
+  Vec4 physical(const Vec4& y) const;
+  std::vector<Vec4> initial_guess(const std::vector<double>& xi) const;
+  // Cubic Hermite interpolation of a guess (physical units) onto new nodes, returned scaled.
+  std::vector<Vec4> from_guess(const Guess& g, const std::vector<double>& xi) const;
+  Guess to_guess(const std::vector<double>& xi, const std::vector<Vec4>& y) const;
+
+  double x_of(double xi) const { return x_left_ + xi * length_; }
+  double length() const { return length_; }
+  double T_ref() const { return T_ref_; }
+  double P_ref() const { return P_ref_; }
+  double q_ref() const { return q_ref_; }
+  double lambda() const { return lambda_; }
+  const Closure& closure() const { return closure_; }
+  std::string describe(PointStatus st, double xi, const Vec4& y) const;
+
+ private:
+  struct WallCondition {
+    enum Kind { Flux, Temperature, Jump } kind = Flux;
+    double v_eta = 0.0;  // eta * v_drive
+    double T_wall = 0.0, jump = 0.0;
+  };
+  template <class S>
+  PointStatus local(const S& s, const S& Phat, S& T, S& n, Transport<S>& tr, S& keff) const;
+
+  const Closure& closure_;
+  WallCondition wall_[2];
+  double x_left_, length_, lambda_;
+  double T_ref_, P_ref_, q_ref_;
+};
+
+// Homogeneous reference temperature of DESIGN.md §4 for the scene's closure and drive.
+double homogeneous_temperature(const Scene& scene, const Closure& closure);
+
+}  // namespace granflux

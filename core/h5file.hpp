@@ -1,0 +1,35 @@
+// Thin RAII layer over the HDF5 C API: groups, 1D datasets with unit attributes, string attributes.
+#pragma once
+#include <hdf5.h>
+
+#include <string>
+#include <vector>
+
+namespace granflux {
+
+class H5File {
+ public:
+  enum class Mode { Create, Read };
+  H5File(const std::string& path, Mode mode);
+  ~H5File();
+  H5File(const H5File&) = delete;
+  H5File& operator=(const H5File&) = delete;
+
+  void group(const std::string& path);  // creates intermediate groups
+  void write(const std::string& path, const std::vector<double>& data, const std::string& units = "",
+             const std::string& description = "");
+  void attr(const std::string& object, const std::string& name, const std::string& value);
+  void attr(const std::string& object, const std::string& name, double value);
+  void attr(const std::string& object, const std::string& name, long value);
+
+  std::vector<double> read(const std::string& path) const;
+  std::string read_attr_string(const std::string& object, const std::string& name) const;
+  double read_attr_double(const std::string& object, const std::string& name) const;
+  bool exists(const std::string& path) const;
+
+ private:
+  hid_t id_ = -1;
+  std::string path_;
+};
+
+}  // namespace granflux

@@ -1,0 +1,294 @@
+// Scene parsing and validation (toml++). Every rejection is one line: key, value, what is allowed.
+#include "core/scene.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <toml++/toml.h>
+
+#include "core/error.hpp"
+#include "core/units.hpp"
+
+namespace granflux {
+
+const char* to_string(WallKind k) {
+  switch (k) {
+    case WallKind::Sawtooth: return "sawtooth";
+    case WallKind::Elastic: return "elastic";
+    case WallKind::Thermal: return "thermal";
+    case WallKind::Periodic: return "periodic";
+  }
+  return "?";
+}
+
+double Scene::phi0() const { return static_cast<double>(N) * kPi * kDiameter * kDiameter / (4.0 * Lx * Ly); }
+double Scene::x_left() const { return -(Lx - kDiameter) / 2.0; }
+double Scene::x_right() const { return (Lx - kDiameter) / 2.0; }
+
+std::string Scene::echo() const {
+  std::string s = text;
+  if (!overrides.empty()) {
+    s += "\n# --set overrides applied on top of the file:\n";
+    for (const auto& [k, v] : overrides) s += fmt::format("# {} = {}\n", k, v);
+  }
+  return s;
+}
+
+namespace {
+
+// Reads one table, remembering the keys it consumed so that unknown keys can be rejected.
+class TableReader {
+ public:
+  TableReader(const toml::table* t, std::string prefix) : t_(t), prefix_(std::move(prefix)) {}
+
+  std::string key(const std::string& k) const { return prefix_.empty() ? k : prefix_ + "." + k; }
+
+  const toml::node* get(const std::string& k) {
+    seen_.insert(k);
+    return t_ ? t_->get(k) : nullptr;
+  }
+
+  double real(const std::string& k, double def) {
+    const toml::node* n = get(k);
+    if (!n) return def;
+    if (auto v = n->value_exact<double>()) return check_finite(k, *v);
+    if (auto v = n->value_exact<int64_t>()) return static_cast<double>(*v);
+    throw InputError(fmt::format("scene: key '{}' must be a number, got {}", key(k), describe(*n)));
+  }
+  bool has(const std::string& k) const { return t_ && t_->contains(k); }
+
+  long integer(const std::string& k, long def) {
+    const toml::node* n = get(k);
+    if (!n) return def;
+    if (auto v = n->value_exact<int64_t>()) return static_cast<long>(*v);
+    throw InputError(fmt::format("scene: key '{}' must be an integer, got {}", key(k), describe(*n)));
+  }
+  bool boolean(const std::string& k, bool def) {
+    const toml::node* n = get(k);
+    if (!n) return def;
+    if (auto v = n->value_exact<bool>()) return *v;
+    throw InputError(fmt::format("scene: key '{}' must be true or false, got {}", key(k), describe(*n)));
+  }
+  std::string choice(const std::string& k, const std::string& def, const std::vector<std::string>& allowed) {
+    const toml::node* n = get(k);
+    if (!n) return def;
+    auto v = n->value_exact<std::string>();
+    if (!v) throw InputError(fmt::format("scene: key '{}' must be a string, got {}", key(k), describe(*n)));
+    for (const auto& a : allowed)
+      if (*v == a) return *v;
+    throw InputError(fmt::format("scene: key '{}' = \"{}\" is not allowed (allowed: {})", key(k), *v,
+                                 fmt::join(allowed, ", ")));
+  }
+  std::string string(const std::string& k, const std::string& def) {
+    const toml::node* n = get(k);
+    if (!n) return def;
+    auto v = n->value_exact<std::string>();
+    if (!v) throw InputError(fmt::format("scene: key '{}' must be a string, got {}", key(k), describe(*n)));
+    return *v;
+  }
+  const toml::table* table(const std::string& k) {
+    const toml::node* n = get(k);
+    if (!n) return nullptr;
+    if (!n->is_table())
+      throw InputError(fmt::format("scene: key '{}' must be a table, got {}", key(k), describe(*n)));
+    return n->as_table();
+  }
+  void reject_unknown() const {
+    if (!t_) return;
+    for (const auto& [k, v] : *t_) {
+      std::string name(k.str());
+      if (!seen_.count(name)) {
+        throw InputError(fmt::format("scene: unknown key '{}' (allowed here: {})", key(name),
+                                     fmt::join(seen_, ", ")));
+      }
+    }
+  }
+
+ private:
+  double check_finite(const std::string& k, double v) const {
+    if (!std::isfinite(v)) throw InputError(fmt::format("scene: key '{}' = {} must be finite", key(k), v));
+    return v;
+  }
+  static std::string describe(const toml::node& n) {
+    std::ostringstream os;
+    n.visit([&](const auto& x) { os << x; });
+    return fmt::format("{} ({})", os.str(), toml::impl::node_type_friendly_names[static_cast<int>(n.type())]);
+  }
+  const toml::table* t_;
+  std::string prefix_;
+  std::set<std::string> seen_;
+};
+
+void require(bool ok, const std::string& key, double value, const std::string& allowed) {
+  if (!ok) throw InputError(fmt::format("scene: key '{}' = {} is out of range (allowed: {})", key, value, allowed));
+}
+
+Wall read_wall(TableReader& walls, const std::string& side, double epsilon) {
+  Wall w;
+  TableReader r(walls.table(side), walls.key(side));
+  std::string kind = r.choice("kind", "sawtooth", {"sawtooth", "elastic", "thermal", "periodic"});
+  if (kind == "sawtooth") w.kind = WallKind::Sawtooth;
+  if (kind == "elastic") w.kind = WallKind::Elastic;
+  if (kind == "thermal") w.kind = WallKind::Thermal;
+  if (kind == "periodic") w.kind = WallKind::Periodic;
+  if (w.kind == WallKind::Sawtooth) {
+    w.v_drive_given = r.has("v_drive");
+    w.v_drive = r.real("v_drive", epsilon);
+    require(w.v_drive >= 0.0, r.key("v_drive"), w.v_drive, ">= 0");
+  }
+  if (w.kind == WallKind::Thermal) {
+    if (!r.has("T")) throw InputError(fmt::format("scene: key '{}' is required for a thermal wall", r.key("T")));
+    w.temperature = r.real("T", 0.0);
+    require(w.temperature > 0.0, r.key("T"), w.temperature, "> 0");
+  }
+  r.reject_unknown();
+  return w;
+}
+
+// Applies KEY=VALUE (dotted key, VALUE in TOML syntax or a bare string) to the parsed table.
+void apply_override(toml::table& root, const std::string& assignment, Scene& scene) {
+  auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError(fmt::format("--set '{}': expected KEY=VALUE with a dotted KEY such as system.alpha=0.8",
+                                 assignment));
+  std::string key = assignment.substr(0, eq), value = assignment.substr(eq + 1);
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + value);
+  } catch (const toml::parse_error&) {
+    parsed = toml::table{{"v", value}};
+  }
+  std::vector<std::string> parts;
+  std::stringstream ss(key);
+  for (std::string p; std::getline(ss, p, '.');) {
+    if (p.empty()) throw InputError(fmt::format("--set '{}': empty part in key '{}'", assignment, key));
+    parts.push_back(p);
+  }
+  toml::table* t = &root;
+  for (size_t i = 0; i + 1 < parts.size(); ++i) {
+    toml::node* child = t->get(parts[i]);
+    if (!child) {
+      t->insert_or_assign(parts[i], toml::table{});
+      child = t->get(parts[i]);
+    }
+    if (!child->is_table())
+      throw InputError(fmt::format("--set '{}': '{}' is not a table in the scene", assignment, parts[i]));
+    t = child->as_table();
+  }
+  parsed.get("v")->visit([&](auto& node) { t->insert_or_assign(parts.back(), node); });
+  scene.overrides.emplace_back(key, value);
+}
+
+}  // namespace
+
+Scene parse_scene(const std::string& text, const std::string& origin, const std::vector<std::string>& overrides) {
+  Scene s;
+  s.path = origin;
+  s.text = text;
+  toml::table root;
+  try {
+    root = toml::parse(text, origin);
+  } catch (const toml::parse_error& e) {
+    throw InputError(fmt::format("scene {}: TOML syntax error at line {}: {}", origin, e.source().begin.line,
+                                 e.description()));
+  }
+  for (const auto& o : overrides) apply_override(root, o, s);
+
+  TableReader top(&root, "");
+  TableReader sys(top.table("system"), "system");
+  if (!sys.has("N")) throw InputError("scene: key 'system.N' is required (number of disks, > 0)");
+  s.N = sys.integer("N", 0);
+  require(s.N > 0, "system.N", static_cast<double>(s.N), "integer > 0");
+  s.Lx = sys.real("Lx", 0.0);
+  s.Ly = sys.real("Ly", 0.0);
+  require(s.Lx > kDiameter, "system.Lx", s.Lx, "> a = 1");
+  require(s.Ly > kDiameter, "system.Ly", s.Ly, "> a = 1");
+  s.alpha = sys.real("alpha", 0.0);
+  if (!sys.has("alpha")) throw InputError("scene: key 'system.alpha' is required (restitution, in (0, 1])");
+  require(s.alpha > 0.0 && s.alpha <= 1.0, "system.alpha", s.alpha, "(0, 1]");
+  sys.reject_unknown();
+  if (s.phi0() >= kClosePacking)
+    throw InputError(fmt::format("scene: system.N, Lx, Ly give phi0 = {:.4f}, beyond close packing {:.4f}",
+                                 s.phi0(), kClosePacking));
+
+  TableReader walls(top.table("walls"), "walls");
+  s.left = read_wall(walls, "left", s.epsilon());
+  s.right = read_wall(walls, "right", s.epsilon());
+  walls.reject_unknown();
+  if ((s.left.kind == WallKind::Periodic) != (s.right.kind == WallKind::Periodic))
+    throw InputError("scene: walls.left.kind and walls.right.kind: periodic must be chosen for both sides or neither");
+
+  TableReader cl(top.table("closure"), "closure");
+  s.closure.name = cl.string("name", s.closure.name);
+  s.closure.chi = cl.choice("chi", s.closure.chi, {"henderson", "divergent"});
+  s.closure.kappa_kinetic = cl.boolean("kappa_kinetic", true);
+  s.closure.kappa_collisional = cl.boolean("kappa_collisional", true);
+  s.closure.mu = cl.boolean("mu", true);
+  s.closure.zeta = cl.boolean("zeta", true);
+  s.closure.kappa = cl.real("kappa", 0.0);
+  s.closure.mu_value = cl.real("mu_value", 0.0);
+  s.closure.base = cl.string("base", s.closure.base);
+  if (s.closure.name == "constant") {
+    if (!cl.has("kappa")) throw InputError("scene: key 'closure.kappa' is required for the constant closure (> 0)");
+    require(s.closure.kappa > 0.0, "closure.kappa", s.closure.kappa, "> 0");
+  }
+  cl.reject_unknown();
+
+  TableReader bc(top.table("boundary"), "boundary");
+  s.bc.family = bc.choice("family", s.bc.family, {"exact-flux", "flux-efficiency", "temperature", "temperature-jump"});
+  s.bc.eta_left = bc.real("eta_left", 1.0);
+  s.bc.eta_right = bc.real("eta_right", 1.0);
+  require(s.bc.eta_left > 0.0, "boundary.eta_left", s.bc.eta_left, "> 0");
+  require(s.bc.eta_right > 0.0, "boundary.eta_right", s.bc.eta_right, "> 0");
+  bool needs_T = s.bc.family == "temperature" || s.bc.family == "temperature-jump";
+  for (const char* k : {"T_left", "T_right"}) {
+    if (needs_T && !bc.has(k))
+      throw InputError(fmt::format("scene: key 'boundary.{}' is required for family '{}' (> 0)", k, s.bc.family));
+  }
+  s.bc.T_left = bc.real("T_left", 0.0);
+  s.bc.T_right = bc.real("T_right", 0.0);
+  if (needs_T) {
+    require(s.bc.T_left > 0.0, "boundary.T_left", s.bc.T_left, "> 0");
+    require(s.bc.T_right > 0.0, "boundary.T_right", s.bc.T_right, "> 0");
+  }
+  s.bc.jump_left = bc.real("jump_left", 0.0);
+  s.bc.jump_right = bc.real("jump_right", 0.0);
+  require(s.bc.jump_left >= 0.0, "boundary.jump_left", s.bc.jump_left, ">= 0");
+  require(s.bc.jump_right >= 0.0, "boundary.jump_right", s.bc.jump_right, ">= 0");
+  bc.reject_unknown();
+
+  TableReader so(top.table("solver"), "solver");
+  s.solver.method = so.choice("method", s.solver.method, {"global", "shooting"});
+  s.solver.tol = so.real("tol", s.solver.tol);
+  require(s.solver.tol >= 1e-13 && s.solver.tol <= 1e-2, "solver.tol", s.solver.tol, "[1e-13, 1e-2]");
+  s.solver.initial_intervals = static_cast<int>(so.integer("initial_intervals", s.solver.initial_intervals));
+  require(s.solver.initial_intervals >= 2 && s.solver.initial_intervals <= 100000, "solver.initial_intervals",
+          s.solver.initial_intervals, "[2, 100000]");
+  s.solver.max_intervals = static_cast<int>(so.integer("max_intervals", s.solver.max_intervals));
+  require(s.solver.max_intervals >= s.solver.initial_intervals && s.solver.max_intervals <= 1000000,
+          "solver.max_intervals", s.solver.max_intervals, "[initial_intervals, 1000000]");
+  s.solver.max_newton = static_cast<int>(so.integer("max_newton", s.solver.max_newton));
+  require(s.solver.max_newton >= 1 && s.solver.max_newton <= 10000, "solver.max_newton", s.solver.max_newton,
+          "[1, 10000]");
+  s.solver.segments = static_cast<int>(so.integer("segments", 0));
+  require(s.solver.segments >= 0 && s.solver.segments <= 4096, "solver.segments", s.solver.segments,
+          "0 (automatic) to 4096");
+  s.solver.continuation = so.boolean("continuation", true);
+  so.reject_unknown();
+
+  top.reject_unknown();
+  return s;
+}
+
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(fmt::format("scene: cannot open file '{}'", path));
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return parse_scene(buf.str(), path, overrides);
+}
+
+}  // namespace granflux

@@ -1,0 +1,83 @@
+// Scene: the physical system (geometry, restitution, walls) plus the closure and solver choices.
+// One TOML format shared by solver and simulator (DESIGN.md §2, §4-§6).
+#pragma once
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace granflux {
+
+enum class WallKind { Sawtooth, Elastic, Thermal, Periodic };
+const char* to_string(WallKind k);
+
+struct Wall {
+  WallKind kind = WallKind::Sawtooth;
+  double v_drive = 0.0;       // sawtooth only; defaults to epsilon = 1 - alpha^2
+  bool v_drive_given = false;  // false: v_drive follows epsilon (the paper's scaling)
+  double temperature = 0.0;   // thermal only
+};
+
+// Closure and the terms a scene may switch off to take it apart.
+struct ClosureSpec {
+  std::string name = "jenkins-richman";
+  std::string chi = "henderson";
+  bool kappa_kinetic = true;
+  bool kappa_collisional = true;
+  bool mu = true;
+  bool zeta = true;
+  // 'constant' closure: given kappa and mu; zeta and the equation of state from `base`.
+  double kappa = 0.0;
+  double mu_value = 0.0;
+  std::string base = "jenkins-richman";
+};
+
+// Wall boundary-condition family of the continuum problem (DESIGN.md §5).
+struct BoundarySpec {
+  std::string family = "exact-flux";  // exact-flux | flux-efficiency | temperature | temperature-jump
+  double eta_left = 1.0, eta_right = 1.0;
+  double T_left = 0.0, T_right = 0.0;
+  double jump_left = 0.0, jump_right = 0.0;
+};
+
+struct SolverSpec {
+  std::string method = "global";  // global | shooting
+  double tol = 1e-8;              // target relative error of T, n, q, P
+  int initial_intervals = 24;
+  int max_intervals = 40000;
+  int max_newton = 60;
+  int segments = 0;  // shooting: 0 = automatic
+  bool continuation = true;
+};
+
+struct Scene {
+  std::string path;
+  std::string text;                                        // the scene file, verbatim
+  std::vector<std::pair<std::string, std::string>> overrides;  // --set KEY=VALUE, in order
+
+  long N = 0;
+  double Lx = 0.0, Ly = 0.0;
+  double alpha = 1.0;
+  Wall left, right;
+  ClosureSpec closure;
+  BoundarySpec bc;
+  SolverSpec solver;
+
+  double epsilon() const { return 1.0 - alpha * alpha; }
+  double line_density() const { return static_cast<double>(N) / Ly; }
+  double phi0() const;  // N pi a^2 / (4 Lx Ly), as in the paper
+  double v_left() const { return left.kind == WallKind::Sawtooth ? left.v_drive : 0.0; }
+  double v_right() const { return right.kind == WallKind::Sawtooth ? right.v_drive : 0.0; }
+  // Interval reached by disk centres: [-(Lx - a)/2, (Lx - a)/2].
+  double x_left() const;
+  double x_right() const;
+  // The scene as TOML: the verbatim text followed by the overrides applied to it.
+  std::string echo() const;
+};
+
+// Reads and validates a scene. Throws InputError with one line naming key, value and allowed range.
+Scene load_scene(const std::string& path,
+                 const std::vector<std::string>& overrides = {});
+Scene parse_scene(const std::string& text, const std::string& origin,
+                  const std::vector<std::string>& overrides = {});
+
+}  // namespace granflux

@@ -1,0 +1,7 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+function(granflux_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE granflux_continuum GTest::gtest_main)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
