@@ -62,7 +62,8 @@ NewtonResult solve_banded(const BandedSystem& sys, std::vector<double>& u, doubl
   KINGetFuncNorm(kin, &res.fnorm);
   res.iterations = static_cast<int>(iters);
   res.converged = flag == KIN_SUCCESS || flag == KIN_INITIAL_GUESS_OK;
-  if (flag == KIN_STEP_LT_STPTOL) res.converged = res.fnorm <= 1e3 * ftol;
+  // Stalls at the noise floor of the residual (integration error, round-off) still count as converged.
+  if (flag == KIN_STEP_LT_STPTOL || flag == KIN_LINESEARCH_NONCONV) res.converged = res.fnorm <= 1e3 * ftol;
   char* name = KINGetReturnFlagName(flag);
   res.flag = name ? name : "?";
   free(name);

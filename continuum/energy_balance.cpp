@@ -182,6 +182,10 @@ LocalFields EnergyBalance::fields(double xi, const Vec4& y) const {
 
 std::string EnergyBalance::describe(PointStatus st, double xi, const Vec4& y) const {
   LocalFields f = fields(xi, y);
+  const bool finite = std::isfinite(f.T) && std::isfinite(f.P) && f.T > 0.0 && f.P > 0.0 &&
+                      (st == PointStatus::DensityDiverges || (std::isfinite(f.kappa_eff) && std::isfinite(f.mu)));
+  if (!finite)
+    return fmt::format("the Newton iterate left the admissible range at x = {:.4g} (ln T = {:.4g})", f.x, y[0]);
   switch (st) {
     case PointStatus::KappaEffNonPositive:
       return fmt::format("kappa_eff = kappa + mu (dn/dT)_P = {:.4g} <= 0 at x = {:.4g} (T = {:.4g}, n = {:.4g}, "

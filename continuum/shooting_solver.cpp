@@ -161,7 +161,7 @@ ShootResult shoot(const EnergyBalance& model, int K, double rtol, std::vector<Ve
     std::vector<double> F(n);
     if (sys.residual(u.data(), F.data()) != 0) return {false, "initial guess inadmissible: " + failure, 0};
   }
-  NewtonResult nr = solve_banded(sys, u, 1e-11, max_newton);
+  NewtonResult nr = solve_banded(sys, u, std::max(1e-13, 0.1 * rtol), max_newton);
   if (!nr.converged)
     return {false,
             fmt::format("Newton stalled with |F| = {:.3g} after {} iterations with {} shooting segments ({}){}",
@@ -206,7 +206,7 @@ SolveReport solve_shooting(const EnergyBalance& model, const ShootingOptions& op
     return rep;
   };
   const double rtol = 0.05 * opt.tol;
-  int K = opt.segments > 0 ? opt.segments : 4;
+  int K = opt.segments > 0 ? opt.segments : 16;
   std::vector<Vec4> Y;
   ShootResult sr;
   for (;;) {

@@ -96,8 +96,12 @@ SolveReport solve_steady(const Scene& scene, const SolveOptions& opt) {
       step *= 1.5;
     } else {
       step *= 0.5;
-      if (step < 1.0 / 4096) {
+      // A density reaching close packing is the physics of the path, not a step too long: stop early.
+      const bool physical = r.error.find("close packing") != std::string::npos;
+      if (step < (physical ? 1.0 / 64 : 1.0 / 1024)) {
         last.converged = false;
+        last.profiles = Profiles{};
+        last.guess = Guess{};
         last.error = fmt::format("continuation in alpha stalled at alpha = {:.6g} (target {}): {}", a, scene.alpha,
                                  r.error);
         break;

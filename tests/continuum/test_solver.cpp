@@ -1,0 +1,130 @@
+// The two BVP methods against each other, against an analytic solution, and their error estimates
+// against much finer solves; conservation and symmetry of the solution.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "continuum/closure_registry.hpp"
+#include "continuum/diagnostics.hpp"
+#include "continuum/steady_solver.hpp"
+
+using namespace granflux;
+
+namespace {
+Scene fig2(const std::vector<std::string>& o = {}) {
+  return parse_scene(R"(
+[system]
+N = 256
+Lx = 20.0
+Ly = 25.0
+alpha = 0.9
+)",
+                     "fig2", o);
+}
+SolveReport solve(const Scene& s, const std::string& method, double tol) {
+  SolveOptions opt = options_from(s);
+  opt.method = method;
+  opt.tol = tol;
+  return solve_steady(s, opt);
+}
+double rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
+}  // namespace
+
+// Paper scenes: Fig. 2 and the alpha range of Figs. 3/5, plus a long box of Fig. 4.
+class MethodsAgree : public ::testing::TestWithParam<std::vector<std::string>> {};
+TEST_P(MethodsAgree, GlobalAndShootingWithin1e7) {
+  Scene s = fig2(GetParam());
+  SolveReport g = solve(s, "global", 1e-10), m = solve(s, "shooting", 1e-10);
+  ASSERT_TRUE(g.converged) << g.error;
+  ASSERT_TRUE(m.converged) << m.error;
+  EXPECT_LT(rel(m.pressure, g.pressure), 1e-7);
+  auto c = make_closure(s);
+  Diagnostics dg = diagnose(s, *c, g), dm = diagnose(s, *c, m);
+  EXPECT_LT(rel(dm.T_center, dg.T_center), 1e-7);
+  EXPECT_LT(rel(dm.T_wall_left, dg.T_wall_left), 1e-7);
+  EXPECT_LT(rel(dm.n_center, dg.n_center), 1e-7);
+  EXPECT_LT(rel(dm.T0_mean, dg.T0_mean), 1e-7);
+}
+INSTANTIATE_TEST_SUITE_P(PaperScenes, MethodsAgree,
+                         ::testing::Values(std::vector<std::string>{},
+                                           std::vector<std::string>{"system.alpha=0.99"},
+                                           std::vector<std::string>{"system.alpha=0.8"},
+                                           std::vector<std::string>{"closure.name=\"garzo-dufty\""},
+                                           std::vector<std::string>{"system.Lx=80.4", "system.alpha=0.99"}));
+
+// Constant kappa, no mu, no loss, fixed wall temperatures: T is linear and q = -kappa dT/dx.
+TEST(Solver, LinearProfileOfPureConduction) {
+  Scene s = fig2({"closure.name=\"constant\"", "closure.kappa=0.7", "closure.mu_value=0.0", "closure.zeta=false",
+                  "boundary.family=\"temperature\"", "boundary.T_left=0.02", "boundary.T_right=0.005"});
+  for (const char* method : {"global", "shooting"}) {
+    SolveReport r = solve(s, method, 1e-10);
+    ASSERT_TRUE(r.converged) << r.error;
+    const auto& p = r.profiles;
+    const double L = p.x.back() - p.x.front(), slope = (0.005 - 0.02) / L;
+    for (size_t i = 0; i < p.x.size(); ++i) {
+      EXPECT_NEAR(p.T[i], 0.02 + slope * (p.x[i] - p.x.front()), 1e-9 * 0.02) << method;
+      EXPECT_NEAR(p.q[i], -0.7 * slope, 1e-9 * 0.7 * std::abs(slope)) << method;
+    }
+  }
+}
+
+// The reported error estimate must bound the true error, measured against a solve 1000x tighter.
+TEST(Solver, ErrorEstimateIsHonest) {
+  for (const char* method : {"global", "shooting"})
+    for (const auto& o : {std::vector<std::string>{}, std::vector<std::string>{"system.alpha=0.7"}}) {
+      Scene s = fig2(o);
+      SolveReport ref = solve(s, "global", 1e-11);
+      ASSERT_TRUE(ref.converged) << ref.error;
+      for (double tol : {1e-5, 1e-7}) {
+        SolveReport r = solve(s, method, tol);
+        ASSERT_TRUE(r.converged) << r.error;
+        EXPECT_LE(r.error_estimate.max(), tol);
+        const double errP = rel(r.pressure, ref.pressure);
+        auto c = make_closure(s);
+        const double errT = rel(diagnose(s, *c, r).T_center, diagnose(s, *c, ref).T_center);
+        EXPECT_LE(errP, 2.0 * r.error_estimate.P + 1e-11) << method << " tol " << tol;
+        EXPECT_LE(errT, 2.0 * r.error_estimate.T + 1e-11) << method << " tol " << tol;
+        EXPECT_LE(std::max(errP, errT), tol) << method;
+      }
+    }
+}
+
+// Exact identity of DESIGN.md §2: (v_L + v_R)/2 P = -integral zeta dx, and q antisymmetric.
+TEST(Solver, GlobalEnergyBalanceAndSymmetry) {
+  Scene s = fig2();
+  SolveReport r = solve(s, "global", 1e-10);
+  ASSERT_TRUE(r.converged);
+  auto c = make_closure(s);
+  Diagnostics d = diagnose(s, *c, r);
+  EXPECT_NEAR(0.5 * (s.v_left() + s.v_right()) * r.pressure, -d.integral_zeta, 1e-8 * std::abs(d.integral_zeta));
+  EXPECT_LT(std::abs(d.conservation_residual), 1e-8);
+  const auto& p = r.profiles;
+  const size_t m = p.x.size();
+  for (size_t i = 0; i < m; ++i) {
+    EXPECT_NEAR(p.q[i], -p.q[m - 1 - i], 1e-8 * std::abs(p.q[0]));
+    EXPECT_NEAR(p.T[i], p.T[m - 1 - i], 1e-8 * p.T[0]);
+  }
+  EXPECT_NEAR(p.q.front(), 0.5 * s.v_left() * r.pressure, 1e-10 * p.q.front());
+}
+
+TEST(Solver, ImpossibleScenesSayWhy) {
+  SolveReport r = solve(fig2({"system.alpha=1.0", "walls.left.v_drive=0.1"}), "global", 1e-8);
+  EXPECT_FALSE(r.converged);
+  EXPECT_NE(r.error.find("no steady state"), std::string::npos) << r.error;
+  r = solve(fig2({"walls.left.kind=\"elastic\"", "walls.right.kind=\"elastic\""}), "global", 1e-8);
+  EXPECT_FALSE(r.converged);
+  EXPECT_NE(r.error.find("cools to T = 0"), std::string::npos) << r.error;
+  r = solve(fig2({"system.alpha=0.6"}), "global", 1e-8);
+  EXPECT_FALSE(r.converged);
+  EXPECT_NE(r.error.find("close packing"), std::string::npos) << r.error;
+  r = solve(fig2({"closure.kappa_kinetic=false", "closure.kappa_collisional=false"}), "global", 1e-8);
+  EXPECT_FALSE(r.converged);
+  EXPECT_NE(r.error.find("kappa_eff"), std::string::npos) << r.error;
+}
+
+TEST(Solver, AsymmetricDrivingPutsTheHotSideLeft) {
+  SolveReport r = solve(fig2({"walls.right.v_drive=0.05"}), "global", 1e-8);
+  ASSERT_TRUE(r.converged) << r.error;
+  EXPECT_GT(r.profiles.T.front(), r.profiles.T.back());
+  EXPECT_NEAR(r.profiles.q.back(), -0.5 * 0.05 * r.pressure, 1e-8 * r.pressure);
+}
