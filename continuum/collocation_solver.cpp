@@ -142,7 +142,11 @@ SolveReport solve_collocation(const EnergyBalance& model, const CollocationOptio
   std::vector<double> xi;
   std::vector<Vec4> y;
   if (warm && !warm->empty()) {
-    xi = warm->xi;
+    // A warm start's mesh is the fine half of its two-mesh pair: start from its coarse half so that
+    // repeated warm starts (continuation, scans) do not double the mesh each time.
+    for (size_t i = 0; i < warm->xi.size(); i += 2) xi.push_back(warm->xi[i]);
+    if (xi.back() != 1.0) xi.push_back(1.0);
+    if (static_cast<int>(xi.size()) - 1 < opt.initial_intervals) xi = warm->xi;
     y = model.from_guess(*warm, xi);
   } else {
     for (int i = 0; i <= opt.initial_intervals; ++i) xi.push_back(static_cast<double>(i) / opt.initial_intervals);

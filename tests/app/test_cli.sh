@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Command-line contract: exit codes, one-line errors naming the key, JSON keys, HDF5 without NaN.
+set -u
+G="$1"; SRC="$2"; T=$(mktemp -d); fails=0; passes=0
+check() { if eval "$2"; then passes=$((passes+1)); else echo "FAIL: $1"; fails=$((fails+1)); fi; }
+
+"$G" solve "$SRC/examples/fig2.toml" -o "$T/a.h5" --json >"$T/a.json" 2>"$T/a.err"; rc=$?
+check "fig2 solves (exit 0)" '[ $rc -eq 0 ]'
+for k in converged pressure T_center T_wall_left T_wall_right n_center n_wall_left error_estimate newton_iterations solver_seconds method closure; do
+  check "json has $k" "/usr/bin/python3 -c 'import json,sys; j=json.load(open(\"$T/a.json\")); sys.exit(0 if \"$k\" in j else 1)'"
+done
+check "hdf5 profiles finite" "/usr/bin/python3 -c 'import h5py,numpy as np,sys; f=h5py.File(\"$T/a.h5\"); sys.exit(0 if all(np.all(np.isfinite(f[\"/continuum/profiles\"][k][()])) for k in f[\"/continuum/profiles\"]) else 1)'"
+check "hdf5 echoes scene" "/usr/bin/python3 -c 'import h5py,sys; t=h5py.File(\"$T/a.h5\")[\"/scene\"].attrs[\"text\"]; t=t.decode() if isinstance(t, bytes) else t; sys.exit(0 if \"N = 256\" in t else 1)'"
+
+bad() {  # description, expected substring, args...
+  local d="$1" want="$2"; shift 2
+  "$G" "$@" >"$T/o" 2>"$T/e"; local rc=$?
+  check "$d: exit 2" "[ $rc -eq 2 ]"
+  check "$d: one line" "[ \$(wc -l <\"$T/e\") -eq 1 ]"
+  check "$d: names '$want'" "grep -qF -- \"$want\" \"$T/e\""
+}
+bad "alpha out of range" "system.alpha" solve "$SRC/examples/fig2.toml" -o "$T/b.h5" --set system.alpha=1.2
+bad "unknown key" "system.bogus" solve "$SRC/examples/fig2.toml" -o "$T/b.h5" --set system.bogus=1
+bad "missing file" "nope.toml" solve "$T/nope.toml"
+bad "unknown closure" "closure.name" solve "$SRC/examples/fig2.toml" -o "$T/b.h5" --closure pade
+bad "bad method" "solver.method" solve "$SRC/examples/fig2.toml" -o "$T/b.h5" --method euler
+bad "bad scan" "--scan" solve "$SRC/examples/fig2.toml" -o "$T/b.h5" --scan system.alpha=1:2
+
+"$G" solve "$SRC/examples/fig2.toml" -o "$T/c.h5" --set system.alpha=0.6 --json >"$T/c.json" 2>/dev/null; rc=$?
+check "impossible scene exits 1" '[ $rc -eq 1 ]'
+check "failure json says why" "/usr/bin/python3 -c 'import json,sys; j=json.load(open(\"$T/c.json\")); sys.exit(0 if j[\"converged\"] is False and \"close packing\" in j[\"error\"] else 1)'"
+"$G" closures >"$T/cl" 2>&1
+check "closures lists labels" "grep -q 'reconstructed' \"$T/cl\" && grep -q 'unverified dense mu' \"$T/cl\""
+"$G" solve --help >/dev/null 2>&1; check "solve --help" '[ $? -eq 0 ]'
+rm -rf "$T"
+echo "cli: $passes passed, $fails failed"
+[ $fails -eq 0 ]
