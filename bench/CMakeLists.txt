@@ -1,0 +1,2 @@
+add_executable(bench_solver_accuracy solver_accuracy.cpp)
+target_link_libraries(bench_solver_accuracy PRIVATE granflux_continuum)

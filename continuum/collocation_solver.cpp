@@ -164,6 +164,7 @@ SolveReport solve_collocation(const EnergyBalance& model, const CollocationOptio
   if (!mr.ok) return finish(mr.error);
 
   const double safety = 0.5;
+  double prev_diff = 0.0;
   for (;;) {
     std::vector<double> xf = bisect(xi);
     std::vector<Vec4> yf = model.from_guess(model.to_guess(xi, y), xf);
@@ -188,12 +189,17 @@ SolveReport solve_collocation(const EnergyBalance& model, const CollocationOptio
       local[i] = std::max({diff_norm(coarse_at_fine[2 * i + 1], yf[2 * i + 1], qmax), diff_norm(y[i], yf[2 * i], qmax),
                            diff_norm(y[i + 1], yf[2 * i + 2], qmax)});
     }
-    // Richardson for a 4th-order method: error(h/2) ~ |y_h - y_{h/2}| / 15.
+    // Richardson for a 4th-order method, error(h/2) ~ |y_h - y_{h/2}| / 15, is trusted only once the
+    // differences of two successive levels have shrunk like h^4 (ratio >= 8); before that the raw
+    // difference is the estimate, so a profile that is not yet resolved is never under-reported.
     ErrorEstimate e = compare_solutions(model, coarse_at_fine, yf);
-    e.T /= 15.0;
-    e.n /= 15.0;
-    e.q /= 15.0;
-    e.P /= 15.0;
+    const double diff = e.max();
+    const double factor = (prev_diff > 0.0 && prev_diff / diff >= 8.0) ? 1.0 / 15.0 : 1.0;
+    prev_diff = diff;
+    e.T *= factor;
+    e.n *= factor;
+    e.q *= factor;
+    e.P *= factor;
     rep.error_estimate = e;
     rep.intervals = static_cast<int>(xf.size()) - 1;
     if (e.max() <= opt.tol) {
@@ -202,7 +208,7 @@ SolveReport solve_collocation(const EnergyBalance& model, const CollocationOptio
       rep.pressure = model.P_ref() * yf[0][3];
       return finish(bad);
     }
-    const double target = 15.0 * safety * opt.tol;
+    const double target = (factor < 1.0 ? 15.0 : 1.0) * safety * opt.tol;
     std::vector<double> next;
     for (int i = 0; i < M; ++i) {
       int k = local[i] > target ? static_cast<int>(std::ceil(std::pow(local[i] / target, 0.25))) : 1;
