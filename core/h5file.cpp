@@ -90,28 +90,28 @@ void H5File::attr(const std::string& object, const std::string& name, const std:
   H5Tclose(type);
 }
 
-void H5File::attr(const std::string& object, const std::string& name, double value) {
-  if (!std::isfinite(value))
-    throw ComputeError(fmt::format("refusing to write non-finite attribute '{}' on '{}'", name, object));
+namespace {
+void scalar_attr(hid_t file, const std::string& object, const std::string& name, hid_t file_type, hid_t mem_type,
+                 const void* value) {
   hid_t space = H5Screate(H5S_SCALAR);
-  if (H5Aexists_by_name(id_, object.c_str(), name.c_str(), H5P_DEFAULT) > 0)
-    H5Adelete_by_name(id_, object.c_str(), name.c_str(), H5P_DEFAULT);
-  hid_t a = H5Acreate_by_name(id_, object.c_str(), name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT,
+  if (H5Aexists_by_name(file, object.c_str(), name.c_str(), H5P_DEFAULT) > 0)
+    H5Adelete_by_name(file, object.c_str(), name.c_str(), H5P_DEFAULT);
+  hid_t a = H5Acreate_by_name(file, object.c_str(), name.c_str(), file_type, space, H5P_DEFAULT, H5P_DEFAULT,
                               H5P_DEFAULT);
-  H5Awrite(a, H5T_NATIVE_DOUBLE, &value);
+  H5Awrite(a, mem_type, value);
   H5Aclose(a);
   H5Sclose(space);
 }
+}  // namespace
+
+void H5File::attr(const std::string& object, const std::string& name, double value) {
+  if (!std::isfinite(value))
+    throw ComputeError(fmt::format("refusing to write non-finite attribute '{}' on '{}'", name, object));
+  scalar_attr(id_, object, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &value);
+}
 
 void H5File::attr(const std::string& object, const std::string& name, long value) {
-  hid_t space = H5Screate(H5S_SCALAR);
-  if (H5Aexists_by_name(id_, object.c_str(), name.c_str(), H5P_DEFAULT) > 0)
-    H5Adelete_by_name(id_, object.c_str(), name.c_str(), H5P_DEFAULT);
-  hid_t a = H5Acreate_by_name(id_, object.c_str(), name.c_str(), H5T_STD_I64LE, space, H5P_DEFAULT, H5P_DEFAULT,
-                              H5P_DEFAULT);
-  H5Awrite(a, H5T_NATIVE_LONG, &value);
-  H5Aclose(a);
-  H5Sclose(space);
+  scalar_attr(id_, object, name, H5T_STD_I64LE, H5T_NATIVE_LONG, &value);
 }
 
 std::vector<double> H5File::read(const std::string& path) const {
