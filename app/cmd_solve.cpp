@@ -137,7 +137,7 @@ int run_solve(const SolveArgs& a) {
   for (size_t i = 0; i < values.size(); ++i) {
     std::vector<std::string> o = overrides;
     o.push_back(fmt::format("{}={:.17g}", key, values[i]));
-    Scene s = load_scene(a.scene, o);
+    Scene s = parse_scene(scene.text, scene.path, o);
     auto closure = make_closure(s);
     SolveOptions opt = options_from(s);
     opt.warm = warm.empty() ? nullptr : &warm;

@@ -166,29 +166,29 @@ SolveReport solve_collocation(const EnergyBalance& model, const CollocationOptio
   const double safety = 0.5;
   double prev_diff = 0.0;
   for (;;) {
-    std::vector<double> xf = bisect(xi);
-    std::vector<Vec4> yf = model.from_guess(model.to_guess(xi, y), xf);
+    // The coarse collocation interpolant at the fine nodes: the nodes themselves and, at each
+    // interval midpoint, y_m = (y_i + y_{i+1})/2 - h/8 (f_{i+1} - f_i). It is both the fine solve's
+    // starting point and the coarse solution the fine one is compared with.
     const int M = static_cast<int>(xi.size()) - 1;
-    for (int i = 0; i <= M; ++i) yf[2 * i] = y[i];
+    std::vector<double> xf = bisect(xi);
+    std::vector<Vec4> f(M + 1), coarse_at_fine(xf.size());
+    for (int i = 0; i <= M; ++i) {
+      model.rhs(y[i], f[i], nullptr);
+      coarse_at_fine[2 * i] = y[i];
+    }
+    for (int i = 0; i < M; ++i)
+      coarse_at_fine[2 * i + 1] = 0.5 * (y[i] + y[i + 1]) - (xi[i + 1] - xi[i]) / 8.0 * (f[i + 1] - f[i]);
+    std::vector<Vec4> yf = coarse_at_fine;
     MeshResult fr = newton_on_mesh(model, xf, yf, opt.max_newton);
     rep.newton_iterations += fr.iterations;
     if (!fr.ok) return finish(fr.error);
 
     double qmax = 1e-300;
     for (const auto& v : yf) qmax = std::max(qmax, std::abs(v[1]));
-    // Coarse-mesh error at its nodes and at its interval midpoints (collocation interpolant).
     std::vector<double> local(M);
-    std::vector<Vec4> coarse_at_fine(xf.size()), fine_nodes = yf;
-    for (int i = 0; i <= M; ++i) coarse_at_fine[2 * i] = y[i];
-    for (int i = 0; i < M; ++i) {
-      Vec4 fa, fb;
-      model.rhs(y[i], fa, nullptr);
-      model.rhs(y[i + 1], fb, nullptr);
-      const double h = xi[i + 1] - xi[i];
-      coarse_at_fine[2 * i + 1] = 0.5 * (y[i] + y[i + 1]) - h / 8.0 * (fb - fa);
+    for (int i = 0; i < M; ++i)
       local[i] = std::max({diff_norm(coarse_at_fine[2 * i + 1], yf[2 * i + 1], qmax), diff_norm(y[i], yf[2 * i], qmax),
                            diff_norm(y[i + 1], yf[2 * i + 2], qmax)});
-    }
     // Richardson for a 4th-order method, error(h/2) ~ |y_h - y_{h/2}| / 15, is trusted only once the
     // differences of two successive levels have shrunk like h^4 (ratio >= 8); before that the raw
     // difference is the estimate, so a profile that is not yet resolved is never under-reported.

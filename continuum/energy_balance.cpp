@@ -12,7 +12,7 @@
 
 namespace granflux {
 
-double homogeneous_temperature(const Scene& scene, const Closure& closure) {
+double reference_temperature(const Scene& scene, const Closure& closure) {
   // (v_L + v_R)/2 * P = -integral zeta dx with n = n0 uniform; every closure here has zeta ~ T^{3/2}.
   const double n0 = scene.line_density() / scene.Lx;
   const double vbar = 0.5 * (scene.bc.eta_left * scene.v_left() + scene.bc.eta_right * scene.v_right());
@@ -70,7 +70,7 @@ EnergyBalance::EnergyBalance(const Scene& scene, const Closure& closure)
           "bound");
   }
   const double n0 = lambda_ / scene.Lx;
-  T_ref_ = nT > 0 ? Tsum / nT : homogeneous_temperature(scene, closure);
+  T_ref_ = nT > 0 ? Tsum / nT : reference_temperature(scene, closure);
   if (!(T_ref_ > 0.0) || !std::isfinite(T_ref_))
     throw ComputeError(fmt::format("no reference temperature: homogeneous estimate T = {}", T_ref_));
   P_ref_ = n0 * T_ref_ * closure.eos().pstar(area_fraction(n0));

@@ -72,7 +72,8 @@ class EnergyBalance {
   double T_ref_, P_ref_, q_ref_;
 };
 
-// Homogeneous reference temperature of DESIGN.md §4 for the scene's closure and drive.
-double homogeneous_temperature(const Scene& scene, const Closure& closure);
+// Temperature scale of the BVP: the homogeneous balance of DESIGN.md §4 with the scene's own
+// closure (the printed estimate, diagnostics.hpp, uses Henderson chi and the paper's zeta instead).
+double reference_temperature(const Scene& scene, const Closure& closure);
 
 }  // namespace granflux

@@ -234,6 +234,10 @@ SolveReport solve_shooting(const EnergyBalance& model, const ShootingOptions& op
     if (!s2.ok) return finish("refined shooting solve failed: " + s2.error);
     if (!sample(model, K, r, Y2, xo, fine)) return finish("CVODE failed while sampling the solution");
     rep.error_estimate = compare_solutions(model, coarse, fine);
+    // CVODE controls the whole state, not each field: a small difference in one component (P is a
+    // single number) can be a cancellation, so every field is given the largest difference.
+    const double bound = rep.error_estimate.max();
+    rep.error_estimate = ErrorEstimate{bound, bound, bound, bound};
     Y = std::move(Y2);
     if (rep.error_estimate.max() <= opt.tol || round == 3 || r < 1e-14) break;
     coarse = fine;

@@ -12,19 +12,9 @@ namespace granflux {
 
 double ErrorEstimate::max() const { return std::max({T, n, q, P}); }
 
-static std::string collect_profiles(const EnergyBalance& model, const std::vector<double>& xi,
-                                   const std::vector<Vec4>& y, Profiles& p);
-
-std::string fill_profiles(const EnergyBalance& model, const std::vector<double>& xi, const std::vector<Vec4>& y,
-                          Profiles& p) {
-  p = Profiles{};
-  std::string bad = collect_profiles(model, xi, y, p);
-  if (!bad.empty()) p = Profiles{};
-  return bad;
-}
-
-static std::string collect_profiles(const EnergyBalance& model, const std::vector<double>& xi,
-                                   const std::vector<Vec4>& y, Profiles& p) {
+namespace {
+std::string collect_profiles(const EnergyBalance& model, const std::vector<double>& xi,
+                             const std::vector<Vec4>& y, Profiles& p) {
   for (size_t i = 0; i < xi.size(); ++i) {
     LocalFields f = model.fields(xi[i], y[i]);
     const double vals[] = {f.T, f.n, f.q, f.kappa, f.mu, f.zeta, f.kappa_eff, f.P};
@@ -49,6 +39,15 @@ static std::string collect_profiles(const EnergyBalance& model, const std::vecto
     p.kappa_eff.push_back(f.kappa_eff);
   }
   return "";
+}
+}  // namespace
+
+std::string fill_profiles(const EnergyBalance& model, const std::vector<double>& xi, const std::vector<Vec4>& y,
+                          Profiles& p) {
+  p = Profiles{};
+  std::string bad = collect_profiles(model, xi, y, p);
+  if (!bad.empty()) p = Profiles{};
+  return bad;
 }
 
 ErrorEstimate compare_solutions(const EnergyBalance& model, const std::vector<Vec4>& a, const std::vector<Vec4>& b) {

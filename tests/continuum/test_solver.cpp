@@ -68,7 +68,8 @@ TEST(Solver, LinearProfileOfPureConduction) {
   }
 }
 
-// The reported error estimate must bound the true error, measured against a solve 1000x tighter.
+// The reported error estimate must bound the true error (measured against a solve 1e4x tighter, whose
+// own error, below 1e-11, is the additive slack).
 TEST(Solver, ErrorEstimateIsHonest) {
   for (const char* method : {"global", "shooting"})
     for (const auto& o : {std::vector<std::string>{}, std::vector<std::string>{"system.alpha=0.7"}}) {
@@ -82,8 +83,8 @@ TEST(Solver, ErrorEstimateIsHonest) {
         const double errP = rel(r.pressure, ref.pressure);
         auto c = make_closure(s);
         const double errT = rel(diagnose(s, *c, r).T_center, diagnose(s, *c, ref).T_center);
-        EXPECT_LE(errP, 2.0 * r.error_estimate.P + 1e-11) << method << " tol " << tol;
-        EXPECT_LE(errT, 2.0 * r.error_estimate.T + 1e-11) << method << " tol " << tol;
+        EXPECT_LE(errP, r.error_estimate.P + 1e-11) << method << " tol " << tol;
+        EXPECT_LE(errT, r.error_estimate.T + 1e-11) << method << " tol " << tol;
         EXPECT_LE(std::max(errP, errT), tol) << method;
       }
     }
@@ -96,13 +97,16 @@ TEST(Solver, GlobalEnergyBalanceAndSymmetry) {
   ASSERT_TRUE(r.converged);
   auto c = make_closure(s);
   Diagnostics d = diagnose(s, *c, r);
-  EXPECT_NEAR(0.5 * (s.v_left() + s.v_right()) * r.pressure, -d.integral_zeta, 1e-8 * std::abs(d.integral_zeta));
-  EXPECT_LT(std::abs(d.conservation_residual), 1e-8);
+  // Both sides carry the solution's error (estimate e, relative): the bound is a few e.
+  const double e = r.error_estimate.max();
+  EXPECT_NEAR(0.5 * (s.v_left() + s.v_right()) * r.pressure, -d.integral_zeta, 4 * e * std::abs(d.integral_zeta));
+  EXPECT_LT(std::abs(d.conservation_residual), 4 * e);
+  // Symmetry is not approximated by the scheme on a symmetric mesh: it holds to Newton's tolerance.
   const auto& p = r.profiles;
   const size_t m = p.x.size();
   for (size_t i = 0; i < m; ++i) {
-    EXPECT_NEAR(p.q[i], -p.q[m - 1 - i], 1e-8 * std::abs(p.q[0]));
-    EXPECT_NEAR(p.T[i], p.T[m - 1 - i], 1e-8 * p.T[0]);
+    EXPECT_NEAR(p.q[i], -p.q[m - 1 - i], e * std::abs(p.q[0]));
+    EXPECT_NEAR(p.T[i], p.T[m - 1 - i], e * p.T[0]);
   }
   EXPECT_NEAR(p.q.front(), 0.5 * s.v_left() * r.pressure, 1e-10 * p.q.front());
 }
