@@ -93,24 +93,35 @@ int main(int argc, char** argv) {
   std::fclose(csv);
 
   // Continuation: 100 alphas, each warm-started from the previous solution (global method).
-  for (double alpha_end : {0.7, 0.6}) {
-    Scene s = scene({"solver.tol=1e-6"});
-    Guess warm;
+  struct Path {
+    double alpha_end;
+    const char* chi;
+  };
+  for (const Path& path : {Path{0.7, "henderson"}, Path{0.6, "henderson"}, Path{0.6, "divergent"}}) {
+    const double alpha_end = path.alpha_end;
+    Scene s = scene({"solver.tol=1e-6", fmt::format("closure.chi=\"{}\"", path.chi)});
+    std::vector<double> runs;
     int failed = 0;
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int i = 0; i < 100; ++i) {
-      const double a = 0.995 + (alpha_end - 0.995) * i / 99.0;
-      Scene si = with_alpha(s, a);
-      SolveOptions o = options_from(si);
-      o.warm = warm.empty() ? nullptr : &warm;
-      SolveReport r = solve_steady(si, o);
-      if (r.converged) warm = r.guess;
-      else ++failed;
+    for (int rep = 0; rep < 5; ++rep) {
+      Guess warm;
+      failed = 0;
+      const auto t0 = std::chrono::steady_clock::now();
+      for (int i = 0; i < 100; ++i) {
+        const double a = 0.995 + (alpha_end - 0.995) * i / 99.0;
+        Scene si = with_alpha(s, a);
+        SolveOptions o = options_from(si);
+        o.warm = warm.empty() ? nullptr : &warm;
+        SolveReport r = solve_steady(si, o);
+        if (r.converged) warm = r.guess;
+        else ++failed;
+      }
+      runs.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     }
-    const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    fmt::print("continuation: 100 alphas 0.995 -> {} (Fig. 2 geometry, tol 1e-6, warm starts): {:.1f} ms total, "
-               "{} points without a solution (close packing reached)\n",
-               alpha_end, 1e3 * sec, failed);
+    std::sort(runs.begin(), runs.end());
+    const double sec = runs[runs.size() / 2];
+    fmt::print("continuation: 100 alphas 0.995 -> {} (Fig. 2 geometry, {} chi, tol 1e-6, warm starts): {:.1f} ms "
+               "total (median of 5), {} points without a solution\n",
+               alpha_end, path.chi, 1e3 * sec, failed);
   }
   fmt::print("wrote {}\n", csv_path);
   return 0;

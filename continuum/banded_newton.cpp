@@ -5,7 +5,6 @@
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_band.h>
-#include <sunmatrix/sunmatrix_band.h>
 
 #include <cmath>
 
@@ -19,17 +18,9 @@ int kin_residual(N_Vector u, N_Vector F, void* data) {
 }
 int kin_jacobian(N_Vector u, N_Vector, SUNMatrix J, void* data, N_Vector, N_Vector) {
   auto* sys = static_cast<const BandedSystem*>(data);
-  SUNMatZero(J);
-  const sunindextype mu = SUNBandMatrix_UpperBandwidth(J), ml = SUNBandMatrix_LowerBandwidth(J);
-  bool outside = false;
-  int r = sys->jacobian(N_VGetArrayPointer(u), [&](int i, int j, double v) {
-    if (j - i > mu || i - j > ml) {
-      outside = v != 0.0 || outside;
-      return;
-    }
-    SM_ELEMENT_B(J, i, j) += v;
-  });
-  return outside ? -1 : r;
+  BandWriter writer(J);
+  int r = sys->jacobian(N_VGetArrayPointer(u), writer);
+  return writer.outside() ? -1 : r;
 }
 }  // namespace
 
@@ -62,6 +53,7 @@ NewtonResult solve_banded(const BandedSystem& sys, std::vector<double>& u, doubl
   KINGetFuncNorm(kin, &res.fnorm);
   res.iterations = static_cast<int>(iters);
   res.converged = flag == KIN_SUCCESS || flag == KIN_INITIAL_GUESS_OK;
+  res.initial_point_inadmissible = flag == KIN_FIRST_SYSFUNC_ERR;
   // Stalls at the noise floor of the residual (integration error, round-off) still count as converged.
   if (flag == KIN_STEP_LT_STPTOL || flag == KIN_LINESEARCH_NONCONV) res.converged = res.fnorm <= 1e3 * ftol;
   char* name = KINGetReturnFlagName(flag);

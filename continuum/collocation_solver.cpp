@@ -71,15 +71,15 @@ MeshResult newton_on_mesh(const EnergyBalance& model, const std::vector<double>&
     last_u.assign(u, u + n);
     return 0;
   };
-  sys.jacobian = [&](const double* u, const std::function<void(int, int, double)>& set) -> int {
+  sys.jacobian = [&](const double* u, BandWriter& set) -> int {
     if (last_u.size() != static_cast<size_t>(n) || std::memcmp(last_u.data(), u, n * sizeof(double)) != 0) {
       std::vector<double> tmp(n);
       if (sys.residual(u, tmp.data()) != 0) return 1;
     }
     for (int c = 0; c < 4; ++c) {
       for (int r = 0; r < 2; ++r) {
-        set(r, c, JbL(r, c));
-        set(n - 2 + r, 4 * M + c, JbR(r, c));
+        set.add(r, c, JbL(r, c));
+        set.add(n - 2 + r, 4 * M + c, JbR(r, c));
       }
     }
     const Mat4 I = Mat4::Identity();
@@ -90,8 +90,8 @@ MeshResult newton_on_mesh(const EnergyBalance& model, const std::vector<double>&
       const int row = 2 + 4 * i;
       for (int r = 0; r < 4; ++r)
         for (int c = 0; c < 4; ++c) {
-          set(row + r, 4 * i + c, A(r, c));
-          set(row + r, 4 * (i + 1) + c, B(r, c));
+          set.add(row + r, 4 * i + c, A(r, c));
+          set.add(row + r, 4 * (i + 1) + c, B(r, c));
         }
     }
     return 0;
@@ -99,11 +99,8 @@ MeshResult newton_on_mesh(const EnergyBalance& model, const std::vector<double>&
 
   std::vector<double> u(n);
   for (int i = 0; i <= M; ++i) Eigen::Map<Vec4>(u.data() + 4 * i) = y[i];
-  {
-    std::vector<double> F(n);
-    if (sys.residual(u.data(), F.data()) != 0) return {false, "initial guess inadmissible: " + failure, 0};
-  }
   NewtonResult nr = solve_banded(sys, u, 1e-12, max_newton);
+  if (nr.initial_point_inadmissible) return {false, "initial guess inadmissible: " + failure, 0};
   MeshResult res;
   res.iterations = nr.iterations;
   if (!nr.converged) {
@@ -133,6 +130,32 @@ double diff_norm(const Vec4& a, const Vec4& b, double qmax) {
                    std::abs(a[3] - b[3]) / std::abs(b[3])});
 }
 
+// The collocation interpolant of a solution on the bisected mesh: the nodes themselves and, at each
+// interval midpoint, y_m = (y_i + y_{i+1})/2 - h/8 (f_{i+1} - f_i).
+std::vector<Vec4> collocation_interpolant(const EnergyBalance& model, const std::vector<double>& xi,
+                                          const std::vector<Vec4>& y) {
+  const size_t M = xi.size() - 1;
+  std::vector<Vec4> f(M + 1), out(2 * M + 1);
+  for (size_t i = 0; i <= M; ++i) {
+    model.rhs(y[i], f[i], nullptr);
+    out[2 * i] = y[i];
+  }
+  for (size_t i = 0; i < M; ++i)
+    out[2 * i + 1] = 0.5 * (y[i] + y[i + 1]) - (xi[i + 1] - xi[i]) / 8.0 * (f[i + 1] - f[i]);
+  return out;
+}
+
+// Per coarse interval: the largest scaled difference between the coarse interpolant and the fine
+// solution at the interval's three fine nodes.
+std::vector<double> local_deviation(const std::vector<Vec4>& coarse, const std::vector<Vec4>& fine) {
+  double qmax = 1e-300;
+  for (const auto& v : fine) qmax = std::max(qmax, std::abs(v[1]));
+  std::vector<double> local((fine.size() - 1) / 2);
+  for (size_t i = 0; i < local.size(); ++i)
+    for (size_t k = 2 * i; k <= 2 * i + 2; ++k) local[i] = std::max(local[i], diff_norm(coarse[k], fine[k], qmax));
+  return local;
+}
+
 }  // namespace
 
 SolveReport solve_collocation(const EnergyBalance& model, const CollocationOptions& opt, const Guess* warm) {
@@ -140,18 +163,7 @@ SolveReport solve_collocation(const EnergyBalance& model, const CollocationOptio
   SolveReport rep;
   rep.method = "global";
   std::vector<double> xi;
-  std::vector<Vec4> y;
-  if (warm && !warm->empty()) {
-    // A warm start's mesh is the fine half of its two-mesh pair: start from its coarse half so that
-    // repeated warm starts (continuation, scans) do not double the mesh each time.
-    for (size_t i = 0; i < warm->xi.size(); i += 2) xi.push_back(warm->xi[i]);
-    if (xi.back() != 1.0) xi.push_back(1.0);
-    if (static_cast<int>(xi.size()) - 1 < opt.initial_intervals) xi = warm->xi;
-    y = model.from_guess(*warm, xi);
-  } else {
-    for (int i = 0; i <= opt.initial_intervals; ++i) xi.push_back(static_cast<double>(i) / opt.initial_intervals);
-    y = model.initial_guess(xi);
-  }
+  for (int i = 0; i <= opt.initial_intervals; ++i) xi.push_back(static_cast<double>(i) / opt.initial_intervals);
   auto finish = [&](const std::string& err) {
     rep.error = err;
     rep.converged = err.empty();
@@ -159,69 +171,69 @@ SolveReport solve_collocation(const EnergyBalance& model, const CollocationOptio
     return rep;
   };
 
+  // A warm start supplies values, not its mesh: the mesh adapts afresh from the coarse uniform one,
+  // so scans do not inherit (and grow) meshes sized for a neighbouring problem. Only if Newton fails
+  // there is the warm start's own mesh (the coarsest of its three nested meshes) tried.
+  std::vector<Vec4> y = warm && !warm->empty() ? model.from_guess(*warm, xi) : model.initial_guess(xi);
   MeshResult mr = newton_on_mesh(model, xi, y, opt.max_newton);
   rep.newton_iterations += mr.iterations;
+  if (!mr.ok && warm && !warm->empty()) {
+    xi.clear();
+    for (size_t i = 0; i < warm->xi.size(); i += 4) xi.push_back(warm->xi[i]);
+    if (xi.back() != 1.0) xi.push_back(1.0);
+    y = model.from_guess(*warm, xi);
+    mr = newton_on_mesh(model, xi, y, opt.max_newton);
+    rep.newton_iterations += mr.iterations;
+  }
   if (!mr.ok) return finish(mr.error);
 
-  const double safety = 0.5;
-  double prev_diff = 0.0;
+  // Three nested meshes A, B = A/2, C = B/2. The differences d1 = |y_A - y_B| and d2 = |y_B - y_C|
+  // give the observed convergence ratio r = d1/d2 (16 for a 4th-order scheme, less where a closure
+  // is only C1); the error of y_C is then d2/(r - 1) (the geometric tail), trusted only for r >= 2.
   for (;;) {
-    // The coarse collocation interpolant at the fine nodes: the nodes themselves and, at each
-    // interval midpoint, y_m = (y_i + y_{i+1})/2 - h/8 (f_{i+1} - f_i). It is both the fine solve's
-    // starting point and the coarse solution the fine one is compared with.
-    const int M = static_cast<int>(xi.size()) - 1;
-    std::vector<double> xf = bisect(xi);
-    std::vector<Vec4> f(M + 1), coarse_at_fine(xf.size());
-    for (int i = 0; i <= M; ++i) {
-      model.rhs(y[i], f[i], nullptr);
-      coarse_at_fine[2 * i] = y[i];
-    }
-    for (int i = 0; i < M; ++i)
-      coarse_at_fine[2 * i + 1] = 0.5 * (y[i] + y[i + 1]) - (xi[i + 1] - xi[i]) / 8.0 * (f[i + 1] - f[i]);
-    std::vector<Vec4> yf = coarse_at_fine;
-    MeshResult fr = newton_on_mesh(model, xf, yf, opt.max_newton);
-    rep.newton_iterations += fr.iterations;
-    if (!fr.ok) return finish(fr.error);
+    std::vector<double> xb = bisect(xi), xc = bisect(xb);
+    std::vector<Vec4> yb_start = collocation_interpolant(model, xi, y), yb = yb_start;
+    MeshResult fb = newton_on_mesh(model, xb, yb, opt.max_newton);
+    rep.newton_iterations += fb.iterations;
+    if (!fb.ok) return finish(fb.error);
+    std::vector<Vec4> yc_start = collocation_interpolant(model, xb, yb), yc = yc_start;
+    MeshResult fc = newton_on_mesh(model, xc, yc, opt.max_newton);
+    rep.newton_iterations += fc.iterations;
+    if (!fc.ok) return finish(fc.error);
 
-    double qmax = 1e-300;
-    for (const auto& v : yf) qmax = std::max(qmax, std::abs(v[1]));
-    std::vector<double> local(M);
-    for (int i = 0; i < M; ++i)
-      local[i] = std::max({diff_norm(coarse_at_fine[2 * i + 1], yf[2 * i + 1], qmax), diff_norm(y[i], yf[2 * i], qmax),
-                           diff_norm(y[i + 1], yf[2 * i + 2], qmax)});
-    // Richardson for a 4th-order method, error(h/2) ~ |y_h - y_{h/2}| / 15, is trusted only once the
-    // differences of two successive levels have shrunk like h^4 (ratio >= 8); before that the raw
-    // difference is the estimate, so a profile that is not yet resolved is never under-reported.
-    ErrorEstimate e = compare_solutions(model, coarse_at_fine, yf);
-    const double diff = e.max();
-    const double factor = (prev_diff > 0.0 && prev_diff / diff >= 8.0) ? 1.0 / 15.0 : 1.0;
-    prev_diff = diff;
-    e.T *= factor;
-    e.n *= factor;
-    e.q *= factor;
-    e.P *= factor;
-    rep.error_estimate = e;
-    rep.intervals = static_cast<int>(xf.size()) - 1;
-    if (e.max() <= opt.tol) {
-      rep.guess = model.to_guess(xf, yf);
-      std::string bad = fill_profiles(model, xf, yf, rep.profiles);
-      rep.pressure = model.P_ref() * yf[0][3];
+    const ErrorEstimate d1 = compare_solutions(model, yb_start, yb);
+    const ErrorEstimate d2 = compare_solutions(model, yc_start, yc);
+    const double ratio = d2.max() > 0.0 ? std::min(d1.max() / d2.max(), 16.0) : 16.0;
+    const bool asymptotic = ratio >= 2.0;
+    const double tail = asymptotic ? 1.0 / (ratio - 1.0) : 1.0;
+    rep.error_estimate = {d2.T * tail, d2.n * tail, d2.q * tail, d2.P * tail};
+    rep.intervals = static_cast<int>(xc.size()) - 1;
+    if (asymptotic && rep.error_estimate.max() <= opt.tol) {
+      rep.guess = model.to_guess(xc, yc);
+      std::string bad = fill_profiles(model, xc, yc, rep.profiles);
+      rep.pressure = model.P_ref() * yc[0][3];
       return finish(bad);
     }
-    const double target = (factor < 1.0 ? 15.0 : 1.0) * safety * opt.tol;
+
+    // New A: each A interval j split into m_j pieces so that, two bisections later, the local error
+    // seen at level B (e_j, spacing h_j/2) falls below tol/2 at order p = log2(r).
+    const double p = asymptotic ? std::log2(ratio) : 1.0;
+    std::vector<double> local = local_deviation(yc_start, yc);  // per B interval
+    const int M = static_cast<int>(xi.size()) - 1;
     std::vector<double> next;
-    for (int i = 0; i < M; ++i) {
-      int k = local[i] > target ? static_cast<int>(std::ceil(std::pow(local[i] / target, 0.25))) : 1;
-      k = std::clamp(k, 1, 16);
-      for (int j = 0; j < k; ++j) next.push_back(xi[i] + (xi[i + 1] - xi[i]) * j / k);
+    for (int j = 0; j < M; ++j) {
+      const double e = std::max(local[2 * j], local[2 * j + 1]);
+      int m = asymptotic ? static_cast<int>(std::ceil(0.5 * std::pow(e / (0.5 * opt.tol), 1.0 / p))) : 2;
+      m = std::clamp(m, 1, 16);
+      for (int k = 0; k < m; ++k) next.push_back(xi[j] + (xi[j + 1] - xi[j]) * k / m);
     }
     next.push_back(1.0);
-    if (next.size() == xi.size()) next = xf;  // no interval flagged: refine uniformly
-    if (2 * (static_cast<int>(next.size()) - 1) > opt.max_intervals)
+    if (next.size() == xi.size()) next = xb;  // nothing flagged, yet not accepted: refine uniformly
+    if (4 * (static_cast<int>(next.size()) - 1) > opt.max_intervals)
       return finish(fmt::format("mesh limit: {} intervals needed for tol {:.1e}, solver.max_intervals = {} "
                                 "(estimated error reached {:.2e})",
-                                2 * (next.size() - 1), opt.tol, opt.max_intervals, e.max()));
-    y = model.from_guess(model.to_guess(xf, yf), next);
+                                4 * (next.size() - 1), opt.tol, opt.max_intervals, rep.error_estimate.max()));
+    y = model.from_guess(model.to_guess(xc, yc), next);
     xi = std::move(next);
     ++rep.refinements;
     MeshResult rr = newton_on_mesh(model, xi, y, opt.max_newton);

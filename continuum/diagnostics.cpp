@@ -23,23 +23,11 @@ double homogeneous_estimate(double v, double alpha, double lambda, double phi0) 
   return (v / eps) * (v / eps) * Z * Z / (kPi * lambda * lambda * c * c);
 }
 
-namespace {
-double interp(const std::vector<double>& x, const std::vector<double>& y, double x0) {
-  auto it = std::lower_bound(x.begin(), x.end(), x0);
-  if (it == x.begin()) return y.front();
-  if (it == x.end()) return y.back();
-  size_t i = static_cast<size_t>(it - x.begin());
-  double t = (x0 - x[i - 1]) / (x[i] - x[i - 1]);
-  return y[i - 1] + t * (y[i] - y[i - 1]);
-}
-}  // namespace
 
 Diagnostics diagnose(const Scene& scene, const Closure& closure, const SolveReport& rep) {
   Diagnostics d;
   const Profiles& p = rep.profiles;
   if (!rep.converged || p.x.empty()) return d;
-  d.T_center = interp(p.x, p.T, 0.0);
-  d.n_center = interp(p.x, p.n, 0.0);
   d.T_wall_left = p.T.front();
   d.T_wall_right = p.T.back();
   d.n_wall_left = p.n.front();
@@ -55,6 +43,11 @@ Diagnostics diagnose(const Scene& scene, const Closure& closure, const SolveRepo
     d.T0_homogeneous = homogeneous_estimate(v, scene.alpha, scene.line_density(), scene.phi0());
   }
   EnergyBalance model(scene, closure);
+  // Centre values from the cubic Hermite interpolant (4th order), not a linear one between nodes.
+  const double xi_centre = (0.0 - scene.x_left()) / model.length();
+  const LocalFields centre = model.fields(xi_centre, model.from_guess(rep.guess, {xi_centre})[0]);
+  d.T_center = centre.T;
+  d.n_center = centre.n;
   // 3-point Gauss-Legendre on a cubic interpolant between output points.
   const std::vector<double>& xi = rep.guess.xi;
   const double gx[3] = {-std::sqrt(0.6), 0.0, std::sqrt(0.6)}, gw[3] = {5.0 / 9, 8.0 / 9, 5.0 / 9};

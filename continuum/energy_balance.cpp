@@ -180,6 +180,12 @@ LocalFields EnergyBalance::fields(double xi, const Vec4& y) const {
   return out;
 }
 
+double EnergyBalance::density(const Vec4& y) const {
+  bool ok = true;
+  const double n = closure_.eos().density(std::exp(y[0]), P_ref_ * y[3], &ok);
+  return ok ? n : std::nan("");
+}
+
 std::string EnergyBalance::describe(PointStatus st, double xi, const Vec4& y) const {
   LocalFields f = fields(xi, y);
   const bool finite = std::isfinite(f.T) && std::isfinite(f.P) && f.T > 0.0 && f.P > 0.0 &&
@@ -248,6 +254,7 @@ std::vector<Vec4> EnergyBalance::from_guess(const Guess& g, const std::vector<do
 Guess EnergyBalance::to_guess(const std::vector<double>& xi, const std::vector<Vec4>& y) const {
   Guess g;
   g.xi = xi;
+  g.alpha = closure_.alpha();
   for (const auto& v : y) g.phys.push_back(physical(v));
   return g;
 }

@@ -5,6 +5,7 @@
 #pragma once
 #include <Eigen/Dense>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,7 @@ struct LocalFields {
 struct Guess {
   std::vector<double> xi;
   std::vector<Vec4> phys;
+  double alpha = std::nan("");  // the restitution it was solved at (continuation starts there)
   bool empty() const { return xi.empty(); }
 };
 
@@ -40,6 +42,7 @@ class EnergyBalance {
   PointStatus rhs(const Vec4& y, Vec4& f, Mat4* J) const;
   PointStatus bc(bool right, const Vec4& y, Vec2& g, Mat24* J) const;
   LocalFields fields(double xi, const Vec4& y) const;
+  double density(const Vec4& y) const;  // n(T, P) of a state, NaN if beyond the divergence of chi
 
   Vec4 scaled(const Vec4& phys) const;
   Vec4 physical(const Vec4& y) const;

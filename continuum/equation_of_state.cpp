@@ -1,21 +1,23 @@
-// Safeguarded Newton for phi p*(phi) = target on [0, phi_max): phi p* is increasing there.
+// phi p*(phi) = t on [0, phi_max): with chi = N/D this is h(phi) = D (phi - t) + (1 + alpha) phi^2 N = 0,
+// a low-order polynomial without the pole of chi, solved by Newton inside a bracket (2-7 steps).
 #include "continuum/equation_of_state.hpp"
 
 namespace granflux {
 
 double EquationOfState::invert_phi(double P_over_T) const {
-  const double target = area_fraction(1.0) * P_over_T;
-  if (!(target > 0.0) || !std::isfinite(target)) return -1.0;
+  const double t = area_fraction(1.0) * P_over_T;
+  if (!(t > 0.0) || !std::isfinite(t)) return -1.0;
+  const double c = 1.0 + alpha_;
   double lo = 0.0, hi = phi_max();
-  double phi = std::min(target, 0.5 * hi);
+  double phi = std::min(t / (1.0 + c * t), 0.5 * hi);
   for (int it = 0; it < 200; ++it) {
-    double g = phi * pstar(phi) - target;
-    if (g > 0) hi = phi; else lo = phi;
-    double step = g / dphi_pstar(phi);
-    double next = phi - step;
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (std::abs(next - phi) <= 1e-15 * std::max(phi, 1e-300) || hi - lo <= 1e-16 * hi) return next;
-    phi = next;
+    const ChiFraction f = chi_fraction(chi_, phi);
+    const double h = f.D * (phi - t) + c * phi * phi * f.N;
+    const double dh = f.dD * (phi - t) + f.D + c * (2.0 * phi * f.N + phi * phi * f.dN);
+    const double next = phi - h / dh;
+    if (std::abs(next - phi) <= 1e-13 * phi) return next;
+    if (h > 0) hi = phi; else lo = phi;
+    phi = (next >= lo && next <= hi) ? next : 0.5 * (lo + hi);
   }
   return phi;
 }

@@ -1,6 +1,7 @@
 // Pair correlation at contact chi(phi) for hard disks (DESIGN.md §6).
 // Henderson (1975): chi_H = (1 - 7 phi/16)/(1 - phi)^2. "divergent": Henderson up to phi_f, then
-// chi_H(phi_f) (phi_c - phi_f)/(phi_c - phi), after Torquato (1995) -- constants UNVERIFIED.
+// a + b/(phi_c - phi) (the free-volume divergence after Torquato 1995), with a, b making chi and
+// d chi/d phi continuous at phi_f so that profiles stay smooth -- constants UNVERIFIED.
 #pragma once
 #include <string>
 
@@ -22,20 +23,49 @@ S henderson_chi(const S& phi) {
   return (1.0 - 7.0 * phi / 16.0) / ((1.0 - phi) * (1.0 - phi));
 }
 
+// Coefficients of the divergent branch: b/(phi_c - phi_f)^2 = chi_H'(phi_f), a + b/(phi_c - phi_f) = chi_H(phi_f).
+struct DivergentBranch {
+  double a, b;
+};
+inline DivergentBranch divergent_branch() {
+  const double pf = kDivergentFreezing, gap = kDivergentJamming - kDivergentFreezing;
+  const double c = henderson_chi(pf);
+  const double dc = c * (-(7.0 / 16.0) / (1.0 - 7.0 * pf / 16.0) + 2.0 / (1.0 - pf));
+  const double b = dc * gap * gap;
+  return {c - b / gap, b};
+}
+
 template <class S>
 S chi(ChiKind k, const S& phi) {
   if (k == ChiKind::Divergent && phi > kDivergentFreezing) {
-    const double cf = henderson_chi(kDivergentFreezing);
-    return cf * (kDivergentJamming - kDivergentFreezing) / (kDivergentJamming - phi);
+    static const DivergentBranch d = divergent_branch();
+    return d.a + d.b / (kDivergentJamming - phi);
   }
-  return henderson_chi<S>(phi);
+  return henderson_chi(phi);
 }
 
 // d ln chi / d phi, exact.
 template <class S>
 S dlog_chi(ChiKind k, const S& phi) {
-  if (k == ChiKind::Divergent && phi > kDivergentFreezing) return 1.0 / (kDivergentJamming - phi);
+  if (k == ChiKind::Divergent && phi > kDivergentFreezing) {
+    static const DivergentBranch d = divergent_branch();
+    const S gap = kDivergentJamming - phi;
+    return d.b / (gap * (d.a * gap + d.b));
+  }
   return -(7.0 / 16.0) / (1.0 - 7.0 * phi / 16.0) + 2.0 / (1.0 - phi);
+}
+
+// chi = N/D with D > 0 below phi_max and N, D without poles, with derivatives: lets the equation of
+// state be inverted as the smooth equation D (phi - t) + (1 + alpha) phi^2 N = 0.
+struct ChiFraction {
+  double N, dN, D, dD;
+};
+inline ChiFraction chi_fraction(ChiKind k, double phi) {
+  if (k == ChiKind::Divergent && phi > kDivergentFreezing) {
+    static const DivergentBranch d = divergent_branch();
+    return {d.a * (kDivergentJamming - phi) + d.b, -d.a, kDivergentJamming - phi, -1.0};
+  }
+  return {1.0 - 7.0 * phi / 16.0, -7.0 / 16.0, (1.0 - phi) * (1.0 - phi), -2.0 * (1.0 - phi)};
 }
 
 }  // namespace granflux

@@ -142,26 +142,23 @@ ShootResult shoot(const EnergyBalance& model, int K, double rtol, std::vector<Ve
     F[n - 1] = g[1];
     return 0;
   };
-  sys.jacobian = [&](const double*, const std::function<void(int, int, double)>& set) -> int {
+  sys.jacobian = [&](const double*, BandWriter& set) -> int {
     for (int c = 0; c < 4; ++c)
-      for (int r = 0; r < 2; ++r) set(r, c, JbL(r, c));
+      for (int r = 0; r < 2; ++r) set.add(r, c, JbL(r, c));
     const Mat24 JR = JbR * Phi[K - 1];
     for (int c = 0; c < 4; ++c)
-      for (int r = 0; r < 2; ++r) set(n - 2 + r, 4 * (K - 1) + c, JR(r, c));
+      for (int r = 0; r < 2; ++r) set.add(n - 2 + r, 4 * (K - 1) + c, JR(r, c));
     for (int k = 0; k + 1 < K; ++k)
       for (int r = 0; r < 4; ++r) {
-        for (int c = 0; c < 4; ++c) set(2 + 4 * k + r, 4 * k + c, Phi[k](r, c));
-        set(2 + 4 * k + r, 4 * (k + 1) + r, -1.0);
+        for (int c = 0; c < 4; ++c) set.add(2 + 4 * k + r, 4 * k + c, Phi[k](r, c));
+        set.add(2 + 4 * k + r, 4 * (k + 1) + r, -1.0);
       }
     return 0;
   };
   std::vector<double> u(n);
   for (int k = 0; k < K; ++k) Eigen::Map<Vec4>(u.data() + 4 * k) = Y[k];
-  {
-    std::vector<double> F(n);
-    if (sys.residual(u.data(), F.data()) != 0) return {false, "initial guess inadmissible: " + failure, 0};
-  }
   NewtonResult nr = solve_banded(sys, u, std::max(1e-13, 0.1 * rtol), max_newton);
+  if (nr.initial_point_inadmissible) return {false, "initial guess inadmissible: " + failure, 0};
   if (!nr.converged)
     return {false,
             fmt::format("Newton stalled with |F| = {:.3g} after {} iterations with {} shooting segments ({}){}",

@@ -59,7 +59,7 @@ ErrorEstimate compare_solutions(const EnergyBalance& model, const std::vector<Ve
     e.T = std::max(e.T, std::abs(std::expm1(a[i][0] - b[i][0])));
     e.q = std::max(e.q, std::abs(a[i][1] - b[i][1]) / qmax);
     e.P = std::max(e.P, std::abs(a[i][3] - b[i][3]) / std::abs(b[i][3]));
-    const double na = model.fields(0.0, a[i]).n, nb = model.fields(0.0, b[i]).n;
+    const double na = model.density(a[i]), nb = model.density(b[i]);
     if (std::isfinite(na) && std::isfinite(nb)) e.n = std::max(e.n, std::abs(na - nb) / nb);
   }
   return e;

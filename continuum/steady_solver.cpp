@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cmath>
 
 #include "continuum/closure_registry.hpp"
 #include "continuum/collocation_solver.hpp"
@@ -68,14 +69,28 @@ SolveReport solve_steady(const Scene& scene, const SolveOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   SolveReport direct = solve_once(scene, opt, opt.warm);
-  const double alpha_easy = 0.995;
   const bool unreachable = direct.error.rfind("no steady state", 0) == 0;
-  if (direct.converged || !opt.continuation || scene.alpha >= alpha_easy || unreachable) {
+  if (direct.converged || !opt.continuation || unreachable) {
     direct.solver_seconds = elapsed();
     return direct;
   }
-  // Continuation from a near-elastic, nearly flat profile.
-  SolveReport last = solve_once(with_alpha(scene, alpha_easy), opt, nullptr);
+  // Continuation from the warm start's alpha if there is one (a scan's previous point), otherwise
+  // from a near-elastic, nearly flat profile.
+  const double alpha_easy = 0.995;
+  const bool from_warm = opt.warm && !opt.warm->empty() && std::isfinite(opt.warm->alpha) &&
+                         opt.warm->alpha != scene.alpha;
+  if (!from_warm && scene.alpha >= alpha_easy) {
+    direct.solver_seconds = elapsed();
+    return direct;
+  }
+  const double alpha_start = from_warm ? opt.warm->alpha : alpha_easy;
+  SolveReport last;
+  if (from_warm) {
+    last.converged = true;
+    last.guess = *opt.warm;
+  } else {
+    last = solve_once(with_alpha(scene, alpha_easy), opt, nullptr);
+  }
   int newton = direct.newton_iterations + last.newton_iterations;
   if (!last.converged) {
     direct.error += fmt::format("; continuation could not start at alpha = {}: {}", alpha_easy, last.error);
@@ -86,7 +101,7 @@ SolveReport solve_steady(const Scene& scene, const SolveOptions& opt) {
   int steps = 0;
   while (theta < 1.0) {
     const double next = std::min(1.0, theta + step);
-    const double a = alpha_easy + next * (scene.alpha - alpha_easy);
+    const double a = alpha_start + next * (scene.alpha - alpha_start);
     SolveReport r = solve_once(with_alpha(scene, a), opt, &last.guess);
     newton += r.newton_iterations;
     ++steps;

@@ -11,7 +11,7 @@ namespace granflux {
 struct SolveOptions {
   std::string method = "global";
   double tol = 1e-8;
-  int initial_intervals = 24;
+  int initial_intervals = 16;
   int max_intervals = 40000;
   int max_newton = 60;
   int segments = 0;

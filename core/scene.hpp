@@ -42,7 +42,7 @@ struct BoundarySpec {
 struct SolverSpec {
   std::string method = "global";  // global | shooting
   double tol = 1e-8;              // target relative error of T, n, q, P
-  int initial_intervals = 24;
+  int initial_intervals = 16;
   int max_intervals = 40000;
   int max_newton = 60;
   int segments = 0;  // shooting: 0 = automatic

@@ -165,3 +165,17 @@ TEST(Closures, TermSwitchesTakeTheClosureApart) {
   EXPECT_EQ(t.kappa(), full.kappa_kinetic);
   EXPECT_EQ(t.zeta, full.zeta);
 }
+
+// The divergent chi joins Henderson with continuous value and slope, and diverges like 1/(phi_c - phi).
+TEST(PairCorrelation, DivergentBranchIsC1AtFreezingAndDivergesAtJamming) {
+  const double pf = kDivergentFreezing, h = 1e-6;
+  EXPECT_NEAR(chi(ChiKind::Divergent, pf + 1e-12), henderson_chi(pf), 1e-9 * henderson_chi(pf));
+  const double left = (henderson_chi(pf) - henderson_chi(pf - h)) / h;
+  const double right = (chi(ChiKind::Divergent, pf + h) - chi(ChiKind::Divergent, pf + 1e-12)) / h;
+  EXPECT_NEAR(right, left, 1e-4 * left);
+  // (phi_c - phi) chi tends to a constant as phi -> phi_c
+  const double g1 = 1e-4, g2 = 1e-6;
+  const double r1 = g1 * chi(ChiKind::Divergent, kDivergentJamming - g1);
+  const double r2 = g2 * chi(ChiKind::Divergent, kDivergentJamming - g2);
+  EXPECT_NEAR(r1, r2, 1e-3 * r2);
+}
