@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "continuum/banded_newton.hpp"
 
@@ -171,17 +172,22 @@ SolveReport solve_collocation(const EnergyBalance& model, const CollocationOptio
     return rep;
   };
 
-  // A warm start supplies values, not its mesh: the mesh adapts afresh from the coarse uniform one,
-  // so scans do not inherit (and grow) meshes sized for a neighbouring problem. Only if Newton fails
-  // there is the warm start's own mesh (the coarsest of its three nested meshes) tried.
-  std::vector<Vec4> y = warm && !warm->empty() ? model.from_guess(*warm, xi) : model.initial_guess(xi);
-  MeshResult mr = newton_on_mesh(model, xi, y, opt.max_newton);
-  rep.newton_iterations += mr.iterations;
-  if (!mr.ok && warm && !warm->empty()) {
-    xi.clear();
-    for (size_t i = 0; i < warm->xi.size(); i += 4) xi.push_back(warm->xi[i]);
-    if (xi.back() != 1.0) xi.push_back(1.0);
-    y = model.from_guess(*warm, xi);
+  // A warm start brings its coarsest mesh (every fourth node of its finest), adapted to a neighbouring
+  // problem, so a scan usually passes in one round of three meshes; if Newton fails there, the
+  // coarse uniform mesh is tried with the warm values.
+  std::vector<Vec4> y;
+  MeshResult mr;
+  if (warm && !warm->empty() && warm->xi.size() > 8) {
+    std::vector<double> xw;
+    for (size_t i = 0; i < warm->xi.size(); i += 4) xw.push_back(warm->xi[i]);
+    if (xw.back() != 1.0) xw.push_back(1.0);
+    y = model.from_guess(*warm, xw);
+    mr = newton_on_mesh(model, xw, y, opt.max_newton);
+    rep.newton_iterations += mr.iterations;
+    if (mr.ok) xi = std::move(xw);
+  }
+  if (!mr.ok) {
+    y = warm && !warm->empty() ? model.from_guess(*warm, xi) : model.initial_guess(xi);
     mr = newton_on_mesh(model, xi, y, opt.max_newton);
     rep.newton_iterations += mr.iterations;
   }
@@ -189,8 +195,10 @@ SolveReport solve_collocation(const EnergyBalance& model, const CollocationOptio
 
   // Three nested meshes A, B = A/2, C = B/2. The differences d1 = |y_A - y_B| and d2 = |y_B - y_C|
   // give the observed convergence ratio r = d1/d2 (16 for a 4th-order scheme, less where a closure
-  // is only C1); the error of y_C is then d2/(r - 1) (the geometric tail), trusted only for r >= 2.
-  for (;;) {
+  // is only C1); the error of y_C is then 2 d2/(r - 1) (the geometric tail with a safety factor 2),
+  // accepted only once r >= 2.
+  double previous_estimate = std::numeric_limits<double>::infinity();
+  for (int round = 0;; ++round) {
     std::vector<double> xb = bisect(xi), xc = bisect(xb);
     std::vector<Vec4> yb_start = collocation_interpolant(model, xi, y), yb = yb_start;
     MeshResult fb = newton_on_mesh(model, xb, yb, opt.max_newton);
@@ -203,10 +211,15 @@ SolveReport solve_collocation(const EnergyBalance& model, const CollocationOptio
 
     const ErrorEstimate d1 = compare_solutions(model, yb_start, yb);
     const ErrorEstimate d2 = compare_solutions(model, yc_start, yc);
+    // One ratio for all fields, from the max norms (a single number such as P can show a ratio that
+    // is large by cancellation); the geometric tail assumes it constant, a safety factor 2 covers drift.
     const double ratio = d2.max() > 0.0 ? std::min(d1.max() / d2.max(), 16.0) : 16.0;
     const bool asymptotic = ratio >= 2.0;
-    const double tail = asymptotic ? 1.0 / (ratio - 1.0) : 1.0;
+    const double tail = 2.0 / (std::max(ratio, 2.0) - 1.0);
     rep.error_estimate = {d2.T * tail, d2.n * tail, d2.q * tail, d2.P * tail};
+    // P is fixed by the whole profile through the mass condition; its own mesh difference can be small
+    // while its error is not (seen on the alpha = 0.6 divergent-chi case), so it gets the largest.
+    rep.error_estimate.P = rep.error_estimate.max();
     rep.intervals = static_cast<int>(xc.size()) - 1;
     if (asymptotic && rep.error_estimate.max() <= opt.tol) {
       rep.guess = model.to_guess(xc, yc);
@@ -215,20 +228,34 @@ SolveReport solve_collocation(const EnergyBalance& model, const CollocationOptio
       return finish(bad);
     }
 
-    // New A: each A interval j split into m_j pieces so that, two bisections later, the local error
-    // seen at level B (e_j, spacing h_j/2) falls below tol/2 at order p = log2(r).
+    // New A by equidistribution: A interval j wants rho_j pieces so that, two bisections later, the
+    // local error seen at level B (e_j, spacing h_j/2) falls to tol/4 at order p = log2(r), i.e.
+    // rho_j = (e_j / (tol/4))^(1/p) / 2; the estimate, about twice that error, then meets tol with
+    // margin. rho_j < 1 coarsens (at most 4x per round).
     const double p = asymptotic ? std::log2(ratio) : 1.0;
     std::vector<double> local = local_deviation(yc_start, yc);  // per B interval
     const int M = static_cast<int>(xi.size()) - 1;
-    std::vector<double> next;
+    std::vector<double> cumulative(M + 1, 0.0);
     for (int j = 0; j < M; ++j) {
       const double e = std::max(local[2 * j], local[2 * j + 1]);
-      int m = asymptotic ? static_cast<int>(std::ceil(0.5 * std::pow(e / (0.5 * opt.tol), 1.0 / p))) : 2;
-      m = std::clamp(m, 1, 16);
-      for (int k = 0; k < m; ++k) next.push_back(xi[j] + (xi[j + 1] - xi[j]) * k / m);
+      const double rho = asymptotic ? 0.5 * std::pow(e / (0.25 * opt.tol), 1.0 / p) : 2.0;
+      cumulative[j + 1] = cumulative[j] + std::clamp(rho, 0.25, 16.0);
+    }
+    const int pieces = std::max(8, static_cast<int>(std::ceil(cumulative[M])));
+    std::vector<double> next = {0.0};
+    for (int k = 1, j = 0; k < pieces; ++k) {
+      const double c = cumulative[M] * k / pieces;
+      while (cumulative[j + 1] < c) ++j;
+      next.push_back(xi[j] + (xi[j + 1] - xi[j]) * (c - cumulative[j]) / (cumulative[j + 1] - cumulative[j]));
     }
     next.push_back(1.0);
-    if (next.size() == xi.size()) next = xb;  // nothing flagged, yet not accepted: refine uniformly
+    // Progress guard: a round that did not halve the estimate (noise floor, a kink) bisects instead.
+    if (rep.error_estimate.max() > 0.5 * previous_estimate && next.size() <= xb.size()) next = xb;
+    previous_estimate = rep.error_estimate.max();
+    if (round >= 40)
+      return finish(fmt::format("error estimate stalled at {:.2e} after {} mesh rounds (tol {:.1e}): round-off "
+                                "floor or an unresolved feature",
+                                rep.error_estimate.max(), round, opt.tol));
     if (4 * (static_cast<int>(next.size()) - 1) > opt.max_intervals)
       return finish(fmt::format("mesh limit: {} intervals needed for tol {:.1e}, solver.max_intervals = {} "
                                 "(estimated error reached {:.2e})",

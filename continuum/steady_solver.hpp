@@ -1,5 +1,6 @@
 // Entry point of the continuum part: builds closure and BVP for a scene, solves it with the chosen
-// method and, if a direct solve fails, by warm-started continuation in alpha from near-elastic.
+// method and, if a direct solve fails, by warm-started continuation: in alpha (from the warm start
+// or from near-elastic), then in the line density lambda (from a dilute system).
 #pragma once
 #include <memory>
 
@@ -17,6 +18,7 @@ struct SolveOptions {
   int segments = 0;
   bool continuation = true;
   const Guess* warm = nullptr;  // previous solution to start from
+  bool density_continuation_started = false;  // internal: no nested continuation in lambda
 };
 
 SolveOptions options_from(const Scene& scene);

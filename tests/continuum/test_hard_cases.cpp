@@ -14,9 +14,10 @@ using namespace granflux;
 namespace {
 struct Case {
   double alpha, phi0, Lx, v_right_factor;
+  const char* chi = "henderson";
 };
 std::string name(const Case& c) {
-  return fmt::format("a{}_phi{}_Lx{}_vr{}", c.alpha, c.phi0, c.Lx, c.v_right_factor);
+  return fmt::format("a{}_phi{}_Lx{}_vr{}_{}", c.alpha, c.phi0, c.Lx, c.v_right_factor, c.chi);
 }
 std::vector<Case> grid() {
   std::vector<Case> g;
@@ -26,6 +27,13 @@ std::vector<Case> grid() {
   for (double L : {5.0, 50.0, 500.0, 10000.0})
     for (double a : {0.9, 0.99}) g.push_back({a, 0.05, L, 1});
   for (double f : {0.0, 0.3}) g.push_back({0.9, 0.4, 20, f});
+  // The same grid with the chi that diverges below close packing.
+  const size_t n = g.size();
+  for (size_t i = 0; i < n; ++i) {
+    Case c = g[i];
+    c.chi = "divergent";
+    g.push_back(c);
+  }
   return g;
 }
 }  // namespace
@@ -37,7 +45,8 @@ TEST_P(HardCases, ConvergesOrNamesTheCause) {
   const long N = std::max(1L, std::lround(c.phi0 * 4.0 * c.Lx * Ly / kPi));
   std::vector<std::string> o = {fmt::format("system.N={}", N), fmt::format("system.Lx={:.17g}", c.Lx),
                                 fmt::format("system.alpha={:.17g}", c.alpha),
-                                fmt::format("walls.right.v_drive={:.17g}", c.v_right_factor * (1 - c.alpha * c.alpha))};
+                                fmt::format("walls.right.v_drive={:.17g}", c.v_right_factor * (1 - c.alpha * c.alpha)),
+                                fmt::format("closure.chi=\"{}\"", c.chi)};
   Scene s = parse_scene("[system]\nLy = 25.0\n", "grid", o);
   for (const char* method : {"global"}) {
     SolveOptions opt = options_from(s);

@@ -6,6 +6,7 @@
 
 #include "continuum/closure_registry.hpp"
 #include "continuum/diagnostics.hpp"
+#include "continuum/energy_balance.hpp"
 #include "continuum/steady_solver.hpp"
 
 using namespace granflux;
@@ -68,13 +69,14 @@ TEST(Solver, LinearProfileOfPureConduction) {
   }
 }
 
-// The reported error estimate must bound the true error (measured against a solve 1e4x tighter, whose
-// own error, below 1e-11, is the additive slack).
+// The reported error estimate must bound the true error (measured against a solve 1000x tighter than
+// the tightest checked, whose own error, below 1e-10, is the additive slack).
 TEST(Solver, ErrorEstimateIsHonest) {
   for (const char* method : {"global", "shooting"})
-    for (const auto& o : {std::vector<std::string>{}, std::vector<std::string>{"system.alpha=0.7"}}) {
+    for (const auto& o : {std::vector<std::string>{}, std::vector<std::string>{"system.alpha=0.7"},
+                          std::vector<std::string>{"system.alpha=0.6", "closure.chi=\"divergent\""}}) {
       Scene s = fig2(o);
-      SolveReport ref = solve(s, "global", 1e-11);
+      SolveReport ref = solve(s, "global", 1e-10);
       ASSERT_TRUE(ref.converged) << ref.error;
       for (double tol : {1e-5, 1e-7}) {
         SolveReport r = solve(s, method, tol);
@@ -83,8 +85,8 @@ TEST(Solver, ErrorEstimateIsHonest) {
         const double errP = rel(r.pressure, ref.pressure);
         auto c = make_closure(s);
         const double errT = rel(diagnose(s, *c, r).T_center, diagnose(s, *c, ref).T_center);
-        EXPECT_LE(errP, r.error_estimate.P + 1e-11) << method << " tol " << tol;
-        EXPECT_LE(errT, r.error_estimate.T + 1e-11) << method << " tol " << tol;
+        EXPECT_LE(errP, r.error_estimate.P + 1e-10) << method << " tol " << tol;
+        EXPECT_LE(errT, r.error_estimate.T + 1e-10) << method << " tol " << tol;
         EXPECT_LE(std::max(errP, errT), tol) << method;
       }
     }
@@ -101,14 +103,17 @@ TEST(Solver, GlobalEnergyBalanceAndSymmetry) {
   const double e = r.error_estimate.max();
   EXPECT_NEAR(0.5 * (s.v_left() + s.v_right()) * r.pressure, -d.integral_zeta, 4 * e * std::abs(d.integral_zeta));
   EXPECT_LT(std::abs(d.conservation_residual), 4 * e);
-  // Symmetry is not approximated by the scheme on a symmetric mesh: it holds to Newton's tolerance.
-  const auto& p = r.profiles;
-  const size_t m = p.x.size();
-  for (size_t i = 0; i < m; ++i) {
-    EXPECT_NEAR(p.q[i], -p.q[m - 1 - i], e * std::abs(p.q[0]));
-    EXPECT_NEAR(p.T[i], p.T[m - 1 - i], e * p.T[0]);
+  // Symmetric driving: T(x) = T(-x) and q(x) = -q(-x) within the solution's error, compared on the
+  // solution's own interpolant at mirrored points (the adapted mesh need not be symmetric).
+  EnergyBalance model(s, *c);
+  const double qscale = std::abs(r.profiles.q.front());
+  for (double xi : {0.05, 0.2, 0.37, 0.5}) {
+    const LocalFields a = model.fields(xi, model.from_guess(r.guess, {xi})[0]);
+    const LocalFields b = model.fields(1 - xi, model.from_guess(r.guess, {1 - xi})[0]);
+    EXPECT_NEAR(a.T, b.T, 2 * r.error_estimate.T * a.T) << xi;
+    EXPECT_NEAR(a.q, -b.q, 2 * r.error_estimate.q * qscale) << xi;
   }
-  EXPECT_NEAR(p.q.front(), 0.5 * s.v_left() * r.pressure, 1e-10 * p.q.front());
+  EXPECT_NEAR(r.profiles.q.front(), 0.5 * s.v_left() * r.pressure, 1e-10 * qscale);
 }
 
 TEST(Solver, ImpossibleScenesSayWhy) {
