@@ -279,6 +279,25 @@ Scene parse_scene(const std::string& text, const std::string& origin, const std:
   s.solver.continuation = so.boolean("continuation", true);
   so.reject_unknown();
 
+  TableReader sim(top.table("simulation"), "simulation");
+  const long seed = sim.integer("seed", 1);
+  require(seed >= 0, "simulation.seed", static_cast<double>(seed), "integer >= 0");
+  s.simulation.seed = static_cast<unsigned long>(seed);
+  s.simulation.temperature = sim.real("temperature", 0.0);
+  require(s.simulation.temperature >= 0.0, "simulation.temperature", s.simulation.temperature,
+          ">= 0 (0 = homogeneous estimate)");
+  s.simulation.collisions = sim.integer("collisions", s.simulation.collisions);
+  require(s.simulation.collisions > 0, "simulation.collisions", static_cast<double>(s.simulation.collisions),
+          "integer > 0");
+  s.simulation.time = sim.real("time", 0.0);
+  require(s.simulation.time >= 0.0, "simulation.time", s.simulation.time, ">= 0 (0 = no time limit)");
+  s.simulation.tc = sim.real("tc", -1.0);
+  s.simulation.sample_interval = sim.real("sample_interval", 0.0);
+  require(s.simulation.sample_interval >= 0.0, "simulation.sample_interval", s.simulation.sample_interval,
+          ">= 0 (0 = automatic)");
+  s.simulation.check = sim.boolean("check", false);
+  sim.reject_unknown();
+
   top.reject_unknown();
   return s;
 }

@@ -49,6 +49,17 @@ struct SolverSpec {
   bool continuation = true;
 };
 
+// The particle simulation's own table, [simulation] (DESIGN.md §2).
+struct SimulationSpec {
+  unsigned long seed = 1;
+  double temperature = 0.0;     // initial T; 0 = the homogeneous estimate (or 1 without drive)
+  long collisions = 1000000;    // stop after this many disk-disk collisions
+  double time = 0.0;            // or at this time, if > 0 (whichever comes first)
+  double tc = -1.0;             // TC model duration; < 0 = automatic (1e-4 mean free times), 0 = off
+  double sample_interval = 0.0; // time between diagnostics samples; 0 = 100 mean free times
+  bool check = false;           // invariant checks during the run
+};
+
 struct Scene {
   std::string path;
   std::string text;                                        // the scene file, verbatim
@@ -61,6 +72,7 @@ struct Scene {
   ClosureSpec closure;
   BoundarySpec bc;
   SolverSpec solver;
+  SimulationSpec simulation;
 
   double epsilon() const { return 1.0 - alpha * alpha; }
   double line_density() const { return static_cast<double>(N) / Ly; }

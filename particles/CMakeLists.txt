@@ -1,0 +1,2 @@
+add_library(granflux_particles engine.cpp)
+target_link_libraries(granflux_particles PUBLIC granflux_core)

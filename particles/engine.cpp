@@ -1,0 +1,395 @@
+// Event loop, event prediction and the three collision rules of the engine (see engine.hpp).
+// Collision time: with r = r_i - r_j, v = v_i - v_j, b = r.v < 0, c = r^2 - a^2, the contact time is
+// c / (-b + sqrt(b^2 - v^2 c)) (the cancellation-free root); c <= 0 with b < 0 collides at once.
+#include "particles/engine.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/error.hpp"
+#include "core/units.hpp"
+
+namespace granflux {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}
+
+Engine::Engine(const EngineConfig& cfg) : cfg_(cfg), rng_(cfg.seed) {
+  if (cfg.N < 1) throw InputError(fmt::format("simulation: N = {} must be >= 1", cfg.N));
+  if (cfg.Ly < 2.0)
+    throw InputError(fmt::format("simulation: system.Ly = {} must be >= 2 diameters for the periodic images", cfg.Ly));
+  if (cfg.periodic_x && cfg.Lx < 2.0)
+    throw InputError(fmt::format("simulation: system.Lx = {} must be >= 2 diameters when x is periodic", cfg.Lx));
+  if (cfg.N > 100000000) throw InputError(fmt::format("simulation: N = {} exceeds 1e8", cfg.N));
+  x_lo_ = cfg.periodic_x ? -cfg.Lx / 2 : -(cfg.Lx - kDiameter) / 2;
+  x_hi_ = cfg.periodic_x ? cfg.Lx / 2 : (cfg.Lx - kDiameter) / 2;
+  ncx_ = std::max(1, static_cast<int>(std::floor(cfg.Lx / kDiameter)));
+  ncy_ = std::max(1, static_cast<int>(std::floor(cfg.Ly / kDiameter)));
+  cell_w_ = cfg.Lx / ncx_;
+  cell_h_ = cfg.Ly / ncy_;
+  const size_t n = static_cast<size_t>(cfg.N);
+  x_.resize(n), y_.resize(n), vx_.resize(n), vy_.resize(n), t_.assign(n, 0.0), t_last_.assign(n, -kInf);
+  ctr_.assign(n, 0), cx_.resize(n), cy_.resize(n), next_.assign(n, -1), prev_.assign(n, -1);
+  cell_head_.assign(static_cast<size_t>(ncx_) * ncy_, -1);
+  ev_t_.assign(n, kInf), ev_type_.assign(n, kNone), ev_partner_.assign(n, -1), ev_partner_ctr_.assign(n, 0);
+  place_initial(rng_);
+  kinetic0_ = kinetic_ = recomputed_kinetic_energy();
+  const double density = cfg.N / (cfg.Lx * cfg.Ly);
+  mean_free_time_ = 1.0 / (2.0 * density * kDiameter * std::sqrt(kPi * std::max(cfg.temperature, 1e-300)));
+  if (cfg.periodic_x) {
+    for (int i = 0; i < cfg.N; ++i) schedule<false>(i);
+  } else {
+    for (int i = 0; i < cfg.N; ++i) schedule<true>(i);
+  }
+}
+
+void Engine::place_initial(Rng& rng) {
+  const long N = cfg_.N;
+  const double xlo = cfg_.periodic_x ? -cfg_.Lx / 2 : x_lo_, width = cfg_.periodic_x ? cfg_.Lx : x_hi_ - x_lo_;
+  auto put = [&](int i, double x, double y) {
+    x_[i] = x;
+    y_[i] = y;
+    insert_in_cell(i);
+  };
+  // Random sequential insertion, checked on the cell grid; a lattice where it does not finish.
+  bool ok = N * kPi / 4.0 / (cfg_.Lx * cfg_.Ly) < 0.45;
+  long placed = 0;
+  for (long attempts = 0; ok && placed < N; ++attempts) {
+    if (attempts > 1000 * N + 1000) {
+      ok = false;
+      break;
+    }
+    const double x = xlo + width * rng.uniform(), y = cfg_.Ly * rng.uniform();
+    const int cx = std::clamp(static_cast<int>((x + cfg_.Lx / 2) / cell_w_), 0, ncx_ - 1);
+    const int cy = std::clamp(static_cast<int>(y / cell_h_), 0, ncy_ - 1);
+    bool free = true;
+    for (int dx = -1; dx <= 1 && free; ++dx)
+      for (int dy = -1; dy <= 1 && free; ++dy) {
+        int ux = cx + dx, uy = (cy + dy + ncy_) % ncy_;
+        if (ux < 0 || ux >= ncx_) {
+          if (!cfg_.periodic_x) continue;
+          ux = (ux + ncx_) % ncx_;
+        }
+        for (int j = cell_head_[cell_index(ux, uy)]; j >= 0; j = next_[j]) {
+          double ddx = x - x_[j], ddy = y - y_[j];
+          wrap_x(ddx);
+          wrap_y(ddy);
+          if (ddx * ddx + ddy * ddy < 1.0) {
+            free = false;
+            break;
+          }
+        }
+      }
+    if (free) put(static_cast<int>(placed++), x, y);
+  }
+  if (!ok) {
+    std::fill(cell_head_.begin(), cell_head_.end(), -1);
+    const int nx = static_cast<int>(std::ceil(std::sqrt(N * width / cfg_.Ly)));
+    const int ny = static_cast<int>((N + nx - 1) / nx);
+    const double sx = width / nx, sy = cfg_.Ly / ny;
+    if (sx < kDiameter * (1 + 1e-9) || sy < kDiameter * (1 + 1e-9))
+      throw InputError(fmt::format("simulation: cannot place N = {} disks in {} x {} (lattice spacing {:.3f} x {:.3f} < 1)",
+                                   N, width, cfg_.Ly, sx, sy));
+    for (long i = 0; i < N; ++i)
+      put(static_cast<int>(i), xlo + sx * (static_cast<double>(i % nx) + 0.5), sy * (static_cast<double>(i / nx) + 0.5));
+  }
+  // Maxwellian velocities, zero total momentum, rescaled to exactly N T.
+  double px = 0, py = 0;
+  for (long i = 0; i < N; ++i) {
+    vx_[i] = rng.normal();
+    vy_[i] = rng.normal();
+    px += vx_[i];
+    py += vy_[i];
+  }
+  double ke = 0;
+  for (long i = 0; i < N; ++i) {
+    if (N > 1) {
+      vx_[i] -= px / N;
+      vy_[i] -= py / N;
+    }
+    ke += 0.5 * (vx_[i] * vx_[i] + vy_[i] * vy_[i]);
+  }
+  const double scale = ke > 0 ? std::sqrt(cfg_.temperature * N / ke) : 0.0;
+  for (long i = 0; i < N; ++i) {
+    vx_[i] *= scale;
+    vy_[i] *= scale;
+  }
+}
+
+void Engine::insert_in_cell(int i) {
+  cx_[i] = std::clamp(static_cast<int>((x_[i] + cfg_.Lx / 2) / cell_w_), 0, ncx_ - 1);
+  cy_[i] = std::clamp(static_cast<int>(y_[i] / cell_h_), 0, ncy_ - 1);
+  const int c = cell_index(cx_[i], cy_[i]);
+  prev_[i] = -1;
+  next_[i] = cell_head_[c];
+  if (next_[i] >= 0) prev_[next_[i]] = i;
+  cell_head_[c] = i;
+}
+
+void Engine::remove_from_cell(int i) {
+  if (prev_[i] >= 0) next_[prev_[i]] = next_[i];
+  else cell_head_[cell_index(cx_[i], cy_[i])] = next_[i];
+  if (next_[i] >= 0) prev_[next_[i]] = prev_[i];
+  next_[i] = prev_[i] = -1;
+}
+
+void Engine::wrap_y(double& dy) const {
+  if (dy > 0.5 * cfg_.Ly) dy -= cfg_.Ly;
+  else if (dy < -0.5 * cfg_.Ly) dy += cfg_.Ly;
+}
+void Engine::wrap_x(double& dx) const {
+  if (!cfg_.periodic_x) return;
+  if (dx > 0.5 * cfg_.Lx) dx -= cfg_.Lx;
+  else if (dx < -0.5 * cfg_.Lx) dx += cfg_.Lx;
+}
+
+template <bool kWalls>
+void Engine::schedule(int i) {
+  double best = kInf;
+  EventType type = kNone;
+  int partner = -1;
+  const double x = x_[i], y = y_[i], vx = vx_[i], vy = vy_[i];
+  if constexpr (kWalls) {
+    if (vx < 0) {
+      best = now_ + std::max(0.0, (x_lo_ - x) / vx);
+      type = kWallLeft;
+    } else if (vx > 0) {
+      best = now_ + std::max(0.0, (x_hi_ - x) / vx);
+      type = kWallRight;
+    }
+  }
+  // Cell crossings (at the outermost cells the wall comes first).
+  const double left_edge = -cfg_.Lx / 2 + cx_[i] * cell_w_;
+  if (vx > 0 && !(kWalls && cx_[i] == ncx_ - 1)) {
+    const double t = now_ + std::max(0.0, (left_edge + cell_w_ - x) / vx);
+    if (t < best) best = t, type = kCellX;
+  } else if (vx < 0 && !(kWalls && cx_[i] == 0)) {
+    const double t = now_ + std::max(0.0, (left_edge - x) / vx);
+    if (t < best) best = t, type = kCellX;
+  }
+  const double bottom = cy_[i] * cell_h_;
+  if (vy > 0) {
+    const double t = now_ + std::max(0.0, (bottom + cell_h_ - y) / vy);
+    if (t < best) best = t, type = kCellY;
+  } else if (vy < 0) {
+    const double t = now_ + std::max(0.0, (bottom - y) / vy);
+    if (t < best) best = t, type = kCellY;
+  }
+  // Collisions with the disks of the 3 x 3 neighbouring cells (each cell once, also for small grids).
+  int cells[9], nc = 0;
+  for (int dx = -1; dx <= 1; ++dx) {
+    int ux = cx_[i] + dx;
+    if (ux < 0 || ux >= ncx_) {
+      if (kWalls) continue;
+      ux = (ux + ncx_) % ncx_;
+    }
+    for (int dy = -1; dy <= 1; ++dy) {
+      const int c = cell_index(ux, (cy_[i] + dy + ncy_) % ncy_);
+      if (std::find(cells, cells + nc, c) == cells + nc) cells[nc++] = c;
+    }
+  }
+  for (int k = 0; k < nc; ++k)
+    for (int j = cell_head_[cells[k]]; j >= 0; j = next_[j]) {
+      if (j == i) continue;
+      const double dtj = now_ - t_[j];
+      double rx = x - (x_[j] + vx_[j] * dtj), ry = y - (y_[j] + vy_[j] * dtj);
+      if constexpr (!kWalls) wrap_x(rx);
+      wrap_y(ry);
+      const double ux = vx - vx_[j], uy = vy - vy_[j];
+      const double b = rx * ux + ry * uy;
+      if (b >= 0) continue;
+      const double u2 = ux * ux + uy * uy, c = rx * rx + ry * ry - kDiameter * kDiameter;
+      const double disc = b * b - u2 * c;
+      if (disc < 0) continue;
+      const double t = now_ + (c <= 0 ? 0.0 : c / (-b + std::sqrt(disc)));
+      if (t < best) best = t, type = kCollision, partner = j;
+    }
+  ev_t_[i] = best;
+  ev_type_[i] = type;
+  ev_partner_[i] = partner;
+  if (partner >= 0) ev_partner_ctr_[i] = ctr_[partner];
+  if (type != kNone) queue_.push({best, i, ctr_[i]});
+}
+
+template <bool kWalls, bool kTC>
+void Engine::collide(int i, int j) {
+  double rx = x_[i] - x_[j], ry = y_[i] - y_[j];
+  if constexpr (!kWalls) wrap_x(rx);
+  wrap_y(ry);
+  const double d = std::sqrt(rx * rx + ry * ry), nx = rx / d, ny = ry / d;
+  const double gn = (vx_[i] - vx_[j]) * nx + (vy_[i] - vy_[j]) * ny;
+  double alpha = cfg_.alpha;
+  if constexpr (kTC) {
+    if (now_ - t_last_[i] < cfg_.tc || now_ - t_last_[j] < cfg_.tc) {
+      alpha = 1.0;
+      ++totals_.elastic_tc_collisions;
+    }
+    t_last_[i] = t_last_[j] = now_;
+  }
+  const double dv = 0.5 * (1.0 + alpha) * gn;
+  vx_[i] -= dv * nx;
+  vy_[i] -= dv * ny;
+  vx_[j] += dv * nx;
+  vy_[j] += dv * ny;
+  const double loss = 0.25 * (1.0 - alpha * alpha) * gn * gn;
+  kinetic_ -= loss;
+  totals_.collision_loss += loss;
+  totals_.virial += -dv * d;
+  ++totals_.collisions;
+}
+
+void Engine::wall(int i, int side) {
+  x_[i] = side == 0 ? x_lo_ : x_hi_;
+  const double vx0 = vx_[i], e0 = 0.5 * (vx_[i] * vx_[i] + vy_[i] * vy_[i]);
+  (side == 0 ? cfg_.left : cfg_.right).apply(side == 0 ? 1.0 : -1.0, vx_[i], vy_[i], rng_);
+  const double de = 0.5 * (vx_[i] * vx_[i] + vy_[i] * vy_[i]) - e0;
+  kinetic_ += de;
+  totals_.wall_energy[side] += de;
+  totals_.wall_momentum[side] += std::abs(vx_[i] - vx0);
+  ++totals_.wall_hits[side];
+}
+
+template <bool kWalls>
+void Engine::cross(int i, EventType type) {
+  remove_from_cell(i);
+  if (type == kCellX) {
+    if (vx_[i] > 0) {
+      if (++cx_[i] == ncx_) cx_[i] = 0;  // only reachable when x is periodic
+      x_[i] = -cfg_.Lx / 2 + cx_[i] * cell_w_;
+    } else {
+      if (--cx_[i] < 0) cx_[i] = ncx_ - 1;
+      x_[i] = -cfg_.Lx / 2 + (cx_[i] + 1) * cell_w_;
+    }
+  } else {
+    if (vy_[i] > 0) {
+      if (++cy_[i] == ncy_) cy_[i] = 0;
+      y_[i] = cy_[i] * cell_h_;
+    } else {
+      if (--cy_[i] < 0) cy_[i] = ncy_ - 1;
+      y_[i] = (cy_[i] + 1) * cell_h_;
+    }
+  }
+  const int c = cell_index(cx_[i], cy_[i]);
+  next_[i] = cell_head_[c];
+  if (next_[i] >= 0) prev_[next_[i]] = i;
+  cell_head_[c] = i;
+}
+
+void Engine::run(double t_stop, long max_collisions) {
+  const bool walls = !cfg_.periodic_x, tc = cfg_.tc > 0;
+  if (walls && tc) run_impl<true, true>(t_stop, max_collisions);
+  if (walls && !tc) run_impl<true, false>(t_stop, max_collisions);
+  if (!walls && tc) run_impl<false, true>(t_stop, max_collisions);
+  if (!walls && !tc) run_impl<false, false>(t_stop, max_collisions);
+}
+
+template <bool kWalls, bool kTC>
+void Engine::run_impl(double t_stop, long max_collisions) {
+  while (!queue_.empty() && totals_.collisions < max_collisions) {
+    const QueueEntry e = queue_.top();
+    if (e.t > t_stop) break;
+    queue_.pop();
+    const int i = e.i;
+    if (e.ctr != ctr_[i]) {
+      ++totals_.stale_events;
+      continue;
+    }
+    ++totals_.events;
+    totals_.kinetic_time_integral += kinetic_ * (e.t - now_);
+    now_ = e.t;
+    switch (ev_type_[i]) {
+      case kCollision: {
+        const int j = ev_partner_[i];
+        advance(i);
+        if (ctr_[j] != ev_partner_ctr_[i]) {  // the partner changed course: predict again
+          ++totals_.stale_events;
+          schedule<kWalls>(i);
+          break;
+        }
+        advance(j);
+        collide<kWalls, kTC>(i, j);
+        ++ctr_[i];
+        ++ctr_[j];
+        if (cfg_.check) check_invariants(i), check_invariants(j);
+        schedule<kWalls>(i);
+        schedule<kWalls>(j);
+        if constexpr (!kTC) {
+          if (totals_.collisions - watch_collisions_ >= 20 * cfg_.N) {
+            if (now_ - watch_time_ < 1e-6 * mean_free_time_)
+              throw ComputeError(fmt::format(
+                  "inelastic collapse at t = {:.6g}: {} collisions in dt = {:.3g} (mean free time {:.3g}); the "
+                  "collision rate diverges without the TC model (set simulation.tc > 0 or leave it automatic)",
+                  now_, totals_.collisions - watch_collisions_, now_ - watch_time_, mean_free_time_));
+            watch_time_ = now_;
+            watch_collisions_ = totals_.collisions;
+          }
+        }
+        break;
+      }
+      case kWallLeft:
+      case kWallRight:
+        if constexpr (kWalls) {
+          advance(i);
+          wall(i, ev_type_[i] == kWallLeft ? 0 : 1);
+          ++ctr_[i];
+          schedule<kWalls>(i);
+        }
+        break;
+      case kCellX:
+      case kCellY:
+        advance(i);
+        cross<kWalls>(i, static_cast<EventType>(ev_type_[i]));
+        schedule<kWalls>(i);
+        break;
+      default: break;
+    }
+  }
+  if (totals_.collisions < max_collisions && std::isfinite(t_stop) && t_stop > now_) {
+    totals_.kinetic_time_integral += kinetic_ * (t_stop - now_);
+    now_ = t_stop;
+  }
+  for (int i = 0; i < cfg_.N; ++i) advance(i);
+}
+
+double Engine::recomputed_kinetic_energy() const {
+  double e = 0;
+  for (long i = 0; i < cfg_.N; ++i) e += 0.5 * (vx_[i] * vx_[i] + vy_[i] * vy_[i]);
+  return e;
+}
+
+void Engine::momentum(double& px, double& py) const {
+  px = py = 0;
+  for (long i = 0; i < cfg_.N; ++i) px += vx_[i], py += vy_[i];
+}
+
+void Engine::check_invariants(int i) const {
+  for (int j = 0; j < cfg_.N; ++j) {
+    if (j == i) continue;
+    const double dtj = now_ - t_[j];
+    double rx = x_[i] + vx_[i] * (now_ - t_[i]) - (x_[j] + vx_[j] * dtj);
+    double ry = y_[i] + vy_[i] * (now_ - t_[i]) - (y_[j] + vy_[j] * dtj);
+    wrap_x(rx);
+    wrap_y(ry);
+    if (rx * rx + ry * ry < 1.0 - 1e-9)
+      throw ComputeError(fmt::format("--check: disks {} and {} overlap at t = {:.9g} (distance {:.12f})", i, j, now_,
+                                     std::sqrt(rx * rx + ry * ry)));
+  }
+}
+
+double Engine::min_distance() const {
+  double best = kInf;
+  for (int i = 0; i < cfg_.N; ++i)
+    for (int j = i + 1; j < cfg_.N; ++j) {
+      double rx = x_[i] - x_[j], ry = y_[i] - y_[j];
+      wrap_x(rx);
+      wrap_y(ry);
+      best = std::min(best, std::sqrt(rx * rx + ry * ry));
+    }
+  return best;
+}
+
+}  // namespace granflux

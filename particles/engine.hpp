@@ -1,0 +1,119 @@
+// Event-driven engine for smooth inelastic hard disks (DESIGN.md §2): exact collision times, local
+// clocks (a particle's position is stored at its own time), one scheduled event per particle with
+// invalidation counters, a cell grid, and a time-ordered event queue. Walls and the TC model are
+// compile-time choices of the event loop, so a periodic box or a run without TC pays nothing for them.
+#pragma once
+#include <cstdint>
+#include <queue>
+#include <string>
+#include <vector>
+
+#include "particles/rng.hpp"
+#include "particles/wall_law.hpp"
+
+namespace granflux {
+
+struct EngineConfig {
+  long N = 0;
+  double Lx = 0, Ly = 0, alpha = 1.0;
+  bool periodic_x = false;
+  WallLaw left, right;
+  double tc = 0.0;  // TC model duration (0 = off)
+  uint64_t seed = 1;
+  double temperature = 1.0;  // initial
+  bool check = false;
+};
+
+// Running totals since t = 0 (energies per box, not per particle).
+struct EngineTotals {
+  long collisions = 0, elastic_tc_collisions = 0, events = 0, stale_events = 0;
+  long wall_hits[2] = {0, 0};
+  double wall_energy[2] = {0, 0};    // energy delivered by each wall
+  double wall_momentum[2] = {0, 0};  // |momentum| transferred to each wall (normal)
+  double collision_loss = 0;         // energy lost in collisions (>= 0)
+  double virial = 0;                 // sum over collisions of r_ij . J_i
+  double kinetic_time_integral = 0;  // integral of the total kinetic energy over time
+};
+
+class Engine {
+ public:
+  explicit Engine(const EngineConfig& cfg);
+
+  // Processes events until time t_stop or until the collision count reaches max_collisions,
+  // whichever is first; particles are then synchronised to the engine time.
+  void run(double t_stop, long max_collisions);
+
+  double time() const { return now_; }
+  long size() const { return cfg_.N; }
+  double kinetic_energy() const { return kinetic_; }
+  double initial_kinetic_energy() const { return kinetic0_; }
+  double recomputed_kinetic_energy() const;  // from the velocities, for bookkeeping checks
+  void momentum(double& px, double& py) const;
+  const EngineTotals& totals() const { return totals_; }
+  const EngineConfig& config() const { return cfg_; }
+  double mean_free_time() const { return mean_free_time_; }
+  // Positions at the engine time (after run()).
+  const std::vector<double>& x() const { return x_; }
+  const std::vector<double>& y() const { return y_; }
+  const std::vector<double>& vx() const { return vx_; }
+  const std::vector<double>& vy() const { return vy_; }
+  // Smallest centre distance among all pairs (O(N) with the grid); for tests and --check.
+  double min_distance() const;
+
+ private:
+  enum EventType : uint8_t { kNone, kCollision, kWallLeft, kWallRight, kCellX, kCellY };
+  struct QueueEntry {
+    double t;
+    int32_t i;
+    uint32_t ctr;
+    bool operator>(const QueueEntry& o) const { return t > o.t || (t == o.t && i > o.i); }
+  };
+
+  template <bool kWalls, bool kTC>
+  void run_impl(double t_stop, long max_collisions);
+  template <bool kWalls>
+  void schedule(int i);
+  template <bool kWalls, bool kTC>
+  void collide(int i, int j);
+  void wall(int i, int side);
+  template <bool kWalls>
+  void cross(int i, EventType type);
+
+  void place_initial(Rng& rng);
+  void advance(int i) {
+    const double dt = now_ - t_[i];
+    x_[i] += vx_[i] * dt;
+    y_[i] += vy_[i] * dt;
+    t_[i] = now_;
+  }
+  int cell_index(int cx, int cy) const { return cy * ncx_ + cx; }
+  void insert_in_cell(int i);
+  void remove_from_cell(int i);
+  void wrap_y(double& dy) const;
+  void wrap_x(double& dx) const;
+  void check_invariants(int i) const;
+
+  EngineConfig cfg_;
+  Rng rng_;
+  double now_ = 0.0;
+  double x_lo_, x_hi_;      // reachable centre range (walls) or box [-Lx/2, Lx/2) (periodic)
+  double cell_w_, cell_h_;  // cell sizes >= one diameter
+  int ncx_, ncy_;
+  std::vector<double> x_, y_, vx_, vy_, t_, t_last_;
+  std::vector<uint32_t> ctr_;
+  std::vector<int> cx_, cy_;
+  std::vector<int> cell_head_, next_, prev_;
+  // Each particle's scheduled event.
+  std::vector<double> ev_t_;
+  std::vector<uint8_t> ev_type_;
+  std::vector<int> ev_partner_;
+  std::vector<uint32_t> ev_partner_ctr_;
+  std::priority_queue<QueueEntry, std::vector<QueueEntry>, std::greater<QueueEntry>> queue_;
+  double kinetic_ = 0.0, kinetic0_ = 0.0, mean_free_time_ = 0.0;
+  EngineTotals totals_;
+  // Inelastic-collapse watch (TC off): simulated time advanced over the last block of collisions.
+  double watch_time_ = 0.0;
+  long watch_collisions_ = 0;
+};
+
+}  // namespace granflux

@@ -1,0 +1,159 @@
+// Event-driven engine: conservation laws, the exact sawtooth identity, the hard-disk equation of state,
+// reproducibility, and the inelastic-collapse guard.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/error.hpp"
+#include "particles/engine.hpp"
+
+using namespace granflux;
+
+namespace {
+EngineConfig box(long N, double Lx, double Ly, double alpha, bool periodic) {
+  EngineConfig c;
+  c.N = N;
+  c.Lx = Lx;
+  c.Ly = Ly;
+  c.alpha = alpha;
+  c.periodic_x = periodic;
+  c.temperature = 1.0;
+  c.seed = 7;
+  return c;
+}
+// Henderson's equation of state for elastic disks, written here independently of the code base.
+double henderson_Z(double phi) { return 1.0 + 2.0 * phi * (1.0 - 7.0 * phi / 16.0) / ((1.0 - phi) * (1.0 - phi)); }
+}  // namespace
+
+TEST(SawtoothWall, EnergyGainIsHalfDriveTimesMomentum) {
+  Rng rng(3);
+  for (int k = 0; k < 1000; ++k) {
+    WallLaw w{WallLawKind::Sawtooth, 0.1 + rng.uniform(), 0.0};
+    for (double inward : {1.0, -1.0}) {
+      double vx = -inward * (0.01 + 3 * rng.uniform()), vy = rng.normal();
+      const double vx0 = vx, vy0 = vy, e0 = 0.5 * (vx * vx + vy * vy);
+      w.apply(inward, vx, vy, rng);
+      EXPECT_EQ(vy, vy0);
+      EXPECT_NEAR(vx, -vx0 + inward * w.v_drive, 1e-15);
+      const double de = 0.5 * (vx * vx + vy * vy) - e0, dp = std::abs(vx - vx0);
+      EXPECT_NEAR(de, 0.5 * w.v_drive * dp, 1e-12 * (1 + de));
+      EXPECT_GT(inward * vx, 0.0);
+    }
+  }
+}
+
+TEST(Engine, ElasticWallsConserveEnergyOverAMillionCollisions) {
+  EngineConfig c = box(400, 40, 25, 1.0, false);
+  Engine e(c);
+  e.run(std::numeric_limits<double>::infinity(), 1000000);
+  EXPECT_EQ(e.totals().collisions, 1000000);
+  const double E0 = e.initial_kinetic_energy();
+  EXPECT_NEAR(e.recomputed_kinetic_energy(), E0, 1e-10 * E0);
+  EXPECT_NEAR(e.kinetic_energy(), E0, 1e-10 * E0);
+  EXPECT_GE(e.min_distance(), 1.0 - 1e-9);
+}
+
+TEST(Engine, PeriodicBoxConservesMomentum) {
+  EngineConfig c = box(300, 30, 30, 1.0, true);
+  Engine e(c);
+  double px0, py0, px, py;
+  e.momentum(px0, py0);
+  e.run(std::numeric_limits<double>::infinity(), 200000);
+  e.momentum(px, py);
+  EXPECT_NEAR(px, px0, 1e-9);
+  EXPECT_NEAR(py, py0, 1e-9);
+}
+
+TEST(Engine, CheckModeFindsNoOverlap) {
+  EngineConfig c = box(200, 20, 20, 0.8, false);
+  c.left = {WallLawKind::Sawtooth, 0.36, 0.0};
+  c.right = {WallLawKind::Sawtooth, 0.36, 0.0};
+  c.tc = 1e-4;
+  c.check = true;
+  Engine e(c);
+  EXPECT_NO_THROW(e.run(std::numeric_limits<double>::infinity(), 20000));
+  EXPECT_GE(e.min_distance(), 1.0 - 1e-9);
+}
+
+// Energy bookkeeping with driving and dissipation: E(t) - E(0) = wall input - collisional loss.
+TEST(Engine, EnergyBookkeepingClosesToRoundOff) {
+  EngineConfig c = box(256, 20, 25, 0.9, false);
+  c.left = {WallLawKind::Sawtooth, 0.19, 0.0};
+  c.right = {WallLawKind::Thermal, 0.0, 0.05};
+  c.tc = 1e-5;
+  Engine e(c);
+  e.run(std::numeric_limits<double>::infinity(), 300000);
+  const auto& t = e.totals();
+  const double balance = e.initial_kinetic_energy() + t.wall_energy[0] + t.wall_energy[1] - t.collision_loss;
+  EXPECT_NEAR(e.recomputed_kinetic_energy(), balance, 1e-11 * (t.collision_loss + e.initial_kinetic_energy()));
+  // The exact sawtooth identity summed over the run: energy in = (v_drive/2) momentum transferred.
+  EXPECT_NEAR(t.wall_energy[0], 0.5 * 0.19 * t.wall_momentum[0], 1e-10 * t.wall_energy[0]);
+}
+
+TEST(Engine, SameSeedSameBits) {
+  EngineConfig c = box(256, 20, 25, 0.9, false);
+  c.left = c.right = {WallLawKind::Sawtooth, 0.19, 0.0};
+  c.tc = 1e-5;
+  Engine a(c), b(c);
+  a.run(50.0, 1L << 40);
+  b.run(50.0, 1L << 40);
+  ASSERT_EQ(a.totals().collisions, b.totals().collisions);
+  for (long i = 0; i < c.N; ++i) {
+    ASSERT_EQ(a.x()[i], b.x()[i]);
+    ASSERT_EQ(a.vy()[i], b.vy()[i]);
+  }
+  c.seed = 8;
+  Engine d(c);
+  d.run(50.0, 1L << 40);
+  EXPECT_NE(a.x()[0], d.x()[0]);
+}
+
+TEST(Engine, DenseStronglyInelasticNeedsTC) {
+  EngineConfig c = box(400, 30, 25, 0.3, false);  // phi0 = 0.42
+  c.left = c.right = {WallLawKind::Sawtooth, 0.91, 0.0};
+  c.tc = 1e-3;
+  Engine with(c);
+  EXPECT_NO_THROW(with.run(std::numeric_limits<double>::infinity(), 400000));
+  EXPECT_EQ(with.totals().collisions, 400000);
+  c.tc = 0.0;
+  Engine without(c);
+  try {
+    without.run(std::numeric_limits<double>::infinity(), 50000000);
+    FAIL() << "no collapse detected";
+  } catch (const ComputeError& e) {
+    EXPECT_NE(std::string(e.what()).find("inelastic collapse"), std::string::npos) << e.what();
+  }
+}
+
+// Virial pressure of elastic disks in a periodic box against Henderson's equation of state, with a
+// block-averaged error bar: |z| < 4 and within 1 %.
+class EquationOfState : public ::testing::TestWithParam<double> {};
+TEST_P(EquationOfState, VirialPressureMatchesHenderson) {
+  const double phi = GetParam();
+  const long N = 1000;
+  const double L = std::sqrt(N * 3.141592653589793 / (4 * phi));
+  EngineConfig c = box(N, L, L, 1.0, true);
+  Engine e(c);
+  e.run(std::numeric_limits<double>::infinity(), 50 * N);  // equilibrate
+  const int blocks = 20;
+  std::vector<double> Z;
+  for (int b = 0; b < blocks; ++b) {
+    const auto t0 = e.totals();
+    const double time0 = e.time();
+    e.run(std::numeric_limits<double>::infinity(), t0.collisions + 100 * N);
+    const auto& t1 = e.totals();
+    const double dt = e.time() - time0;
+    const double NT = (t1.kinetic_time_integral - t0.kinetic_time_integral) / dt;  // N T, time-averaged
+    Z.push_back(1.0 + (t1.virial - t0.virial) / (2.0 * dt * NT));
+  }
+  double mean = 0, var = 0;
+  for (double z : Z) mean += z / blocks;
+  for (double z : Z) var += (z - mean) * (z - mean) / (blocks - 1);
+  const double err = std::sqrt(var / blocks), expect = henderson_Z(phi);
+  std::printf("phi = %.2f: Z = %.5f +- %.5f, Henderson %.5f (z = %.2f)\n", phi, mean, err, expect, (mean - expect) / err);
+  // Henderson itself is accurate to 0.2 % in Z up to phi = 0.4 and 0.5 % at 0.5 (DESIGN.md §6).
+  const double model_error = (phi <= 0.4 ? 0.002 : 0.005) * expect;
+  EXPECT_LT(std::abs(mean - expect), 4 * err + model_error);
+  EXPECT_LT(std::abs(mean - expect), 0.01 * expect);
+}
+INSTANTIATE_TEST_SUITE_P(Henderson, EquationOfState, ::testing::Values(0.1, 0.3, 0.5));
