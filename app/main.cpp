@@ -11,7 +11,8 @@ int main(int argc, char** argv) {
   CLI::App app{"granflux: wall-driven granular gases -- particles, continuum, coupling"};
   app.set_version_flag("--version", std::string(granflux::kVersion));
   app.require_subcommand(1);
-  std::vector<std::function<int()>> actions = {granflux::app::add_solve(app), granflux::app::add_closures(app)};
+  std::vector<std::function<int()>> actions = {granflux::app::add_solve(app), granflux::app::add_closures(app),
+                                                granflux::app::add_simulate(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

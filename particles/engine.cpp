@@ -38,6 +38,7 @@ Engine::Engine(const EngineConfig& cfg) : cfg_(cfg), rng_(cfg.seed) {
   ev_t_.assign(n, kInf), ev_type_.assign(n, kNone), ev_partner_.assign(n, -1), ev_partner_ctr_.assign(n, 0);
   place_initial(rng_);
   kinetic0_ = kinetic_ = recomputed_kinetic_energy();
+  for (long i = 0; i < cfg.N; ++i) vxx_ += vx_[i] * vx_[i];
   const double density = cfg.N / (cfg.Lx * cfg.Ly);
   mean_free_time_ = 1.0 / (2.0 * density * kDiameter * std::sqrt(kPi * std::max(cfg.temperature, 1e-300)));
   if (cfg.periodic_x) {
@@ -231,14 +232,17 @@ void Engine::collide(int i, int j) {
     t_last_[i] = t_last_[j] = now_;
   }
   const double dv = 0.5 * (1.0 + alpha) * gn;
+  vxx_ -= vx_[i] * vx_[i] + vx_[j] * vx_[j];
   vx_[i] -= dv * nx;
   vy_[i] -= dv * ny;
   vx_[j] += dv * nx;
   vy_[j] += dv * ny;
+  vxx_ += vx_[i] * vx_[i] + vx_[j] * vx_[j];
   const double loss = 0.25 * (1.0 - alpha * alpha) * gn * gn;
   kinetic_ -= loss;
   totals_.collision_loss += loss;
   totals_.virial += -dv * d;
+  totals_.virial_xx += -dv * nx * rx;
   ++totals_.collisions;
 }
 
@@ -247,6 +251,7 @@ void Engine::wall(int i, int side) {
   const double vx0 = vx_[i], e0 = 0.5 * (vx_[i] * vx_[i] + vy_[i] * vy_[i]);
   (side == 0 ? cfg_.left : cfg_.right).apply(side == 0 ? 1.0 : -1.0, vx_[i], vy_[i], rng_);
   const double de = 0.5 * (vx_[i] * vx_[i] + vy_[i] * vy_[i]) - e0;
+  vxx_ += vx_[i] * vx_[i] - vx0 * vx0;
   kinetic_ += de;
   totals_.wall_energy[side] += de;
   totals_.wall_momentum[side] += std::abs(vx_[i] - vx0);
@@ -300,6 +305,7 @@ void Engine::run_impl(double t_stop, long max_collisions) {
     }
     ++totals_.events;
     totals_.kinetic_time_integral += kinetic_ * (e.t - now_);
+    totals_.vxx_time_integral += vxx_ * (e.t - now_);
     now_ = e.t;
     switch (ev_type_[i]) {
       case kCollision: {
@@ -350,6 +356,7 @@ void Engine::run_impl(double t_stop, long max_collisions) {
   }
   if (totals_.collisions < max_collisions && std::isfinite(t_stop) && t_stop > now_) {
     totals_.kinetic_time_integral += kinetic_ * (t_stop - now_);
+    totals_.vxx_time_integral += vxx_ * (t_stop - now_);
     now_ = t_stop;
   }
   for (int i = 0; i < cfg_.N; ++i) advance(i);

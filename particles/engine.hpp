@@ -32,7 +32,9 @@ struct EngineTotals {
   double wall_momentum[2] = {0, 0};  // |momentum| transferred to each wall (normal)
   double collision_loss = 0;         // energy lost in collisions (>= 0)
   double virial = 0;                 // sum over collisions of r_ij . J_i
+  double virial_xx = 0;              // sum over collisions of x_ij J_i,x
   double kinetic_time_integral = 0;  // integral of the total kinetic energy over time
+  double vxx_time_integral = 0;      // integral of sum_i m v_x,i^2 over time
 };
 
 class Engine {
@@ -110,6 +112,7 @@ class Engine {
   std::vector<uint32_t> ev_partner_ctr_;
   std::priority_queue<QueueEntry, std::vector<QueueEntry>, std::greater<QueueEntry>> queue_;
   double kinetic_ = 0.0, kinetic0_ = 0.0, mean_free_time_ = 0.0;
+  double vxx_ = 0.0;  // sum_i v_x,i^2, kept with the events
   EngineTotals totals_;
   // Inelastic-collapse watch (TC off): simulated time advanced over the last block of collisions.
   double watch_time_ = 0.0;

@@ -31,7 +31,21 @@ check "impossible scene exits 1" '[ $rc -eq 1 ]'
 check "failure json says why" "/usr/bin/python3 -c 'import json,sys; j=json.load(open(\"$T/c.json\")); sys.exit(0 if j[\"converged\"] is False and \"close packing\" in j[\"error\"] else 1)'"
 "$G" closures >"$T/cl" 2>&1
 check "closures lists labels" "grep -q 'reconstructed' \"$T/cl\" && grep -q 'unverified dense mu' \"$T/cl\""
+"$G" simulate "$SRC/examples/fig2.toml" -o "$T/s.h5" --set simulation.collisions=20000 --json >"$T/s.json" 2>/dev/null; rc=$?
+check "simulate runs (exit 0)" '[ $rc -eq 0 ]'
+for k in collisions cpu_seconds collisions_per_second time kinetic_energy_per_particle wall_power_left wall_power_right collisional_loss_rate pressure energy_bookkeeping_residual; do
+  check "simulate json has $k" "/usr/bin/python3 -c 'import json,sys; j=json.load(open(\"$T/s.json\")); sys.exit(0 if \"$k\" in j else 1)'"
+done
+check "simulate time series in hdf5" "/usr/bin/python3 -c 'import h5py,sys; f=h5py.File(\"$T/s.h5\"); sys.exit(0 if len(f[\"/simulation/timeseries/time\"]) > 1 else 1)'"
+bad "simulate bad seed" "simulation.seed" simulate "$SRC/examples/fig2.toml" -o "$T/b.h5" --set simulation.seed=-1
+bad "simulate unknown key" "simulation.steps" simulate "$SRC/examples/fig2.toml" -o "$T/b.h5" --set simulation.steps=5
+bad "simulate tiny Ly" "system.Ly" simulate "$SRC/examples/fig2.toml" -o "$T/b.h5" --set system.Ly=1.5 --set system.N=2
+"$G" simulate "$SRC/examples/fig2.toml" -o "$T/i.h5" --set simulation.collisions=500000000 >/dev/null 2>&1 &
+pid=$!; sleep 1; kill -INT $pid; wait $pid; rc=$?
+check "SIGINT stops with 130" '[ $rc -eq 130 ]'
+check "SIGINT keeps the file" "/usr/bin/python3 -c 'import h5py,sys; s=h5py.File(\"$T/i.h5\")[\"/simulation\"].attrs[\"stopped\"]; s=s.decode() if isinstance(s, bytes) else s; sys.exit(0 if \"SIGINT\" in s else 1)'"
 "$G" solve --help >/dev/null 2>&1; check "solve --help" '[ $? -eq 0 ]'
+"$G" simulate --help >/dev/null 2>&1; check "simulate --help" '[ $? -eq 0 ]'
 rm -rf "$T"
 echo "cli: $passes passed, $fails failed"
 [ $fails -eq 0 ]

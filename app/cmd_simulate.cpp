@@ -1,0 +1,210 @@
+// `granflux simulate SCENE.toml`: event-driven run with global diagnostics (time series in HDF5, a
+// progress line on stderr, a summary on stdout). SIGINT/SIGTERM stop after the current chunk and keep
+// everything measured so far.
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <ctime>
+#include <filesystem>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "app/commands.hpp"
+#include "continuum/diagnostics.hpp"
+#include "continuum/result_file.hpp"
+#include "core/error.hpp"
+#include "core/units.hpp"
+#include "particles/engine.hpp"
+
+namespace granflux::app {
+
+namespace {
+
+std::atomic<int> g_signal{0};
+extern "C" void on_signal(int s) { g_signal = s; }
+
+struct SimulateArgs {
+  std::string scene, output;
+  std::vector<std::string> sets;
+  bool json = false, check = false;
+};
+
+WallLaw wall_law(const Wall& w) {
+  switch (w.kind) {
+    case WallKind::Sawtooth: return {WallLawKind::Sawtooth, w.v_drive, 0.0};
+    case WallKind::Thermal: return {WallLawKind::Thermal, 0.0, w.temperature};
+    default: return {WallLawKind::Elastic, 0.0, 0.0};
+  }
+}
+
+EngineConfig engine_config(const Scene& s, bool check) {
+  EngineConfig c;
+  c.N = s.N;
+  c.Lx = s.Lx;
+  c.Ly = s.Ly;
+  c.alpha = s.alpha;
+  c.periodic_x = s.left.kind == WallKind::Periodic;
+  c.left = wall_law(s.left);
+  c.right = wall_law(s.right);
+  c.seed = s.simulation.seed;
+  c.check = check || s.simulation.check;
+  const double v = 0.5 * (s.v_left() + s.v_right());
+  c.temperature = s.simulation.temperature > 0 ? s.simulation.temperature
+                  : (v > 0 && s.alpha < 1)     ? paper_eq1_temperature(v, s.alpha, s.line_density(), s.phi0())
+                                               : 1.0;
+  const double n = s.N / (s.Lx * s.Ly);
+  const double tau = 1.0 / (2.0 * n * std::sqrt(kPi * c.temperature));  // dilute mean free time
+  c.tc = s.simulation.tc >= 0 ? s.simulation.tc : (s.alpha < 1 ? 1e-4 * tau : 0.0);
+  return c;
+}
+
+struct Series {
+  std::vector<double> time, ke, collisions, wall_left, wall_right, loss, px, py;
+  void sample(const Engine& e) {
+    const auto& t = e.totals();
+    double x, y;
+    e.momentum(x, y);
+    time.push_back(e.time());
+    ke.push_back(e.kinetic_energy() / e.size());
+    collisions.push_back(static_cast<double>(t.collisions));
+    wall_left.push_back(t.wall_energy[0]);
+    wall_right.push_back(t.wall_energy[1]);
+    loss.push_back(t.collision_loss);
+    px.push_back(x);
+    py.push_back(y);
+  }
+};
+
+int run_simulate(const SimulateArgs& a) {
+  Scene scene = load_scene(a.scene, a.sets);
+  const std::string out = a.output.empty() ? std::filesystem::path(a.scene).stem().string() + "_run.h5" : a.output;
+  EngineConfig cfg = engine_config(scene, a.check);
+  Engine engine(cfg);
+  const double t_end = scene.simulation.time > 0 ? scene.simulation.time : std::numeric_limits<double>::infinity();
+  const long max_coll = scene.simulation.collisions;
+  const double dt_sample =
+      scene.simulation.sample_interval > 0 ? scene.simulation.sample_interval : 100.0 * engine.mean_free_time();
+
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  const bool tty = isatty(STDERR_FILENO);
+  Series series;
+  series.sample(engine);
+  const std::clock_t c0 = std::clock();
+  auto wall0 = std::chrono::steady_clock::now(), last_print = wall0;
+  std::string stopped = "finished";
+  while (engine.totals().collisions < max_coll && engine.time() < t_end) {
+    engine.run(std::min(t_end, engine.time() + dt_sample), max_coll);
+    series.sample(engine);
+    if (g_signal) {
+      stopped = g_signal == SIGINT ? "interrupted (SIGINT)" : "terminated (SIGTERM)";
+      break;
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_print > std::chrono::milliseconds(tty ? 200 : 5000)) {
+      last_print = now;
+      const double el = std::chrono::duration<double>(now - wall0).count();
+      const double done = static_cast<double>(engine.totals().collisions) / max_coll;
+      const double rate = engine.totals().collisions / std::max(el, 1e-9);
+      const double eta = done > 0 ? el * (1 - done) / done : 0.0;
+      if (tty) {
+        const int w = 30, filled = static_cast<int>(w * std::min(done, 1.0));
+        fmt::print(stderr, "\r[{}{}] {:5.1f}%  {:.3g} coll/s  t = {:.4g}  ETA {:.0f} s ", std::string(filled, '#'),
+                   std::string(w - filled, '.'), 100 * done, rate, engine.time(), eta);
+      } else {
+        fmt::print(stderr, "granflux simulate: {:.1f}% collisions {} t = {:.6g} {:.3g} coll/s ETA {:.0f} s\n",
+                   100 * done, engine.totals().collisions, engine.time(), rate, eta);
+      }
+    }
+  }
+  if (tty) fmt::print(stderr, "\n");
+  const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+  const auto& t = engine.totals();
+  const double T = engine.time() > 0 ? engine.time() : 1.0;
+  const double NT = t.kinetic_time_integral / T;
+  // Periodic box: the isotropic virial pressure, P A = N T + sum r.J / (2 t). Between walls: the
+  // normal component over the region the centres reach, p_xx A' = <sum m v_x^2> + sum x_ij J_x / t,
+  // which equals the wall pressure in a steady state.
+  const double pressure = cfg.periodic_x ? (NT + t.virial / (2.0 * T)) / (scene.Lx * scene.Ly)
+                                         : (t.vxx_time_integral / T + t.virial_xx / T) / ((scene.Lx - 1.0) * scene.Ly);
+  const double E0 = engine.initial_kinetic_energy();
+  const double residual = (engine.recomputed_kinetic_energy() - (E0 + t.wall_energy[0] + t.wall_energy[1] -
+                                                                  t.collision_loss)) /
+                          (E0 + t.wall_energy[0] + t.wall_energy[1] + t.collision_loss);
+
+  nlohmann::json j;
+  j["stopped"] = stopped;
+  j["collisions"] = t.collisions;
+  j["cpu_seconds"] = cpu;
+  j["collisions_per_second"] = cpu > 0 ? t.collisions / cpu : 0.0;
+  j["time"] = engine.time();
+  j["kinetic_energy_per_particle"] = engine.kinetic_energy() / scene.N;
+  j["mean_kinetic_energy_per_particle"] = NT / scene.N;
+  j["wall_power_left"] = t.wall_energy[0] / (T * scene.Ly);
+  j["wall_power_right"] = t.wall_energy[1] / (T * scene.Ly);
+  j["wall_pressure_left"] = t.wall_momentum[0] / (T * scene.Ly);
+  j["wall_pressure_right"] = t.wall_momentum[1] / (T * scene.Ly);
+  j["collisional_loss_rate"] = t.collision_loss / (T * scene.Ly);
+  j["pressure"] = pressure;
+  j["energy_bookkeeping_residual"] = residual;
+  j["tc"] = cfg.tc;
+  j["tc_elastic_collisions"] = t.elastic_tc_collisions;
+  j["seed"] = cfg.seed;
+  {
+    H5File f(out, H5File::Mode::Create);
+    write_scene_and_program(f, scene);
+    const std::string g = "/simulation/timeseries";
+    f.write(g + "/time", series.time, "a / v0");
+    f.write(g + "/kinetic_energy_per_particle", series.ke, "m v0^2");
+    f.write(g + "/collisions", series.collisions, "1");
+    f.write(g + "/wall_energy_left", series.wall_left, "m v0^2", "energy delivered by the left wall so far");
+    f.write(g + "/wall_energy_right", series.wall_right, "m v0^2", "energy delivered by the right wall so far");
+    f.write(g + "/collisional_loss", series.loss, "m v0^2", "energy lost in collisions so far");
+    f.write(g + "/momentum_x", series.px, "m v0");
+    f.write(g + "/momentum_y", series.py, "m v0");
+    f.group("/simulation");
+    f.attr("/simulation", "summary", j.dump());
+    f.attr("/simulation", "stopped", stopped);
+    f.attr("/simulation", "pressure", pressure);
+    f.attr("/simulation", "collisions", t.collisions);
+    f.attr("/simulation", "tc", cfg.tc);
+  }
+  if (a.json) {
+    fmt::print("{}\n", j.dump(2));
+  } else {
+    fmt::print("scene {}: N = {}, Lx = {}, Ly = {}, alpha = {}, phi0 = {:.4f}; {}\n", scene.path, scene.N, scene.Lx,
+               scene.Ly, scene.alpha, scene.phi0(), stopped);
+    fmt::print("  collisions            {} in {:.2f} s CPU ({:.3g} per second)\n", t.collisions, cpu,
+               j["collisions_per_second"].get<double>());
+    fmt::print("  time                  {:.6g}\n", engine.time());
+    fmt::print("  T (now / run mean)    {:.6g} / {:.6g}\n", engine.kinetic_energy() / scene.N, NT / scene.N);
+    fmt::print("  wall power L / R      {:.6g} / {:.6g} per length\n", j["wall_power_left"].get<double>(),
+               j["wall_power_right"].get<double>());
+    fmt::print("  collisional loss      {:.6g} per length and time\n", j["collisional_loss_rate"].get<double>());
+    fmt::print("  pressure (virial)     {:.6g}\n", pressure);
+    fmt::print("  energy bookkeeping    {:.2e} (relative)\n", residual);
+  }
+  fmt::print(stderr, "granflux simulate: wrote {}\n", out);
+  return g_signal ? 130 : 0;
+}
+
+}  // namespace
+
+std::function<int()> add_simulate(CLI::App& app) {
+  auto args = std::make_shared<SimulateArgs>();
+  auto* cmd = app.add_subcommand("simulate", "Event-driven simulation of the scene's disks");
+  cmd->add_option("SCENE", args->scene, "Scene file (TOML)")->required();
+  cmd->add_option("-o,--output", args->output, "HDF5 result file (default: <scene name>_run.h5)");
+  cmd->add_option("--set", args->sets, "Override a scene value, KEY=VALUE with a dotted key (repeatable)");
+  cmd->add_flag("--check", args->check, "Check for overlaps after every collision (slow)");
+  cmd->add_flag("--json", args->json, "Print the summary as one JSON object on stdout");
+  return [cmd, args]() -> int {
+    if (!cmd->parsed()) return -1;
+    return run_simulate(*args);
+  };
+}
+
+}  // namespace granflux::app
