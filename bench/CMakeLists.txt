@@ -1,2 +1,4 @@
 add_executable(bench_solver_accuracy solver_accuracy.cpp)
 target_link_libraries(bench_solver_accuracy PRIVATE granflux_continuum)
+add_executable(bench_engine_throughput engine_throughput.cpp)
+target_link_libraries(bench_engine_throughput PRIVATE granflux_particles)

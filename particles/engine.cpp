@@ -35,7 +35,27 @@ Engine::Engine(const EngineConfig& cfg) : cfg_(cfg), rng_(cfg.seed) {
   x_.resize(n), y_.resize(n), vx_.resize(n), vy_.resize(n), t_.assign(n, 0.0), t_last_.assign(n, -kInf);
   ctr_.assign(n, 0), cx_.resize(n), cy_.resize(n), next_.assign(n, -1), prev_.assign(n, -1);
   cell_head_.assign(static_cast<size_t>(ncx_) * ncy_, -1);
-  ev_t_.assign(n, kInf), ev_type_.assign(n, kNone), ev_partner_.assign(n, -1), ev_partner_ctr_.assign(n, 0);
+  // Each cell's distinct neighbour cells (3 x 3, wrapped where periodic; fewer on small grids).
+  nbr_.assign(9 * cell_head_.size(), -1);
+  nbr_count_.assign(cell_head_.size(), 0);
+  for (int cy = 0; cy < ncy_; ++cy)
+    for (int cx = 0; cx < ncx_; ++cx) {
+      const int c = cell_index(cx, cy);
+      for (int dx = -1; dx <= 1; ++dx) {
+        int ux = cx + dx;
+        if (ux < 0 || ux >= ncx_) {
+          if (!cfg.periodic_x) continue;
+          ux = (ux + ncx_) % ncx_;
+        }
+        for (int dy = -1; dy <= 1; ++dy) {
+          const int u = cell_index(ux, (cy + dy + ncy_) % ncy_);
+          int* begin = &nbr_[9 * c];
+          if (std::find(begin, begin + nbr_count_[c], u) == begin + nbr_count_[c]) begin[nbr_count_[c]++] = u;
+        }
+      }
+    }
+  ev_t_.assign(n, kInf), ev_type_.assign(n, kNone);
+  coll_t_.assign(n, kInf), coll_partner_.assign(n, -1), coll_partner_ctr_.assign(n, 0);
   place_initial(rng_);
   kinetic0_ = kinetic_ = recomputed_kinetic_energy();
   for (long i = 0; i < cfg.N; ++i) vxx_ += vx_[i] * vx_[i];
@@ -149,10 +169,9 @@ void Engine::wrap_x(double& dx) const {
 }
 
 template <bool kWalls>
-void Engine::schedule(int i) {
+double Engine::boundary_event(int i, uint8_t& type) const {
   double best = kInf;
-  EventType type = kNone;
-  int partner = -1;
+  type = kNone;
   const double x = x_[i], y = y_[i], vx = vx_[i], vy = vy_[i];
   if constexpr (kWalls) {
     if (vx < 0) {
@@ -180,40 +199,71 @@ void Engine::schedule(int i) {
     const double t = now_ + std::max(0.0, (bottom - y) / vy);
     if (t < best) best = t, type = kCellY;
   }
-  // Collisions with the disks of the 3 x 3 neighbouring cells (each cell once, also for small grids).
-  int cells[9], nc = 0;
-  for (int dx = -1; dx <= 1; ++dx) {
-    int ux = cx_[i] + dx;
+  return best;
+}
+
+template <bool kWalls>
+void Engine::scan_cell(int i, int cell, double& best, int& partner) const {
+  const double x = x_[i], y = y_[i], vx = vx_[i], vy = vy_[i];
+  for (int j = cell_head_[cell]; j >= 0; j = next_[j]) {
+    if (j == i) continue;
+    const double dtj = now_ - t_[j];
+    double rx = x - (x_[j] + vx_[j] * dtj), ry = y - (y_[j] + vy_[j] * dtj);
+    if constexpr (!kWalls) wrap_x(rx);
+    wrap_y(ry);
+    const double ux = vx - vx_[j], uy = vy - vy_[j];
+    const double b = rx * ux + ry * uy;
+    if (b >= 0) continue;
+    const double u2 = ux * ux + uy * uy, c = rx * rx + ry * ry - kDiameter * kDiameter;
+    const double disc = b * b - u2 * c;
+    if (disc < 0) continue;
+    const double t = now_ + (c <= 0 ? 0.0 : c / (-b + std::sqrt(disc)));
+    if (t < best) best = t, partner = j;
+  }
+}
+
+void Engine::commit_event(int i, double t_boundary, uint8_t boundary_type, double t_coll, int partner) {
+  coll_t_[i] = t_coll;
+  coll_partner_[i] = partner;
+  if (partner >= 0) coll_partner_ctr_[i] = ctr_[partner];
+  const bool collision = partner >= 0 && t_coll < t_boundary;
+  ev_type_[i] = collision ? static_cast<uint8_t>(kCollision) : boundary_type;
+  ev_t_[i] = collision ? t_coll : t_boundary;
+  if (ev_type_[i] != kNone) queue_.push({ev_t_[i], i, ctr_[i]});
+}
+
+template <bool kWalls>
+void Engine::schedule(int i) {
+  uint8_t type;
+  const double tb = boundary_event<kWalls>(i, type);
+  double tc = kInf;
+  int partner = -1;
+  const int c = cell_index(cx_[i], cy_[i]);
+  for (int k = 0; k < nbr_count_[c]; ++k) scan_cell<kWalls>(i, nbr_[9 * c + k], tc, partner);
+  commit_event(i, tb, type, tc, partner);
+}
+
+// After a cell crossing the trajectory is unchanged: the collision found before still holds if its
+// partner has not changed course, and only the three cells that came into the neighbourhood are new.
+template <bool kWalls>
+void Engine::schedule_after_crossing(int i, uint8_t type, int step) {
+  if (coll_partner_[i] >= 0 && ctr_[coll_partner_[i]] != coll_partner_ctr_[i]) return schedule<kWalls>(i);
+  uint8_t btype;
+  const double tb = boundary_event<kWalls>(i, btype);
+  double tc = coll_t_[i];
+  int partner = coll_partner_[i];
+  for (int d = -1; d <= 1; ++d) {
+    int ux = cx_[i], uy = cy_[i];
+    if (type == kCellX) ux += step, uy += d;
+    else uy += step, ux += d;
     if (ux < 0 || ux >= ncx_) {
       if (kWalls) continue;
       ux = (ux + ncx_) % ncx_;
     }
-    for (int dy = -1; dy <= 1; ++dy) {
-      const int c = cell_index(ux, (cy_[i] + dy + ncy_) % ncy_);
-      if (std::find(cells, cells + nc, c) == cells + nc) cells[nc++] = c;
-    }
+    uy = (uy + ncy_) % ncy_;
+    scan_cell<kWalls>(i, cell_index(ux, uy), tc, partner);
   }
-  for (int k = 0; k < nc; ++k)
-    for (int j = cell_head_[cells[k]]; j >= 0; j = next_[j]) {
-      if (j == i) continue;
-      const double dtj = now_ - t_[j];
-      double rx = x - (x_[j] + vx_[j] * dtj), ry = y - (y_[j] + vy_[j] * dtj);
-      if constexpr (!kWalls) wrap_x(rx);
-      wrap_y(ry);
-      const double ux = vx - vx_[j], uy = vy - vy_[j];
-      const double b = rx * ux + ry * uy;
-      if (b >= 0) continue;
-      const double u2 = ux * ux + uy * uy, c = rx * rx + ry * ry - kDiameter * kDiameter;
-      const double disc = b * b - u2 * c;
-      if (disc < 0) continue;
-      const double t = now_ + (c <= 0 ? 0.0 : c / (-b + std::sqrt(disc)));
-      if (t < best) best = t, type = kCollision, partner = j;
-    }
-  ev_t_[i] = best;
-  ev_type_[i] = type;
-  ev_partner_[i] = partner;
-  if (partner >= 0) ev_partner_ctr_[i] = ctr_[partner];
-  if (type != kNone) queue_.push({best, i, ctr_[i]});
+  commit_event(i, tb, btype, tc, partner);
 }
 
 template <bool kWalls, bool kTC>
@@ -304,14 +354,28 @@ void Engine::run_impl(double t_stop, long max_collisions) {
       continue;
     }
     ++totals_.events;
+    // Guards against a run that can no longer advance: the clock stuck (events closer than its
+    // resolution) or the gas frozen by cooling without energy input.
+    if (e.t == now_) {
+      if (++same_time_events_ > 100 * cfg_.N + 1000)
+        throw ComputeError(fmt::format("time resolution lost at t = {:.6g}: {} events without the clock advancing "
+                                       "(T per particle {:.3g})",
+                                       now_, same_time_events_, kinetic_ / cfg_.N));
+    } else {
+      same_time_events_ = 0;
+    }
+    if (kinetic_ < 1e-14 * kinetic0_)
+      throw ComputeError(fmt::format("the gas has cooled to T = {:.3g} per particle (1e-14 of the initial) at t = "
+                                     "{:.6g}: nothing injects energy; the run cannot continue meaningfully",
+                                     kinetic_ / cfg_.N, now_));
     totals_.kinetic_time_integral += kinetic_ * (e.t - now_);
     totals_.vxx_time_integral += vxx_ * (e.t - now_);
     now_ = e.t;
     switch (ev_type_[i]) {
       case kCollision: {
-        const int j = ev_partner_[i];
+        const int j = coll_partner_[i];
         advance(i);
-        if (ctr_[j] != ev_partner_ctr_[i]) {  // the partner changed course: predict again
+        if (ctr_[j] != coll_partner_ctr_[i]) {  // the partner changed course: predict again
           ++totals_.stale_events;
           schedule<kWalls>(i);
           break;
@@ -346,11 +410,14 @@ void Engine::run_impl(double t_stop, long max_collisions) {
         }
         break;
       case kCellX:
-      case kCellY:
+      case kCellY: {
         advance(i);
-        cross<kWalls>(i, static_cast<EventType>(ev_type_[i]));
-        schedule<kWalls>(i);
+        const uint8_t type = ev_type_[i];
+        const int step = (type == kCellX ? vx_[i] : vy_[i]) > 0 ? 1 : -1;
+        cross<kWalls>(i, static_cast<EventType>(type));
+        schedule_after_crossing<kWalls>(i, type, step);
         break;
+      }
       default: break;
     }
   }
@@ -385,6 +452,14 @@ void Engine::check_invariants(int i) const {
       throw ComputeError(fmt::format("--check: disks {} and {} overlap at t = {:.9g} (distance {:.12f})", i, j, now_,
                                      std::sqrt(rx * rx + ry * ry)));
   }
+}
+
+size_t Engine::memory_bytes() const {
+  auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  return bytes(x_) + bytes(y_) + bytes(vx_) + bytes(vy_) + bytes(t_) + bytes(t_last_) + bytes(ctr_) + bytes(cx_) +
+         bytes(cy_) + bytes(cell_head_) + bytes(next_) + bytes(prev_) + bytes(nbr_) + bytes(nbr_count_) +
+         bytes(ev_t_) + bytes(ev_type_) + bytes(coll_t_) + bytes(coll_partner_) + bytes(coll_partner_ctr_) +
+         queue_.size() * sizeof(QueueEntry);
 }
 
 double Engine::min_distance() const {

@@ -61,6 +61,8 @@ class Engine {
   const std::vector<double>& vy() const { return vy_; }
   // Smallest centre distance among all pairs (O(N) with the grid); for tests and --check.
   double min_distance() const;
+  // Bytes held by the engine's arrays, cell grid and event queue.
+  size_t memory_bytes() const;
 
  private:
   enum EventType : uint8_t { kNone, kCollision, kWallLeft, kWallRight, kCellX, kCellY };
@@ -74,7 +76,14 @@ class Engine {
   template <bool kWalls, bool kTC>
   void run_impl(double t_stop, long max_collisions);
   template <bool kWalls>
+  double boundary_event(int i, uint8_t& type) const;
+  template <bool kWalls>
+  void scan_cell(int i, int cell, double& best, int& partner) const;
+  void commit_event(int i, double t_boundary, uint8_t boundary_type, double t_coll, int partner);
+  template <bool kWalls>
   void schedule(int i);
+  template <bool kWalls>
+  void schedule_after_crossing(int i, uint8_t type, int step);
   template <bool kWalls, bool kTC>
   void collide(int i, int j);
   void wall(int i, int side);
@@ -105,11 +114,13 @@ class Engine {
   std::vector<uint32_t> ctr_;
   std::vector<int> cx_, cy_;
   std::vector<int> cell_head_, next_, prev_;
-  // Each particle's scheduled event.
+  std::vector<int> nbr_, nbr_count_;  // per cell: its distinct neighbour cells (up to 9)
+  // Each particle's scheduled event, and its earliest predicted collision (kept across cell crossings).
   std::vector<double> ev_t_;
   std::vector<uint8_t> ev_type_;
-  std::vector<int> ev_partner_;
-  std::vector<uint32_t> ev_partner_ctr_;
+  std::vector<double> coll_t_;
+  std::vector<int> coll_partner_;
+  std::vector<uint32_t> coll_partner_ctr_;
   std::priority_queue<QueueEntry, std::vector<QueueEntry>, std::greater<QueueEntry>> queue_;
   double kinetic_ = 0.0, kinetic0_ = 0.0, mean_free_time_ = 0.0;
   double vxx_ = 0.0;  // sum_i v_x,i^2, kept with the events
@@ -117,6 +128,7 @@ class Engine {
   // Inelastic-collapse watch (TC off): simulated time advanced over the last block of collisions.
   double watch_time_ = 0.0;
   long watch_collisions_ = 0;
+  long same_time_events_ = 0;
 };
 
 }  // namespace granflux

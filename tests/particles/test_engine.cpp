@@ -157,3 +157,17 @@ TEST_P(EquationOfState, VirialPressureMatchesHenderson) {
   EXPECT_LT(std::abs(mean - expect), 0.01 * expect);
 }
 INSTANTIATE_TEST_SUITE_P(Henderson, EquationOfState, ::testing::Values(0.1, 0.3, 0.5));
+
+// Homogeneous cooling in a periodic box ends with a clear message, never a hang.
+TEST(Engine, CoolingWithoutInputStopsWithAMessage) {
+  EngineConfig c = box(256, 20, 25, 0.9, true);
+  c.tc = 1e-6;
+  Engine e(c);
+  try {
+    e.run(std::numeric_limits<double>::infinity(), 100000000);
+    FAIL() << "ran 1e8 collisions";
+  } catch (const ComputeError& err) {
+    const std::string m = err.what();
+    EXPECT_TRUE(m.find("cooled") != std::string::npos || m.find("time resolution") != std::string::npos) << m;
+  }
+}
