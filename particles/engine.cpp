@@ -32,7 +32,7 @@ Engine::Engine(const EngineConfig& cfg) : cfg_(cfg), rng_(cfg.seed) {
   cell_w_ = cfg.Lx / ncx_;
   cell_h_ = cfg.Ly / ncy_;
   const size_t n = static_cast<size_t>(cfg.N);
-  x_.resize(n), y_.resize(n), vx_.resize(n), vy_.resize(n), t_.assign(n, 0.0), t_last_.assign(n, -kInf);
+  d_.assign(n, Disk{}), t_last_.assign(n, -kInf);
   ctr_.assign(n, 0), cx_.resize(n), cy_.resize(n), next_.assign(n, -1), prev_.assign(n, -1);
   cell_head_.assign(static_cast<size_t>(ncx_) * ncy_, -1);
   // Each cell's distinct neighbour cells (3 x 3, wrapped where periodic; fewer on small grids).
@@ -58,9 +58,11 @@ Engine::Engine(const EngineConfig& cfg) : cfg_(cfg), rng_(cfg.seed) {
   coll_t_.assign(n, kInf), coll_partner_.assign(n, -1), coll_partner_ctr_.assign(n, 0);
   place_initial(rng_);
   kinetic0_ = kinetic_ = recomputed_kinetic_energy();
-  for (long i = 0; i < cfg.N; ++i) vxx_ += vx_[i] * vx_[i];
+  for (long i = 0; i < cfg.N; ++i) vxx_ += d_[i].vx * d_[i].vx;
   const double density = cfg.N / (cfg.Lx * cfg.Ly);
   mean_free_time_ = 1.0 / (2.0 * density * kDiameter * std::sqrt(kPi * std::max(cfg.temperature, 1e-300)));
+  // About two events per bucket: a particle has some three events (collision, crossings) per free time.
+  calendar_.reset(static_cast<int>(cfg.N), 0.0, 2.0 * mean_free_time_ / (3.0 * cfg.N));
   if (cfg.periodic_x) {
     for (int i = 0; i < cfg.N; ++i) schedule<false>(i);
   } else {
@@ -72,8 +74,8 @@ void Engine::place_initial(Rng& rng) {
   const long N = cfg_.N;
   const double xlo = cfg_.periodic_x ? -cfg_.Lx / 2 : x_lo_, width = cfg_.periodic_x ? cfg_.Lx : x_hi_ - x_lo_;
   auto put = [&](int i, double x, double y) {
-    x_[i] = x;
-    y_[i] = y;
+    d_[i].x = x;
+    d_[i].y = y;
     insert_in_cell(i);
   };
   // Random sequential insertion, checked on the cell grid; a lattice where it does not finish.
@@ -96,7 +98,7 @@ void Engine::place_initial(Rng& rng) {
           ux = (ux + ncx_) % ncx_;
         }
         for (int j = cell_head_[cell_index(ux, uy)]; j >= 0; j = next_[j]) {
-          double ddx = x - x_[j], ddy = y - y_[j];
+          double ddx = x - d_[j].x, ddy = y - d_[j].y;
           wrap_x(ddx);
           wrap_y(ddy);
           if (ddx * ddx + ddy * ddy < 1.0) {
@@ -121,29 +123,29 @@ void Engine::place_initial(Rng& rng) {
   // Maxwellian velocities, zero total momentum, rescaled to exactly N T.
   double px = 0, py = 0;
   for (long i = 0; i < N; ++i) {
-    vx_[i] = rng.normal();
-    vy_[i] = rng.normal();
-    px += vx_[i];
-    py += vy_[i];
+    d_[i].vx = rng.normal();
+    d_[i].vy = rng.normal();
+    px += d_[i].vx;
+    py += d_[i].vy;
   }
   double ke = 0;
   for (long i = 0; i < N; ++i) {
     if (N > 1) {
-      vx_[i] -= px / N;
-      vy_[i] -= py / N;
+      d_[i].vx -= px / N;
+      d_[i].vy -= py / N;
     }
-    ke += 0.5 * (vx_[i] * vx_[i] + vy_[i] * vy_[i]);
+    ke += 0.5 * (d_[i].vx * d_[i].vx + d_[i].vy * d_[i].vy);
   }
   const double scale = ke > 0 ? std::sqrt(cfg_.temperature * N / ke) : 0.0;
   for (long i = 0; i < N; ++i) {
-    vx_[i] *= scale;
-    vy_[i] *= scale;
+    d_[i].vx *= scale;
+    d_[i].vy *= scale;
   }
 }
 
 void Engine::insert_in_cell(int i) {
-  cx_[i] = std::clamp(static_cast<int>((x_[i] + cfg_.Lx / 2) / cell_w_), 0, ncx_ - 1);
-  cy_[i] = std::clamp(static_cast<int>(y_[i] / cell_h_), 0, ncy_ - 1);
+  cx_[i] = std::clamp(static_cast<int>((d_[i].x + cfg_.Lx / 2) / cell_w_), 0, ncx_ - 1);
+  cy_[i] = std::clamp(static_cast<int>(d_[i].y / cell_h_), 0, ncy_ - 1);
   const int c = cell_index(cx_[i], cy_[i]);
   prev_[i] = -1;
   next_[i] = cell_head_[c];
@@ -172,7 +174,7 @@ template <bool kWalls>
 double Engine::boundary_event(int i, uint8_t& type) const {
   double best = kInf;
   type = kNone;
-  const double x = x_[i], y = y_[i], vx = vx_[i], vy = vy_[i];
+  const double x = d_[i].x, y = d_[i].y, vx = d_[i].vx, vy = d_[i].vy;
   if constexpr (kWalls) {
     if (vx < 0) {
       best = now_ + std::max(0.0, (x_lo_ - x) / vx);
@@ -204,14 +206,14 @@ double Engine::boundary_event(int i, uint8_t& type) const {
 
 template <bool kWalls>
 void Engine::scan_cell(int i, int cell, double& best, int& partner) const {
-  const double x = x_[i], y = y_[i], vx = vx_[i], vy = vy_[i];
+  const double x = d_[i].x, y = d_[i].y, vx = d_[i].vx, vy = d_[i].vy;
   for (int j = cell_head_[cell]; j >= 0; j = next_[j]) {
     if (j == i) continue;
-    const double dtj = now_ - t_[j];
-    double rx = x - (x_[j] + vx_[j] * dtj), ry = y - (y_[j] + vy_[j] * dtj);
+    const double dtj = now_ - d_[j].t;
+    double rx = x - (d_[j].x + d_[j].vx * dtj), ry = y - (d_[j].y + d_[j].vy * dtj);
     if constexpr (!kWalls) wrap_x(rx);
     wrap_y(ry);
-    const double ux = vx - vx_[j], uy = vy - vy_[j];
+    const double ux = vx - d_[j].vx, uy = vy - d_[j].vy;
     const double b = rx * ux + ry * uy;
     if (b >= 0) continue;
     const double u2 = ux * ux + uy * uy, c = rx * rx + ry * ry - kDiameter * kDiameter;
@@ -229,7 +231,8 @@ void Engine::commit_event(int i, double t_boundary, uint8_t boundary_type, doubl
   const bool collision = partner >= 0 && t_coll < t_boundary;
   ev_type_[i] = collision ? static_cast<uint8_t>(kCollision) : boundary_type;
   ev_t_[i] = collision ? t_coll : t_boundary;
-  if (ev_type_[i] != kNone) queue_.push({ev_t_[i], i, ctr_[i]});
+  if (ev_type_[i] != kNone) calendar_.insert(i, ev_t_[i]);
+  else calendar_.remove(i);
 }
 
 template <bool kWalls>
@@ -268,11 +271,11 @@ void Engine::schedule_after_crossing(int i, uint8_t type, int step) {
 
 template <bool kWalls, bool kTC>
 void Engine::collide(int i, int j) {
-  double rx = x_[i] - x_[j], ry = y_[i] - y_[j];
+  double rx = d_[i].x - d_[j].x, ry = d_[i].y - d_[j].y;
   if constexpr (!kWalls) wrap_x(rx);
   wrap_y(ry);
   const double d = std::sqrt(rx * rx + ry * ry), nx = rx / d, ny = ry / d;
-  const double gn = (vx_[i] - vx_[j]) * nx + (vy_[i] - vy_[j]) * ny;
+  const double gn = (d_[i].vx - d_[j].vx) * nx + (d_[i].vy - d_[j].vy) * ny;
   double alpha = cfg_.alpha;
   if constexpr (kTC) {
     if (now_ - t_last_[i] < cfg_.tc || now_ - t_last_[j] < cfg_.tc) {
@@ -282,12 +285,12 @@ void Engine::collide(int i, int j) {
     t_last_[i] = t_last_[j] = now_;
   }
   const double dv = 0.5 * (1.0 + alpha) * gn;
-  vxx_ -= vx_[i] * vx_[i] + vx_[j] * vx_[j];
-  vx_[i] -= dv * nx;
-  vy_[i] -= dv * ny;
-  vx_[j] += dv * nx;
-  vy_[j] += dv * ny;
-  vxx_ += vx_[i] * vx_[i] + vx_[j] * vx_[j];
+  vxx_ -= d_[i].vx * d_[i].vx + d_[j].vx * d_[j].vx;
+  d_[i].vx -= dv * nx;
+  d_[i].vy -= dv * ny;
+  d_[j].vx += dv * nx;
+  d_[j].vy += dv * ny;
+  vxx_ += d_[i].vx * d_[i].vx + d_[j].vx * d_[j].vx;
   const double loss = 0.25 * (1.0 - alpha * alpha) * gn * gn;
   kinetic_ -= loss;
   totals_.collision_loss += loss;
@@ -297,14 +300,14 @@ void Engine::collide(int i, int j) {
 }
 
 void Engine::wall(int i, int side) {
-  x_[i] = side == 0 ? x_lo_ : x_hi_;
-  const double vx0 = vx_[i], e0 = 0.5 * (vx_[i] * vx_[i] + vy_[i] * vy_[i]);
-  (side == 0 ? cfg_.left : cfg_.right).apply(side == 0 ? 1.0 : -1.0, vx_[i], vy_[i], rng_);
-  const double de = 0.5 * (vx_[i] * vx_[i] + vy_[i] * vy_[i]) - e0;
-  vxx_ += vx_[i] * vx_[i] - vx0 * vx0;
+  d_[i].x = side == 0 ? x_lo_ : x_hi_;
+  const double vx0 = d_[i].vx, e0 = 0.5 * (d_[i].vx * d_[i].vx + d_[i].vy * d_[i].vy);
+  (side == 0 ? cfg_.left : cfg_.right).apply(side == 0 ? 1.0 : -1.0, d_[i].vx, d_[i].vy, rng_);
+  const double de = 0.5 * (d_[i].vx * d_[i].vx + d_[i].vy * d_[i].vy) - e0;
+  vxx_ += d_[i].vx * d_[i].vx - vx0 * vx0;
   kinetic_ += de;
   totals_.wall_energy[side] += de;
-  totals_.wall_momentum[side] += std::abs(vx_[i] - vx0);
+  totals_.wall_momentum[side] += std::abs(d_[i].vx - vx0);
   ++totals_.wall_hits[side];
 }
 
@@ -312,20 +315,20 @@ template <bool kWalls>
 void Engine::cross(int i, EventType type) {
   remove_from_cell(i);
   if (type == kCellX) {
-    if (vx_[i] > 0) {
+    if (d_[i].vx > 0) {
       if (++cx_[i] == ncx_) cx_[i] = 0;  // only reachable when x is periodic
-      x_[i] = -cfg_.Lx / 2 + cx_[i] * cell_w_;
+      d_[i].x = -cfg_.Lx / 2 + cx_[i] * cell_w_;
     } else {
       if (--cx_[i] < 0) cx_[i] = ncx_ - 1;
-      x_[i] = -cfg_.Lx / 2 + (cx_[i] + 1) * cell_w_;
+      d_[i].x = -cfg_.Lx / 2 + (cx_[i] + 1) * cell_w_;
     }
   } else {
-    if (vy_[i] > 0) {
+    if (d_[i].vy > 0) {
       if (++cy_[i] == ncy_) cy_[i] = 0;
-      y_[i] = cy_[i] * cell_h_;
+      d_[i].y = cy_[i] * cell_h_;
     } else {
       if (--cy_[i] < 0) cy_[i] = ncy_ - 1;
-      y_[i] = (cy_[i] + 1) * cell_h_;
+      d_[i].y = (cy_[i] + 1) * cell_h_;
     }
   }
   const int c = cell_index(cx_[i], cy_[i]);
@@ -344,19 +347,15 @@ void Engine::run(double t_stop, long max_collisions) {
 
 template <bool kWalls, bool kTC>
 void Engine::run_impl(double t_stop, long max_collisions) {
-  while (!queue_.empty() && totals_.collisions < max_collisions) {
-    const QueueEntry e = queue_.top();
-    if (e.t > t_stop) break;
-    queue_.pop();
-    const int i = e.i;
-    if (e.ctr != ctr_[i]) {
-      ++totals_.stale_events;
-      continue;
-    }
+  while (totals_.collisions < max_collisions) {
+    double te;
+    const int i = calendar_.top(te);
+    if (i < 0 || te > t_stop) break;
+    calendar_.pop(i);
     ++totals_.events;
     // Guards against a run that can no longer advance: the clock stuck (events closer than its
     // resolution) or the gas frozen by cooling without energy input.
-    if (e.t == now_) {
+    if (te == now_) {
       if (++same_time_events_ > 100 * cfg_.N + 1000)
         throw ComputeError(fmt::format("time resolution lost at t = {:.6g}: {} events without the clock advancing "
                                        "(T per particle {:.3g})",
@@ -368,9 +367,9 @@ void Engine::run_impl(double t_stop, long max_collisions) {
       throw ComputeError(fmt::format("the gas has cooled to T = {:.3g} per particle (1e-14 of the initial) at t = "
                                      "{:.6g}: nothing injects energy; the run cannot continue meaningfully",
                                      kinetic_ / cfg_.N, now_));
-    totals_.kinetic_time_integral += kinetic_ * (e.t - now_);
-    totals_.vxx_time_integral += vxx_ * (e.t - now_);
-    now_ = e.t;
+    totals_.kinetic_time_integral += kinetic_ * (te - now_);
+    totals_.vxx_time_integral += vxx_ * (te - now_);
+    now_ = te;
     switch (ev_type_[i]) {
       case kCollision: {
         const int j = coll_partner_[i];
@@ -413,7 +412,7 @@ void Engine::run_impl(double t_stop, long max_collisions) {
       case kCellY: {
         advance(i);
         const uint8_t type = ev_type_[i];
-        const int step = (type == kCellX ? vx_[i] : vy_[i]) > 0 ? 1 : -1;
+        const int step = (type == kCellX ? d_[i].vx : d_[i].vy) > 0 ? 1 : -1;
         cross<kWalls>(i, static_cast<EventType>(type));
         schedule_after_crossing<kWalls>(i, type, step);
         break;
@@ -431,42 +430,54 @@ void Engine::run_impl(double t_stop, long max_collisions) {
 
 double Engine::recomputed_kinetic_energy() const {
   double e = 0;
-  for (long i = 0; i < cfg_.N; ++i) e += 0.5 * (vx_[i] * vx_[i] + vy_[i] * vy_[i]);
+  for (long i = 0; i < cfg_.N; ++i) e += 0.5 * (d_[i].vx * d_[i].vx + d_[i].vy * d_[i].vy);
   return e;
 }
 
 void Engine::momentum(double& px, double& py) const {
   px = py = 0;
-  for (long i = 0; i < cfg_.N; ++i) px += vx_[i], py += vy_[i];
+  for (long i = 0; i < cfg_.N; ++i) px += d_[i].vx, py += d_[i].vy;
 }
 
+// --check: no overlap of i with the disks of its neighbour cells (O(1)), and every 1024 collisions the
+// energy bookkeeping E - E0 = wall input - loss against a recomputation from the velocities (O(N)).
 void Engine::check_invariants(int i) const {
-  for (int j = 0; j < cfg_.N; ++j) {
-    if (j == i) continue;
-    const double dtj = now_ - t_[j];
-    double rx = x_[i] + vx_[i] * (now_ - t_[i]) - (x_[j] + vx_[j] * dtj);
-    double ry = y_[i] + vy_[i] * (now_ - t_[i]) - (y_[j] + vy_[j] * dtj);
-    wrap_x(rx);
-    wrap_y(ry);
-    if (rx * rx + ry * ry < 1.0 - 1e-9)
-      throw ComputeError(fmt::format("--check: disks {} and {} overlap at t = {:.9g} (distance {:.12f})", i, j, now_,
-                                     std::sqrt(rx * rx + ry * ry)));
+  const int c = cell_index(cx_[i], cy_[i]);
+  for (int k = 0; k < nbr_count_[c]; ++k)
+    for (int j = cell_head_[nbr_[9 * c + k]]; j >= 0; j = next_[j]) {
+      if (j == i) continue;
+      double rx = d_[i].x + d_[i].vx * (now_ - d_[i].t) - (d_[j].x + d_[j].vx * (now_ - d_[j].t));
+      double ry = d_[i].y + d_[i].vy * (now_ - d_[i].t) - (d_[j].y + d_[j].vy * (now_ - d_[j].t));
+      wrap_x(rx);
+      wrap_y(ry);
+      if (rx * rx + ry * ry < 1.0 - 1e-9)
+        throw ComputeError(fmt::format("--check: disks {} and {} overlap at t = {:.9g} (distance {:.12f})", i, j,
+                                       now_, std::sqrt(rx * rx + ry * ry)));
+    }
+  if (totals_.collisions % 1024 == 0) {
+    const double e = recomputed_kinetic_energy();
+    const double books = kinetic0_ + totals_.wall_energy[0] + totals_.wall_energy[1] - totals_.collision_loss;
+    const double scale = kinetic0_ + std::abs(totals_.wall_energy[0]) + std::abs(totals_.wall_energy[1]) +
+                         totals_.collision_loss;
+    if (std::abs(e - books) > 1e-9 * scale)
+      throw ComputeError(fmt::format("--check: energy bookkeeping off by {:.3e} (relative) at t = {:.9g}",
+                                     (e - books) / scale, now_));
   }
 }
 
 size_t Engine::memory_bytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  return bytes(x_) + bytes(y_) + bytes(vx_) + bytes(vy_) + bytes(t_) + bytes(t_last_) + bytes(ctr_) + bytes(cx_) +
+  return bytes(d_) + bytes(t_last_) + bytes(ctr_) + bytes(cx_) +
          bytes(cy_) + bytes(cell_head_) + bytes(next_) + bytes(prev_) + bytes(nbr_) + bytes(nbr_count_) +
          bytes(ev_t_) + bytes(ev_type_) + bytes(coll_t_) + bytes(coll_partner_) + bytes(coll_partner_ctr_) +
-         queue_.size() * sizeof(QueueEntry);
+         calendar_.memory_bytes();
 }
 
 double Engine::min_distance() const {
   double best = kInf;
   for (int i = 0; i < cfg_.N; ++i)
     for (int j = i + 1; j < cfg_.N; ++j) {
-      double rx = x_[i] - x_[j], ry = y_[i] - y_[j];
+      double rx = d_[i].x - d_[j].x, ry = d_[i].y - d_[j].y;
       wrap_x(rx);
       wrap_y(ry);
       best = std::min(best, std::sqrt(rx * rx + ry * ry));

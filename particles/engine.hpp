@@ -1,13 +1,13 @@
 // Event-driven engine for smooth inelastic hard disks (DESIGN.md §2): exact collision times, local
 // clocks (a particle's position is stored at its own time), one scheduled event per particle with
-// invalidation counters, a cell grid, and a time-ordered event queue. Walls and the TC model are
+// invalidation counters, a cell grid, and a bucket event calendar (Paul 2007). Walls and the TC model are
 // compile-time choices of the event loop, so a periodic box or a run without TC pays nothing for them.
 #pragma once
 #include <cstdint>
-#include <queue>
 #include <string>
 #include <vector>
 
+#include "particles/event_calendar.hpp"
 #include "particles/rng.hpp"
 #include "particles/wall_law.hpp"
 
@@ -54,11 +54,11 @@ class Engine {
   const EngineTotals& totals() const { return totals_; }
   const EngineConfig& config() const { return cfg_; }
   double mean_free_time() const { return mean_free_time_; }
-  // Positions at the engine time (after run()).
-  const std::vector<double>& x() const { return x_; }
-  const std::vector<double>& y() const { return y_; }
-  const std::vector<double>& vx() const { return vx_; }
-  const std::vector<double>& vy() const { return vy_; }
+  // Disk i at the engine time (after run()).
+  double x(long i) const { return d_[i].x; }
+  double y(long i) const { return d_[i].y; }
+  double vx(long i) const { return d_[i].vx; }
+  double vy(long i) const { return d_[i].vy; }
   // Smallest centre distance among all pairs (O(N) with the grid); for tests and --check.
   double min_distance() const;
   // Bytes held by the engine's arrays, cell grid and event queue.
@@ -66,12 +66,6 @@ class Engine {
 
  private:
   enum EventType : uint8_t { kNone, kCollision, kWallLeft, kWallRight, kCellX, kCellY };
-  struct QueueEntry {
-    double t;
-    int32_t i;
-    uint32_t ctr;
-    bool operator>(const QueueEntry& o) const { return t > o.t || (t == o.t && i > o.i); }
-  };
 
   template <bool kWalls, bool kTC>
   void run_impl(double t_stop, long max_collisions);
@@ -92,10 +86,11 @@ class Engine {
 
   void place_initial(Rng& rng);
   void advance(int i) {
-    const double dt = now_ - t_[i];
-    x_[i] += vx_[i] * dt;
-    y_[i] += vy_[i] * dt;
-    t_[i] = now_;
+    Disk& d = d_[i];
+    const double dt = now_ - d.t;
+    d.x += d.vx * dt;
+    d.y += d.vy * dt;
+    d.t = now_;
   }
   int cell_index(int cx, int cy) const { return cy * ncx_ + cx; }
   void insert_in_cell(int i);
@@ -110,7 +105,13 @@ class Engine {
   double x_lo_, x_hi_;      // reachable centre range (walls) or box [-Lx/2, Lx/2) (periodic)
   double cell_w_, cell_h_;  // cell sizes >= one diameter
   int ncx_, ncy_;
-  std::vector<double> x_, y_, vx_, vy_, t_, t_last_;
+  // Position (at the disk's own time t), velocity and local clock together: one cache line per disk
+  // for the neighbour scans.
+  struct Disk {
+    double x = 0, y = 0, vx = 0, vy = 0, t = 0;
+  };
+  std::vector<Disk> d_;
+  std::vector<double> t_last_;
   std::vector<uint32_t> ctr_;
   std::vector<int> cx_, cy_;
   std::vector<int> cell_head_, next_, prev_;
@@ -121,7 +122,7 @@ class Engine {
   std::vector<double> coll_t_;
   std::vector<int> coll_partner_;
   std::vector<uint32_t> coll_partner_ctr_;
-  std::priority_queue<QueueEntry, std::vector<QueueEntry>, std::greater<QueueEntry>> queue_;
+  EventCalendar calendar_;
   double kinetic_ = 0.0, kinetic0_ = 0.0, mean_free_time_ = 0.0;
   double vxx_ = 0.0;  // sum_i v_x,i^2, kept with the events
   EngineTotals totals_;

@@ -99,13 +99,13 @@ TEST(Engine, SameSeedSameBits) {
   b.run(50.0, 1L << 40);
   ASSERT_EQ(a.totals().collisions, b.totals().collisions);
   for (long i = 0; i < c.N; ++i) {
-    ASSERT_EQ(a.x()[i], b.x()[i]);
-    ASSERT_EQ(a.vy()[i], b.vy()[i]);
+    ASSERT_EQ(a.x(i), b.x(i));
+    ASSERT_EQ(a.vy(i), b.vy(i));
   }
   c.seed = 8;
   Engine d(c);
   d.run(50.0, 1L << 40);
-  EXPECT_NE(a.x()[0], d.x()[0]);
+  EXPECT_NE(a.x(0), d.x(0));
 }
 
 TEST(Engine, DenseStronglyInelasticNeedsTC) {
