@@ -1,6 +1,6 @@
 // `granflux simulate SCENE.toml`: event-driven run with global diagnostics (time series in HDF5, a
-// progress line on stderr, a summary on stdout). SIGINT/SIGTERM stop after the current chunk and keep
-// everything measured so far.
+// progress line on stderr, a summary on stdout). Checkpoints every few samples; SIGINT/SIGTERM stop
+// after the current sample and keep everything; --resume continues a run bit for bit.
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -27,7 +27,7 @@ std::atomic<int> g_signal{0};
 extern "C" void on_signal(int s) { g_signal = s; }
 
 struct SimulateArgs {
-  std::string scene, output;
+  std::string scene, output, resume;
   std::vector<std::string> sets;
   bool json = false, check = false;
 };
@@ -76,29 +76,65 @@ struct Series {
     px.push_back(x);
     py.push_back(y);
   }
+  std::vector<std::pair<const char*, std::vector<double>*>> fields() {
+    return {{"time", &time}, {"kinetic_energy_per_particle", &ke}, {"collisions", &collisions},
+            {"wall_energy_left", &wall_left}, {"wall_energy_right", &wall_right}, {"collisional_loss", &loss},
+            {"momentum_x", &px}, {"momentum_y", &py}};
+  }
 };
+
+// Everything a resumed run needs, in one group: the engine state and the time series so far.
+void write_checkpoint(H5File& f, const Engine& e, Series& series) {
+  f.write("/checkpoint/engine_state", e.state(), "", "granflux engine state (see Engine::state)");
+  for (auto& [name, v] : series.fields()) f.write(std::string("/checkpoint/series/") + name, *v);
+  f.attr("/checkpoint", "time", e.time());
+  f.attr("/checkpoint", "collisions", e.totals().collisions);
+}
+
+void write_checkpoint_file(const std::string& path, const Scene& scene, const Engine& e, Series& series) {
+  const std::string tmp = path + ".tmp";
+  {
+    H5File f(tmp, H5File::Mode::Create);
+    write_scene_and_program(f, scene);
+    write_checkpoint(f, e, series);
+  }
+  std::filesystem::rename(tmp, path);  // atomic: a crash never leaves a half-written checkpoint
+}
 
 int run_simulate(const SimulateArgs& a) {
   Scene scene = load_scene(a.scene, a.sets);
   const std::string out = a.output.empty() ? std::filesystem::path(a.scene).stem().string() + "_run.h5" : a.output;
   EngineConfig cfg = engine_config(scene, a.check);
   Engine engine(cfg);
+  Series series;
+  if (!a.resume.empty()) {
+    H5File in(a.resume, H5File::Mode::Read);
+    if (!in.exists("/checkpoint/engine_state"))
+      throw InputError(fmt::format("--resume {}: the file holds no /checkpoint group", a.resume));
+    engine.restore(in.read("/checkpoint/engine_state"));
+    for (auto& [name, v] : series.fields()) *v = in.read(std::string("/checkpoint/series/") + name);
+  } else {
+    series.sample(engine);
+  }
   const double t_end = scene.simulation.time > 0 ? scene.simulation.time : std::numeric_limits<double>::infinity();
   const long max_coll = scene.simulation.collisions;
   const double dt_sample =
       scene.simulation.sample_interval > 0 ? scene.simulation.sample_interval : 100.0 * engine.mean_free_time();
+  const std::string checkpoint_path = out + ".checkpoint";
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   const bool tty = isatty(STDERR_FILENO);
-  Series series;
-  series.sample(engine);
   const std::clock_t c0 = std::clock();
+  const long coll0 = engine.totals().collisions;
   auto wall0 = std::chrono::steady_clock::now(), last_print = wall0;
   std::string stopped = "finished";
-  while (engine.totals().collisions < max_coll && engine.time() < t_end) {
-    engine.run(std::min(t_end, engine.time() + dt_sample), max_coll);
+  // Stops are taken only at sample boundaries, so that a resumed run follows the same chunks as an
+  // uninterrupted one and continues bit for bit.
+  for (long chunk = 1; engine.totals().collisions < max_coll && engine.time() < t_end; ++chunk) {
+    engine.run(std::min(t_end, engine.time() + dt_sample), std::numeric_limits<long>::max());
     series.sample(engine);
+    if (chunk % scene.simulation.checkpoint_every == 0) write_checkpoint_file(checkpoint_path, scene, engine, series);
     if (g_signal) {
       stopped = g_signal == SIGINT ? "interrupted (SIGINT)" : "terminated (SIGTERM)";
       break;
@@ -108,8 +144,8 @@ int run_simulate(const SimulateArgs& a) {
       last_print = now;
       const double el = std::chrono::duration<double>(now - wall0).count();
       const double done = static_cast<double>(engine.totals().collisions) / max_coll;
-      const double rate = engine.totals().collisions / std::max(el, 1e-9);
-      const double eta = done > 0 ? el * (1 - done) / done : 0.0;
+      const double rate = (engine.totals().collisions - coll0) / std::max(el, 1e-9);
+      const double eta = rate > 0 ? (max_coll - engine.totals().collisions) / rate : 0.0;
       if (tty) {
         const int w = 30, filled = static_cast<int>(w * std::min(done, 1.0));
         fmt::print(stderr, "\r[{}{}] {:5.1f}%  {:.3g} coll/s  t = {:.4g}  ETA {:.0f} s ", std::string(filled, '#'),
@@ -139,7 +175,7 @@ int run_simulate(const SimulateArgs& a) {
   j["stopped"] = stopped;
   j["collisions"] = t.collisions;
   j["cpu_seconds"] = cpu;
-  j["collisions_per_second"] = cpu > 0 ? t.collisions / cpu : 0.0;
+  j["collisions_per_second"] = cpu > 0 ? (t.collisions - coll0) / cpu : 0.0;
   j["time"] = engine.time();
   j["kinetic_energy_per_particle"] = engine.kinetic_energy() / scene.N;
   j["mean_kinetic_energy_per_particle"] = NT / scene.N;
@@ -171,7 +207,10 @@ int run_simulate(const SimulateArgs& a) {
     f.attr("/simulation", "pressure", pressure);
     f.attr("/simulation", "collisions", t.collisions);
     f.attr("/simulation", "tc", cfg.tc);
+    write_checkpoint(f, engine, series);
   }
+  std::error_code ec;
+  std::filesystem::remove(checkpoint_path, ec);  // the result file holds the final checkpoint
   if (a.json) {
     fmt::print("{}\n", j.dump(2));
   } else {
@@ -199,7 +238,8 @@ std::function<int()> add_simulate(CLI::App& app) {
   cmd->add_option("SCENE", args->scene, "Scene file (TOML)")->required();
   cmd->add_option("-o,--output", args->output, "HDF5 result file (default: <scene name>_run.h5)");
   cmd->add_option("--set", args->sets, "Override a scene value, KEY=VALUE with a dotted key (repeatable)");
-  cmd->add_flag("--check", args->check, "Check for overlaps after every collision (slow)");
+  cmd->add_flag("--check", args->check, "Check overlaps after every collision and the energy bookkeeping");
+  cmd->add_option("--resume", args->resume, "Continue the run saved in this file (its /checkpoint group)");
   cmd->add_flag("--json", args->json, "Print the summary as one JSON object on stdout");
   return [cmd, args]() -> int {
     if (!cmd->parsed()) return -1;

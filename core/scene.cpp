@@ -296,6 +296,9 @@ Scene parse_scene(const std::string& text, const std::string& origin, const std:
   require(s.simulation.sample_interval >= 0.0, "simulation.sample_interval", s.simulation.sample_interval,
           ">= 0 (0 = automatic)");
   s.simulation.check = sim.boolean("check", false);
+  s.simulation.checkpoint_every = sim.integer("checkpoint_every", 100);
+  require(s.simulation.checkpoint_every >= 1, "simulation.checkpoint_every",
+          static_cast<double>(s.simulation.checkpoint_every), "integer >= 1 (samples between checkpoints)");
   sim.reject_unknown();
 
   top.reject_unknown();

@@ -58,6 +58,7 @@ struct SimulationSpec {
   double tc = -1.0;             // TC model duration; < 0 = automatic (1e-4 mean free times), 0 = off
   double sample_interval = 0.0; // time between diagnostics samples; 0 = 100 mean free times
   bool check = false;           // invariant checks during the run
+  long checkpoint_every = 100;  // samples between checkpoints
 };
 
 struct Scene {

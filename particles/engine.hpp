@@ -61,6 +61,10 @@ class Engine {
   double vy(long i) const { return d_[i].vy; }
   // Smallest centre distance among all pairs (O(N) with the grid); for tests and --check.
   double min_distance() const;
+  // The complete dynamic state as numbers (integers are exact in a double below 2^53), for checkpoints:
+  // restoring it into an engine built from the same configuration continues the run bit for bit.
+  std::vector<double> state() const;
+  void restore(const std::vector<double>& state);
   // Bytes held by the engine's arrays, cell grid and event queue.
   size_t memory_bytes() const;
 
@@ -98,6 +102,8 @@ class Engine {
   void wrap_y(double& dy) const;
   void wrap_x(double& dx) const;
   void check_invariants(int i) const;
+  template <class Archive>
+  void serialize(Archive& a);
 
   EngineConfig cfg_;
   Rng rng_;

@@ -44,6 +44,11 @@ bad "simulate tiny Ly" "system.Ly" simulate "$SRC/examples/fig2.toml" -o "$T/b.h
 pid=$!; sleep 1; kill -INT $pid; wait $pid; rc=$?
 check "SIGINT stops with 130" '[ $rc -eq 130 ]'
 check "SIGINT keeps the file" "/usr/bin/python3 -c 'import h5py,sys; s=h5py.File(\"$T/i.h5\")[\"/simulation\"].attrs[\"stopped\"]; s=s.decode() if isinstance(s, bytes) else s; sys.exit(0 if \"SIGINT\" in s else 1)'"
+"$G" simulate "$SRC/examples/fig2.toml" -o "$T/A.h5" --set simulation.collisions=200000 >/dev/null 2>&1
+"$G" simulate "$SRC/examples/fig2.toml" -o "$T/B1.h5" --set simulation.collisions=100000 >/dev/null 2>&1
+"$G" simulate "$SRC/examples/fig2.toml" -o "$T/B2.h5" --resume "$T/B1.h5" --set simulation.collisions=200000 >/dev/null 2>&1
+check "resumed run equals the uninterrupted one bit for bit" "/usr/bin/python3 -c 'import h5py,numpy as np,sys; a=h5py.File(\"$T/A.h5\"); b=h5py.File(\"$T/B2.h5\"); sys.exit(0 if all(np.array_equal(a[k][()], b[k][()]) for k in (\"/checkpoint/engine_state\", \"/simulation/timeseries/kinetic_energy_per_particle\", \"/simulation/timeseries/time\")) else 1)'"
+bad "resume from a file without checkpoint" "checkpoint" simulate "$SRC/examples/fig2.toml" -o "$T/b.h5" --resume "$T/a.h5"
 "$G" solve --help >/dev/null 2>&1; check "solve --help" '[ $? -eq 0 ]'
 "$G" simulate --help >/dev/null 2>&1; check "simulate --help" '[ $? -eq 0 ]'
 rm -rf "$T"

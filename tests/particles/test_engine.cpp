@@ -171,3 +171,24 @@ TEST(Engine, CoolingWithoutInputStopsWithAMessage) {
     EXPECT_TRUE(m.find("cooled") != std::string::npos || m.find("time resolution") != std::string::npos) << m;
   }
 }
+
+// A restored state continues bit for bit like the run it was taken from.
+TEST(Engine, RestoredStateContinuesBitForBit) {
+  EngineConfig c = box(256, 20, 25, 0.9, false);
+  c.left = {WallLawKind::Sawtooth, 0.19, 0.0};
+  c.right = {WallLawKind::Thermal, 0.0, 0.02};  // exercises the random stream too
+  c.tc = 1e-5;
+  Engine a(c);
+  a.run(40.0, 1L << 40);
+  const std::vector<double> saved = a.state();
+  a.run(80.0, 1L << 40);
+  Engine b(c);
+  b.restore(saved);
+  b.run(80.0, 1L << 40);
+  EXPECT_EQ(a.state(), b.state());
+  EXPECT_GT(b.totals().collisions, 0);
+  EngineConfig other = c;
+  other.N = 200;
+  Engine wrong(other);
+  EXPECT_THROW(wrong.restore(saved), InputError);
+}
