@@ -1,0 +1,108 @@
+// The engine's dynamic state as an exact vector of numbers (checkpoints): one serialize() defines the
+// field order for saving and loading, so a restored engine continues bit for bit.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <type_traits>
+
+#include "core/error.hpp"
+#include "core/units.hpp"
+#include "particles/engine.hpp"
+
+namespace granflux {
+
+namespace {
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+}
+
+namespace {
+// One field order for saving and loading: serialize() walks it with either archive.
+// Infinite times ("no event", "never collided") are stored as +-1e308 so that the state stays finite.
+constexpr double kStoredInfinity = 1e308;
+struct SaveArchive {
+  std::vector<double> out;
+  void operator()(double& v) { out.push_back(std::isinf(v) ? std::copysign(kStoredInfinity, v) : v); }
+  template <class T>
+  void operator()(T& v) requires std::is_integral_v<T> { out.push_back(static_cast<double>(v)); }
+  void operator()(uint64_t& v) {
+    out.push_back(static_cast<double>(v >> 32));
+    out.push_back(static_cast<double>(v & 0xffffffffULL));
+  }
+  template <class T>
+  void operator()(std::vector<T>& v) {
+    out.push_back(static_cast<double>(v.size()));
+    for (auto& x : v) (*this)(x);
+  }
+};
+struct LoadArchive {
+  const std::vector<double>& in;
+  size_t pos = 0;
+  double next() {
+    if (pos >= in.size()) throw InputError("checkpoint: state vector is shorter than this engine's state");
+    return in[pos++];
+  }
+  void operator()(double& v) {
+    v = next();
+    if (std::abs(v) >= kStoredInfinity) v = std::copysign(kInfinity, v);
+  }
+  template <class T>
+  void operator()(T& v) requires std::is_integral_v<T> { v = static_cast<T>(next()); }
+  void operator()(uint64_t& v) {
+    const uint64_t hi = static_cast<uint64_t>(next()), lo = static_cast<uint64_t>(next());
+    v = (hi << 32) | lo;
+  }
+  template <class T>
+  void operator()(std::vector<T>& v) {
+    const size_t n = static_cast<size_t>(next());
+    if (n != v.size()) throw InputError("checkpoint: array sizes do not match the scene (N or box changed?)");
+    for (auto& x : v) (*this)(x);
+  }
+};
+}  // namespace
+
+template <class Archive>
+void Engine::serialize(Archive& a) {
+  double version = 1.0;
+  a(version);
+  if (version != 1.0) throw InputError(fmt::format("checkpoint: state version {} is not supported (1)", version));
+  a(now_), a(kinetic_), a(kinetic0_), a(vxx_), a(mean_free_time_), a(watch_time_), a(watch_collisions_);
+  a(same_time_events_);
+  a(totals_.collisions), a(totals_.elastic_tc_collisions), a(totals_.events), a(totals_.stale_events);
+  for (int s = 0; s < 2; ++s) a(totals_.wall_hits[s]), a(totals_.wall_energy[s]), a(totals_.wall_momentum[s]);
+  a(totals_.collision_loss), a(totals_.virial), a(totals_.virial_xx), a(totals_.kinetic_time_integral);
+  a(totals_.vxx_time_integral);
+  uint64_t rs[4];
+  for (int k = 0; k < 4; ++k) rs[k] = rng_.state()[k];
+  for (auto& w : rs) a(w);
+  rng_.set_state(rs);
+  std::vector<double> disks(5 * d_.size());
+  for (size_t i = 0; i < d_.size(); ++i) {
+    disks[5 * i] = d_[i].x, disks[5 * i + 1] = d_[i].y, disks[5 * i + 2] = d_[i].vx, disks[5 * i + 3] = d_[i].vy;
+    disks[5 * i + 4] = d_[i].t;
+  }
+  a(disks);
+  for (size_t i = 0; i < d_.size(); ++i)
+    d_[i] = {disks[5 * i], disks[5 * i + 1], disks[5 * i + 2], disks[5 * i + 3], disks[5 * i + 4]};
+  a(t_last_), a(ctr_), a(cx_), a(cy_), a(cell_head_), a(next_), a(prev_);
+  a(ev_t_), a(ev_type_), a(coll_t_), a(coll_partner_), a(coll_partner_ctr_);
+}
+
+std::vector<double> Engine::state() const {
+  SaveArchive a;
+  const_cast<Engine*>(this)->serialize(a);  // the save archive only reads the fields
+  return a.out;
+}
+
+void Engine::restore(const std::vector<double>& state) {
+  LoadArchive a{state};
+  serialize(a);
+  if (a.pos != state.size()) throw InputError("checkpoint: state vector is longer than this engine's state");
+  // The calendar holds no information beyond the pending event times: rebuild it.
+  calendar_.reset(static_cast<int>(cfg_.N), now_, 2.0 * mean_free_time_ / (3.0 * cfg_.N));
+  for (int i = 0; i < cfg_.N; ++i)
+    if (ev_type_[i] != kNone) calendar_.insert(i, ev_t_[i]);
+}
+
+}  // namespace granflux
