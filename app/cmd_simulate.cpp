@@ -10,6 +10,8 @@
 #include <ctime>
 #include <filesystem>
 #include <limits>
+#include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
@@ -17,7 +19,11 @@
 #include "continuum/result_file.hpp"
 #include "core/error.hpp"
 #include "core/units.hpp"
+#include "app/observables_output.hpp"
 #include "particles/engine.hpp"
+#include "particles/measurement.hpp"
+#include "particles/profiles.hpp"
+#include "particles/warmup.hpp"
 
 namespace granflux::app {
 
@@ -83,22 +89,106 @@ struct Series {
   }
 };
 
+bool symmetric_driving(const Scene& s) {
+  return s.left.kind == s.right.kind && s.left.kind != WallKind::Periodic && s.v_left() == s.v_right() &&
+         s.left.temperature == s.right.temperature;
+}
+
+MeasurementConfig measurement_config(const Scene& s) {
+  const MeasureSpec& m = s.measure;
+  MeasurementConfig c;
+  c.N = s.N, c.Lx = s.Lx, c.Ly = s.Ly;
+  c.periodic = s.left.kind == WallKind::Periodic;
+  c.stripes = static_cast<int>(std::max(1L, std::lround(s.Lx / m.stripe_width)));
+  c.flight = m.wants("n") || m.wants("T") || m.wants("u") || m.wants("q_kin") || m.wants("p_xx") ||
+             m.wants("histograms");
+  c.collisional = m.wants("q_int") || m.wants("zeta") || m.wants("p_xx");
+  if (m.wants("histograms"))
+    for (long k : m.histogram_stripes) c.histogram_stripes.push_back(static_cast<int>(k));
+  c.histogram_bins = static_cast<int>(m.histogram_bins);
+  c.histogram_vmax = m.histogram_vmax;
+  c.v_left = s.v_left(), c.v_right = s.v_right();
+  return c;
+}
+
+// The measurement side of a run: warm-up (given or detected), then observers attached and one block per
+// sample interval, optionally until a target accuracy is reached.
+struct MeasureControl {
+  std::unique_ptr<Measurement> m;
+  DriftTest drift;
+  bool measuring = false;
+  double warmup_end = 0, last_kinetic_integral = 0, last_time = 0;
+  WarmupInfo info;
+  BlockEstimate target;
+  bool target_reached = false;
+};
+
 // Everything a resumed run needs, in one group: the engine state and the time series so far.
-void write_checkpoint(H5File& f, const Engine& e, Series& series) {
+void write_checkpoint(H5File& f, const Engine& e, Series& series, const MeasureControl* mc) {
   f.write("/checkpoint/engine_state", e.state(), "", "granflux engine state (see Engine::state)");
+  if (mc) {
+    f.write("/checkpoint/measure/drift_history", mc->drift.history());
+    f.write("/checkpoint/measure/control", {mc->measuring ? 1.0 : 0.0, mc->warmup_end, mc->last_kinetic_integral,
+                                             mc->last_time});
+    f.attr("/checkpoint/measure", "warmup_method", mc->info.method);
+    if (mc->measuring) f.write("/checkpoint/measure/state", mc->m->state());
+  }
   for (auto& [name, v] : series.fields()) f.write(std::string("/checkpoint/series/") + name, *v);
   f.attr("/checkpoint", "time", e.time());
   f.attr("/checkpoint", "collisions", e.totals().collisions);
 }
 
-void write_checkpoint_file(const std::string& path, const Scene& scene, const Engine& e, Series& series) {
+void write_checkpoint_file(const std::string& path, const Scene& scene, const Engine& e, Series& series,
+                           const MeasureControl* mc) {
   const std::string tmp = path + ".tmp";
   {
     H5File f(tmp, H5File::Mode::Create);
     write_scene_and_program(f, scene);
-    write_checkpoint(f, e, series);
+    write_checkpoint(f, e, series, mc);
   }
   std::filesystem::rename(tmp, path);  // atomic: a crash never leaves a half-written checkpoint
+}
+
+// One sample interval of the measurement: warm-up test or a new block, and the accuracy target. Returns
+// false when the target accuracy has been reached.
+bool step_measurement(MeasureControl& mc, const Scene& scene, Engine& engine, long max_coll, double t_end, long chunk) {
+  const MeasureSpec& spec = scene.measure;
+  if (!mc.measuring) {
+    const double integral = engine.totals().kinetic_time_integral, dt = engine.time() - mc.last_time;
+    const double mean = dt > 0 ? (integral - mc.last_kinetic_integral) / (dt * engine.size()) : 0.0;
+    mc.last_kinetic_integral = integral, mc.last_time = engine.time();
+    bool begin = false;
+    if (!spec.warmup_auto) {
+      begin = engine.time() >= spec.warmup;
+      mc.info.method = "given";
+    } else if (mc.drift.add(mean)) {
+      begin = true;
+      mc.info.method = "drift test";
+    } else if (2 * engine.totals().collisions >= max_coll || 2 * engine.time() >= t_end) {
+      begin = true;
+      mc.info.method = "not detected (forced at half the budget)";
+      fmt::print(stderr, "granflux simulate: warning: no stationary state detected by the drift test in half the "
+                         "budget; measuring from t = {:.6g} anyway\n",
+                 engine.time());
+    }
+    if (begin) {
+      mc.measuring = true;
+      mc.warmup_end = engine.time();
+      mc.m->start(engine);
+      engine.set_observer(mc.m.get());
+    }
+    return true;
+  }
+  mc.m->end_block(engine);
+  if (spec.target != "none" && mc.m->blocks().blocks() >= 32 && chunk % 8 == 0) {
+    mc.target = target_estimate(*mc.m, spec.target);
+    const double rel = mc.target.error / std::max(std::abs(mc.target.value), 1e-300);
+    if (mc.target.converged && rel < spec.target_rel_error) {
+      mc.target_reached = true;
+      return false;
+    }
+  }
+  return true;
 }
 
 int run_simulate(const SimulateArgs& a) {
@@ -107,19 +197,44 @@ int run_simulate(const SimulateArgs& a) {
   EngineConfig cfg = engine_config(scene, a.check);
   Engine engine(cfg);
   Series series;
+  std::unique_ptr<MeasureControl> mc;
+  if (scene.measure.enabled) {
+    mc = std::make_unique<MeasureControl>();
+    mc->m = std::make_unique<Measurement>(measurement_config(scene));
+  }
   if (!a.resume.empty()) {
     H5File in(a.resume, H5File::Mode::Read);
     if (!in.exists("/checkpoint/engine_state"))
       throw InputError(fmt::format("--resume {}: the file holds no /checkpoint group", a.resume));
     engine.restore(in.read("/checkpoint/engine_state"));
     for (auto& [name, v] : series.fields()) *v = in.read(std::string("/checkpoint/series/") + name);
+    if (mc) {
+      if (!in.exists("/checkpoint/measure/control"))
+        throw InputError(fmt::format("--resume {}: the run measured nothing, but the scene has [measure]", a.resume));
+      const std::vector<double> ctl = in.read("/checkpoint/measure/control");
+      mc->measuring = ctl.at(0) > 0, mc->warmup_end = ctl.at(1), mc->last_kinetic_integral = ctl.at(2);
+      mc->last_time = ctl.at(3);
+      mc->info.method = in.read_attr_string("/checkpoint/measure", "warmup_method");
+      mc->drift.restore(in.read("/checkpoint/measure/drift_history"));
+      if (mc->measuring) {
+        mc->m->restore(in.read("/checkpoint/measure/state"));
+        engine.set_observer(mc->m.get());
+      }
+    } else if (in.exists("/checkpoint/measure/control")) {
+      throw InputError(fmt::format("--resume {}: the run measured profiles, but the scene has no [measure]", a.resume));
+    }
   } else {
     series.sample(engine);
   }
   const double t_end = scene.simulation.time > 0 ? scene.simulation.time : std::numeric_limits<double>::infinity();
   const long max_coll = scene.simulation.collisions;
-  const double dt_sample =
-      scene.simulation.sample_interval > 0 ? scene.simulation.sample_interval : 100.0 * engine.mean_free_time();
+  // Measurements use shorter sample intervals: each is one block of the error analysis.
+  const double dt_sample = scene.simulation.sample_interval > 0 ? scene.simulation.sample_interval
+                                                                : (mc ? 20.0 : 100.0) * engine.mean_free_time();
+  if (mc && a.resume.empty()) {
+    mc->drift = DriftTest(std::max(10, static_cast<int>(std::ceil(500.0 * engine.mean_free_time() / dt_sample))));
+    mc->last_time = engine.time();
+  }
   const std::string checkpoint_path = out + ".checkpoint";
 
   std::signal(SIGINT, on_signal);
@@ -132,9 +247,15 @@ int run_simulate(const SimulateArgs& a) {
   // Stops are taken only at sample boundaries, so that a resumed run follows the same chunks as an
   // uninterrupted one and continues bit for bit.
   for (long chunk = 1; engine.totals().collisions < max_coll && engine.time() < t_end; ++chunk) {
-    engine.run(std::min(t_end, engine.time() + dt_sample), std::numeric_limits<long>::max());
+    double t_next = std::min(t_end, engine.time() + dt_sample);
+    if (mc && !mc->measuring && !scene.measure.warmup_auto && engine.time() < scene.measure.warmup)
+      t_next = std::min(t_next, scene.measure.warmup);
+    engine.run(t_next, std::numeric_limits<long>::max());
     series.sample(engine);
-    if (chunk % scene.simulation.checkpoint_every == 0) write_checkpoint_file(checkpoint_path, scene, engine, series);
+    if (mc && !step_measurement(*mc, scene, engine, max_coll, t_end, chunk)) stopped = "target accuracy reached";
+    if (chunk % scene.simulation.checkpoint_every == 0)
+      write_checkpoint_file(checkpoint_path, scene, engine, series, mc.get());
+    if (stopped != "finished") break;
     if (g_signal) {
       stopped = g_signal == SIGINT ? "interrupted (SIGINT)" : "terminated (SIGTERM)";
       break;
@@ -189,6 +310,7 @@ int run_simulate(const SimulateArgs& a) {
   j["tc"] = cfg.tc;
   j["tc_elastic_collisions"] = t.elastic_tc_collisions;
   j["seed"] = cfg.seed;
+  std::optional<MeasuredProfiles> measured;
   {
     H5File f(out, H5File::Mode::Create);
     write_scene_and_program(f, scene);
@@ -207,7 +329,33 @@ int run_simulate(const SimulateArgs& a) {
     f.attr("/simulation", "pressure", pressure);
     f.attr("/simulation", "collisions", t.collisions);
     f.attr("/simulation", "tc", cfg.tc);
-    write_checkpoint(f, engine, series);
+    if (mc) {
+      mc->info.duration = mc->warmup_end;
+      if (mc->measuring && mc->m->blocks().blocks() > 0) {
+        measured = analyse_measurement(*mc->m, {symmetric_driving(scene), true});
+        write_observables(f, *measured, scene.measure, mc->info);
+      } else {
+        fmt::print(stderr, "granflux simulate: warning: the run ended before the measurement began (warm-up {}); "
+                           "no /observables written\n",
+                   mc->measuring ? "done, no complete block" : "not finished");
+      }
+    }
+    write_checkpoint(f, engine, series, mc.get());
+  }
+  if (mc && scene.measure.target != "none") {
+    if (measured) mc->target = target_estimate(*mc->m, scene.measure.target);
+    j["target"] = scene.measure.target;
+    j["target_rel_error"] = scene.measure.target_rel_error;
+    j["target_value"] = mc->target.value;
+    j["target_error"] = mc->target.error;
+    j["reached_rel_error"] = mc->target.error / std::max(std::abs(mc->target.value), 1e-300);
+    j["target_reached"] = mc->target_reached;
+  }
+  if (measured) {
+    j["measure_blocks"] = measured->blocks;
+    j["warmup"] = mc->info.method;
+    j["warmup_duration"] = mc->info.duration;
+    for (const auto& c : measured->checks) j["checks"][c.name] = {{"pass", c.pass}, {"max_abs_z", c.max_abs_z}};
   }
   std::error_code ec;
   std::filesystem::remove(checkpoint_path, ec);  // the result file holds the final checkpoint
@@ -225,6 +373,11 @@ int run_simulate(const SimulateArgs& a) {
     fmt::print("  collisional loss      {:.6g} per length and time\n", j["collisional_loss_rate"].get<double>());
     fmt::print("  pressure (virial)     {:.6g}\n", pressure);
     fmt::print("  energy bookkeeping    {:.2e} (relative)\n", residual);
+    if (measured) print_measurement_table(*measured, mc->info);
+    if (mc && scene.measure.target != "none")
+      fmt::print("  target {}: {:.6g} ± {:.2g} (relative {:.3g}, asked {:.3g}) {}, at {} collisions, {:.2f} s CPU\n",
+                 scene.measure.target, mc->target.value, mc->target.error, j["reached_rel_error"].get<double>(),
+                 scene.measure.target_rel_error, mc->target_reached ? "reached" : "NOT reached", t.collisions, cpu);
   }
   fmt::print(stderr, "granflux simulate: wrote {}\n", out);
   return g_signal ? 130 : 0;

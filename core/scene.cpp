@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -22,6 +23,14 @@ const char* to_string(WallKind k) {
     case WallKind::Periodic: return "periodic";
   }
   return "?";
+}
+
+const std::vector<std::string>& observer_names() {
+  static const std::vector<std::string> names = {"n", "T", "u", "q_kin", "q_int", "zeta", "p_xx", "histograms"};
+  return names;
+}
+bool MeasureSpec::wants(const std::string& o) const {
+  return std::find(observers.begin(), observers.end(), o) != observers.end();
 }
 
 double Scene::phi0() const { return static_cast<double>(N) * kPi * kDiameter * kDiameter / (4.0 * Lx * Ly); }
@@ -82,6 +91,36 @@ class TableReader {
     throw InputError(fmt::format("scene: key '{}' = \"{}\" is not allowed (allowed: {})", key(k), *v,
                                  fmt::join(allowed, ", ")));
   }
+  // A list of strings, or one string standing for a list ("paper", "all").
+  std::vector<std::string> strings(const std::string& k) {
+    const toml::node* n = get(k);
+    std::vector<std::string> out;
+    if (!n) return out;
+    if (auto v = n->value_exact<std::string>()) return {*v};
+    const toml::array* a = n->as_array();
+    if (!a) throw InputError(fmt::format("scene: key '{}' must be a list of strings, got {}", key(k), describe(*n)));
+    for (const auto& e : *a) {
+      auto v = e.value_exact<std::string>();
+      if (!v) throw InputError(fmt::format("scene: key '{}' must be a list of strings, got {}", key(k), describe(e)));
+      out.push_back(*v);
+    }
+    return out;
+  }
+  std::vector<long> integers(const std::string& k) {
+    const toml::node* n = get(k);
+    std::vector<long> out;
+    if (!n) return out;
+    const toml::array* a = n->as_array();
+    if (!a) throw InputError(fmt::format("scene: key '{}' must be a list of integers, got {}", key(k), describe(*n)));
+    for (const auto& e : *a) {
+      auto v = e.value_exact<int64_t>();
+      if (!v) throw InputError(fmt::format("scene: key '{}' must be a list of integers, got {}", key(k), describe(e)));
+      out.push_back(static_cast<long>(*v));
+    }
+    return out;
+  }
+  const toml::node* raw(const std::string& k) { return get(k); }
+  static std::string describe_node(const toml::node& n) { return describe(n); }
   std::string string(const std::string& k, const std::string& def) {
     const toml::node* n = get(k);
     if (!n) return def;
@@ -180,6 +219,58 @@ void apply_override(toml::table& root, const std::string& assignment, Scene& sce
   }
   parsed.get("v")->visit([&](auto& node) { t->insert_or_assign(parts.back(), node); });
   scene.overrides.emplace_back(key, value);
+}
+
+void read_measure(TableReader& top, Scene& s) {
+  const toml::table* t = top.table("measure");
+  MeasureSpec& m = s.measure;
+  m.enabled = t != nullptr;
+  TableReader r(t, "measure");
+  m.observers = r.strings("observers");
+  if (m.observers.size() == 1 && m.observers[0] == "paper") m.observers = {"n", "T", "q_kin", "q_int", "zeta"};
+  else if (m.observers.size() == 1 && m.observers[0] == "all") m.observers = observer_names();
+  for (const auto& o : m.observers)
+    if (std::find(observer_names().begin(), observer_names().end(), o) == observer_names().end())
+      throw InputError(fmt::format("scene: measure.observers: \"{}\" is not an observer (allowed: {}, or \"paper\", "
+                                   "\"all\")",
+                                   o, fmt::join(observer_names(), ", ")));
+  if (m.enabled && m.observers.empty())
+    throw InputError("scene: key 'measure.observers' is required in [measure] (a list such as [\"n\", \"T\"], or "
+                     "\"paper\", \"all\")");
+  m.stripe_width = r.real("stripe_width", 1.0);
+  require(m.stripe_width > 0 && m.stripe_width <= s.Lx, "measure.stripe_width", m.stripe_width, "(0, Lx]");
+  require(s.Lx / m.stripe_width <= 100000, "measure.stripe_width", m.stripe_width, "at most 1e5 stripes in Lx");
+  if (const toml::node* w = r.raw("warmup")) {
+    if (auto v = w->value_exact<std::string>()) {
+      if (*v != "auto")
+        throw InputError(fmt::format("scene: key 'measure.warmup' = \"{}\" is not allowed (a time >= 0, or \"auto\")",
+                                     *v));
+    } else {
+      m.warmup_auto = false;
+      m.warmup = r.real("warmup", 0.0);
+      require(m.warmup >= 0, "measure.warmup", m.warmup, "a time >= 0, or \"auto\"");
+    }
+  }
+  m.target = r.choice("target", "none", {"none", "q_outer", "pressure", "temperature"});
+  m.target_rel_error = r.real("target_rel_error", 0.02);
+  require(m.target_rel_error > 0 && m.target_rel_error < 1, "measure.target_rel_error", m.target_rel_error, "(0, 1)");
+  const long nstripes = std::max(1L, std::lround(s.Lx / m.stripe_width));
+  m.histogram_stripes = r.integers("histogram_stripes");
+  if (m.histogram_stripes.empty() && m.wants("histograms")) m.histogram_stripes = {0, nstripes / 2, nstripes - 1};
+  for (long k : m.histogram_stripes)
+    require(k >= 0 && k < nstripes, "measure.histogram_stripes", static_cast<double>(k),
+            fmt::format("stripe indices 0 to {}", nstripes - 1));
+  m.histogram_bins = r.integer("histogram_bins", 64);
+  require(m.histogram_bins >= 2 && m.histogram_bins <= 10000, "measure.histogram_bins",
+          static_cast<double>(m.histogram_bins), "[2, 10000]");
+  m.histogram_vmax = r.real("histogram_vmax", 0.0);
+  require(m.histogram_vmax >= 0, "measure.histogram_vmax", m.histogram_vmax, ">= 0 (0 = automatic)");
+  const bool needs_flux = m.target == "q_outer";
+  if (needs_flux && !(m.wants("q_kin") && m.wants("q_int")))
+    throw InputError("scene: measure.target = \"q_outer\" needs the observers q_kin and q_int");
+  if (needs_flux && s.left.kind == WallKind::Periodic)
+    throw InputError("scene: measure.target = \"q_outer\" needs walls (the box is periodic, q_x vanishes)");
+  r.reject_unknown();
 }
 
 }  // namespace
@@ -301,6 +392,7 @@ Scene parse_scene(const std::string& text, const std::string& origin, const std:
           static_cast<double>(s.simulation.checkpoint_every), "integer >= 1 (samples between checkpoints)");
   sim.reject_unknown();
 
+  read_measure(top, s);
   top.reject_unknown();
   return s;
 }

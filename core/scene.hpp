@@ -61,6 +61,22 @@ struct SimulationSpec {
   long checkpoint_every = 100;  // samples between checkpoints
 };
 
+// What a simulation measures, [measure] (DESIGN.md §3). Absent table: nothing is measured.
+struct MeasureSpec {
+  bool enabled = false;
+  std::vector<std::string> observers;  // n T u q_kin q_int zeta p_xx histograms
+  double stripe_width = 1.0;           // adjusted so that a whole number of stripes covers Lx
+  bool warmup_auto = true;             // detect the end of the transient by a drift test
+  double warmup = 0.0;                 // or discard this much time
+  std::string target = "none";         // none | q_outer | pressure | temperature
+  double target_rel_error = 0.02;
+  std::vector<long> histogram_stripes;  // default: the first, the middle and the last stripe
+  long histogram_bins = 64;
+  double histogram_vmax = 0.0;          // 0 = 6 sqrt(T) at the start of the measurement
+  bool wants(const std::string& o) const;
+};
+const std::vector<std::string>& observer_names();
+
 struct Scene {
   std::string path;
   std::string text;                                        // the scene file, verbatim
@@ -74,6 +90,7 @@ struct Scene {
   BoundarySpec bc;
   SolverSpec solver;
   SimulationSpec simulation;
+  MeasureSpec measure;
 
   double epsilon() const { return 1.0 - alpha * alpha; }
   double line_density() const { return static_cast<double>(N) / Ly; }

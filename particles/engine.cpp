@@ -197,7 +197,7 @@ void Engine::schedule_after_crossing(int i, uint8_t type, int step) {
   commit_event(i, tb, btype, tc, partner);
 }
 
-template <bool kWalls, bool kTC>
+template <bool kWalls, bool kTC, bool kObs>
 void Engine::collide(int i, int j) {
   double rx = d_[i].x - d_[j].x, ry = d_[i].y - d_[j].y;
   if constexpr (!kWalls) wrap_x(rx);
@@ -213,13 +213,24 @@ void Engine::collide(int i, int j) {
     t_last_[i] = t_last_[j] = now_;
   }
   const double dv = 0.5 * (1.0 + alpha) * gn;
+  const double loss = 0.25 * (1.0 - alpha * alpha) * gn * gn;
+  if constexpr (kObs) {
+    CollisionRecord c;
+    c.xi = d_[i].x;
+    c.rx = rx;
+    c.xj = d_[i].x - rx;
+    // dE_i - dE_j = -dv n.(v_i + v_j), from the pre-collision velocities.
+    c.half_dE_difference = -0.5 * dv * ((d_[i].vx + d_[j].vx) * nx + (d_[i].vy + d_[j].vy) * ny);
+    c.half_dE_sum = -0.5 * loss;
+    c.dpx_i = -dv * nx;
+    observer_->collision(c);
+  }
   vxx_ -= d_[i].vx * d_[i].vx + d_[j].vx * d_[j].vx;
   d_[i].vx -= dv * nx;
   d_[i].vy -= dv * ny;
   d_[j].vx += dv * nx;
   d_[j].vy += dv * ny;
   vxx_ += d_[i].vx * d_[i].vx + d_[j].vx * d_[j].vx;
-  const double loss = 0.25 * (1.0 - alpha * alpha) * gn * gn;
   kinetic_ -= loss;
   totals_.collision_loss += loss;
   totals_.virial += -dv * d;
@@ -267,13 +278,20 @@ void Engine::cross(int i, EventType type) {
 
 void Engine::run(double t_stop, long max_collisions) {
   const bool walls = !cfg_.periodic_x, tc = cfg_.tc > 0;
-  if (walls && tc) run_impl<true, true>(t_stop, max_collisions);
-  if (walls && !tc) run_impl<true, false>(t_stop, max_collisions);
-  if (!walls && tc) run_impl<false, true>(t_stop, max_collisions);
-  if (!walls && !tc) run_impl<false, false>(t_stop, max_collisions);
+  if (observer_) {
+    if (walls && tc) run_impl<true, true, true>(t_stop, max_collisions);
+    if (walls && !tc) run_impl<true, false, true>(t_stop, max_collisions);
+    if (!walls && tc) run_impl<false, true, true>(t_stop, max_collisions);
+    if (!walls && !tc) run_impl<false, false, true>(t_stop, max_collisions);
+  } else {
+    if (walls && tc) run_impl<true, true, false>(t_stop, max_collisions);
+    if (walls && !tc) run_impl<true, false, false>(t_stop, max_collisions);
+    if (!walls && tc) run_impl<false, true, false>(t_stop, max_collisions);
+    if (!walls && !tc) run_impl<false, false, false>(t_stop, max_collisions);
+  }
 }
 
-template <bool kWalls, bool kTC>
+template <bool kWalls, bool kTC, bool kObs>
 void Engine::run_impl(double t_stop, long max_collisions) {
   while (totals_.collisions < max_collisions) {
     double te;
@@ -301,14 +319,14 @@ void Engine::run_impl(double t_stop, long max_collisions) {
     switch (ev_type_[i]) {
       case kCollision: {
         const int j = coll_partner_[i];
-        advance(i);
+        advance<kObs>(i);
         if (ctr_[j] != coll_partner_ctr_[i]) {  // the partner changed course: predict again
           ++totals_.stale_events;
           schedule<kWalls>(i);
           break;
         }
-        advance(j);
-        collide<kWalls, kTC>(i, j);
+        advance<kObs>(j);
+        collide<kWalls, kTC, kObs>(i, j);
         ++ctr_[i];
         ++ctr_[j];
         if (cfg_.check) check_invariants(i), check_invariants(j);
@@ -330,7 +348,7 @@ void Engine::run_impl(double t_stop, long max_collisions) {
       case kWallLeft:
       case kWallRight:
         if constexpr (kWalls) {
-          advance(i);
+          advance<kObs>(i);
           wall(i, ev_type_[i] == kWallLeft ? 0 : 1);
           ++ctr_[i];
           schedule<kWalls>(i);
@@ -338,7 +356,7 @@ void Engine::run_impl(double t_stop, long max_collisions) {
         break;
       case kCellX:
       case kCellY: {
-        advance(i);
+        advance<kObs>(i);
         const uint8_t type = ev_type_[i];
         const int step = (type == kCellX ? d_[i].vx : d_[i].vy) > 0 ? 1 : -1;
         cross<kWalls>(i, static_cast<EventType>(type));
@@ -353,7 +371,7 @@ void Engine::run_impl(double t_stop, long max_collisions) {
     totals_.vxx_time_integral += vxx_ * (t_stop - now_);
     now_ = t_stop;
   }
-  for (int i = 0; i < cfg_.N; ++i) advance(i);
+  for (int i = 0; i < cfg_.N; ++i) advance<kObs>(i);
 }
 
 double Engine::recomputed_kinetic_energy() const {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "particles/event_calendar.hpp"
+#include "particles/observer.hpp"
 #include "particles/rng.hpp"
 #include "particles/wall_law.hpp"
 
@@ -44,6 +45,9 @@ class Engine {
   // Processes events until time t_stop or until the collision count reaches max_collisions,
   // whichever is first; particles are then synchronised to the engine time.
   void run(double t_stop, long max_collisions);
+  // Attaches an observer (or detaches with nullptr) between runs; without one the event loop has no
+  // observer code at all. Observing never changes the dynamics.
+  void set_observer(Observer* o) { observer_ = o; }
 
   double time() const { return now_; }
   long size() const { return cfg_.N; }
@@ -71,7 +75,7 @@ class Engine {
  private:
   enum EventType : uint8_t { kNone, kCollision, kWallLeft, kWallRight, kCellX, kCellY };
 
-  template <bool kWalls, bool kTC>
+  template <bool kWalls, bool kTC, bool kObs>
   void run_impl(double t_stop, long max_collisions);
   template <bool kWalls>
   double boundary_event(int i, uint8_t& type) const;
@@ -82,16 +86,20 @@ class Engine {
   void schedule(int i);
   template <bool kWalls>
   void schedule_after_crossing(int i, uint8_t type, int step);
-  template <bool kWalls, bool kTC>
+  template <bool kWalls, bool kTC, bool kObs>
   void collide(int i, int j);
   void wall(int i, int side);
   template <bool kWalls>
   void cross(int i, EventType type);
 
   void place_initial(Rng& rng);
+  template <bool kObs = false>
   void advance(int i) {
     Disk& d = d_[i];
     const double dt = now_ - d.t;
+    if constexpr (kObs) {
+      if (dt > 0) observer_->flight(d.x, d.vx, d.vy, dt);
+    }
     d.x += d.vx * dt;
     d.y += d.vy * dt;
     d.t = now_;
@@ -136,6 +144,7 @@ class Engine {
   double watch_time_ = 0.0;
   long watch_collisions_ = 0;
   long same_time_events_ = 0;
+  Observer* observer_ = nullptr;
 };
 
 }  // namespace granflux

@@ -1,0 +1,124 @@
+// Block storage with on-the-fly pairwise merging, and the blocking analysis (see block_average.hpp).
+#include "core/block_average.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+
+namespace granflux {
+
+BlockSeries::BlockSeries(size_t width, size_t capacity)
+    : width_(width), capacity_(std::max<size_t>(capacity & ~size_t{1}, 2)), pending_(width, 0.0), totals_(width, 0.0) {
+  data_.reserve(capacity_ * width_);
+}
+
+void BlockSeries::push(const double* raw, double duration) {
+  for (size_t c = 0; c < width_; ++c) pending_[c] += raw[c], totals_[c] += raw[c];
+  pending_duration_ += duration;
+  total_duration_ += duration;
+  if (++pending_count_ < factor_) return;
+  if (count_ == capacity_) {  // merge neighbours: half as many blocks, each twice as long
+    for (size_t b = 0; b < count_ / 2; ++b) {
+      for (size_t c = 0; c < width_; ++c) data_[b * width_ + c] = data_[2 * b * width_ + c] + data_[(2 * b + 1) * width_ + c];
+      durations_[b] = durations_[2 * b] + durations_[2 * b + 1];
+    }
+    count_ /= 2;
+    data_.resize(count_ * width_);
+    durations_.resize(count_);
+    factor_ *= 2;
+    if (pending_count_ < factor_) return;
+  }
+  data_.insert(data_.end(), pending_.begin(), pending_.end());
+  durations_.push_back(pending_duration_);
+  ++count_;
+  std::fill(pending_.begin(), pending_.end(), 0.0);
+  pending_duration_ = 0;
+  pending_count_ = 0;
+}
+
+std::vector<BlockEstimate> BlockSeries::analyse(const Estimator& f, size_t dim) const {
+  std::vector<BlockEstimate> est(dim);
+  std::vector<double> out(dim);
+  f(totals_.data(), total_duration_, out.data());
+  for (size_t c = 0; c < dim; ++c) est[c].value = out[c];
+  if (count_ < 2) {
+    for (auto& e : est) e.blocks = static_cast<int>(count_);
+    return est;
+  }
+  // sigma[level][c] and its own error, for levels with at least 8 blocks (level 0 always).
+  std::vector<std::vector<double>> sigma, delta;
+  std::vector<int> nblocks;
+  std::vector<double> raw(width_), sum(dim), sum2(dim);
+  for (size_t level = 0;; ++level) {
+    const size_t m = size_t{1} << level, nb = count_ / m;
+    if (nb < 8 && level > 0) break;
+    std::fill(sum.begin(), sum.end(), 0.0), std::fill(sum2.begin(), sum2.end(), 0.0);
+    for (size_t b = 0; b < nb; ++b) {
+      std::fill(raw.begin(), raw.end(), 0.0);
+      double d = 0;
+      for (size_t k = b * m; k < (b + 1) * m; ++k) {
+        for (size_t c = 0; c < width_; ++c) raw[c] += data_[k * width_ + c];
+        d += durations_[k];
+      }
+      f(raw.data(), d, out.data());
+      for (size_t c = 0; c < dim; ++c) sum[c] += out[c], sum2[c] += out[c] * out[c];
+    }
+    std::vector<double> s(dim), ds(dim);
+    for (size_t c = 0; c < dim; ++c) {
+      const double mean = sum[c] / nb, var = std::max(0.0, sum2[c] / nb - mean * mean) * nb / (nb - 1.0);
+      s[c] = std::sqrt(var / nb);
+      ds[c] = s[c] / std::sqrt(2.0 * (nb - 1.0));
+    }
+    sigma.push_back(s), delta.push_back(ds), nblocks.push_back(static_cast<int>(nb));
+    if (nb < 16) break;
+  }
+  const size_t L = sigma.size();
+  for (size_t c = 0; c < dim; ++c) {
+    size_t chosen = L - 1;
+    bool converged = false;
+    for (size_t l = 0; l + 2 < L; ++l) {
+      bool flat = true;
+      for (size_t m = l + 1; m <= l + 2; ++m) flat = flat && sigma[m][c] <= sigma[l][c] + 2.0 * delta[m][c];
+      if (flat) {
+        chosen = l, converged = true;
+        break;
+      }
+    }
+    double err = 0;
+    for (size_t m = chosen; m < std::min(L, chosen + 3); ++m) err = std::max(err, sigma[m][c]);
+    est[c].error = err;
+    est[c].blocks = nblocks[chosen];
+    est[c].converged = converged;
+  }
+  return est;
+}
+
+std::vector<double> BlockSeries::state() const {
+  std::vector<double> s = {static_cast<double>(width_), static_cast<double>(capacity_), static_cast<double>(factor_),
+                           static_cast<double>(count_), static_cast<double>(pending_count_), pending_duration_,
+                           total_duration_};
+  s.insert(s.end(), pending_.begin(), pending_.end());
+  s.insert(s.end(), totals_.begin(), totals_.end());
+  s.insert(s.end(), durations_.begin(), durations_.end());
+  s.insert(s.end(), data_.begin(), data_.end());
+  return s;
+}
+
+void BlockSeries::restore(const std::vector<double>& s) {
+  if (s.size() < 7 || static_cast<size_t>(s[0]) != width_ || static_cast<size_t>(s[1]) != capacity_)
+    throw InputError("checkpoint: the measurement block store does not match this scene's observers");
+  factor_ = static_cast<size_t>(s[2]), count_ = static_cast<size_t>(s[3]), pending_count_ = static_cast<size_t>(s[4]);
+  pending_duration_ = s[5], total_duration_ = s[6];
+  if (s.size() != 7 + 2 * width_ + count_ * (1 + width_))
+    throw InputError("checkpoint: the measurement block store has the wrong length");
+  auto it = s.begin() + 7;
+  pending_.assign(it, it + width_), it += width_;
+  totals_.assign(it, it + width_), it += width_;
+  durations_.assign(it, it + count_), it += count_;
+  data_.assign(it, s.end());
+}
+
+}  // namespace granflux
