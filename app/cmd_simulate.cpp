@@ -201,6 +201,10 @@ int run_simulate(const SimulateArgs& a) {
   if (scene.measure.enabled) {
     mc = std::make_unique<MeasureControl>();
     mc->m = std::make_unique<Measurement>(measurement_config(scene));
+    // Drift-test windows of at least 500 mean free times (the scene fixes them, so a resume agrees).
+    const double sample = scene.simulation.sample_interval > 0 ? scene.simulation.sample_interval
+                                                               : 20.0 * engine.mean_free_time();
+    mc->drift = DriftTest(std::max(10, static_cast<int>(std::ceil(500.0 * engine.mean_free_time() / sample))));
   }
   if (!a.resume.empty()) {
     H5File in(a.resume, H5File::Mode::Read);
@@ -231,10 +235,7 @@ int run_simulate(const SimulateArgs& a) {
   // Measurements use shorter sample intervals: each is one block of the error analysis.
   const double dt_sample = scene.simulation.sample_interval > 0 ? scene.simulation.sample_interval
                                                                 : (mc ? 20.0 : 100.0) * engine.mean_free_time();
-  if (mc && a.resume.empty()) {
-    mc->drift = DriftTest(std::max(10, static_cast<int>(std::ceil(500.0 * engine.mean_free_time() / dt_sample))));
-    mc->last_time = engine.time();
-  }
+  if (mc && a.resume.empty()) mc->last_time = engine.time();
   const std::string checkpoint_path = out + ".checkpoint";
 
   std::signal(SIGINT, on_signal);

@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "particles/engine.hpp"
+#include "particles/measurement.hpp"
 
 using namespace granflux;
 
@@ -30,15 +31,29 @@ EngineConfig scene(long N, bool periodic) {
 struct Result {
   double rate, ns_per_collision, bytes_per_particle;
 };
-// Warm up, then time `collisions` more, optionally in chunks of `interval` mean free times.
-Result measure(const EngineConfig& c, long collisions, double interval = 0.0) {
+enum class Observe { None, Paper, All };
+// Warm up, then time `collisions` more, optionally in chunks of `interval` mean free times (one
+// measurement block each when observing).
+Result measure(const EngineConfig& c, long collisions, double interval = 0.0, Observe obs = Observe::None) {
   Engine e(c);
   e.run(std::numeric_limits<double>::infinity(), 20 * c.N);
+  MeasurementConfig mc;
+  mc.N = c.N, mc.Lx = c.Lx, mc.Ly = c.Ly, mc.periodic = c.periodic_x;
+  mc.stripes = static_cast<int>(std::lround(c.Lx));
+  mc.flight = mc.collisional = obs != Observe::None;
+  if (obs == Observe::All) mc.histogram_stripes = {0, mc.stripes / 2, mc.stripes - 1};
+  Measurement m(mc);
+  if (obs != Observe::None) {
+    m.start(e);
+    e.set_observer(&m);
+  }
   const long start = e.totals().collisions;
   const std::clock_t t0 = std::clock();
   if (interval > 0) {
-    while (e.totals().collisions < start + collisions)
+    while (e.totals().collisions < start + collisions) {
       e.run(e.time() + interval * e.mean_free_time(), start + collisions);
+      if (obs != Observe::None) m.end_block(e);
+    }
   } else {
     e.run(std::numeric_limits<double>::infinity(), start + collisions);
   }
@@ -80,5 +95,17 @@ int main() {
              100 * (r_d100.ns_per_collision / r_on.ns_per_collision - 1));
   fmt::print("  diagnostics every 1 tau      {:8.1f} ns/collision ({:+.1f} %)\n", r_d1.ns_per_collision,
              100 * (r_d1.ns_per_collision / r_on.ns_per_collision - 1));
+  // Observers (N = 4096, sawtooth, TC on, blocks of 20 mean free times, stripes of width 1): none, the
+  // paper's set (flight moments and collisional parts: n, T, q_kin, q_int, zeta, p_xx), and all (plus
+  // velocity histograms in three stripes).
+  const Result o_none = measure(on, n, 20.0), o_paper = measure(on, n, 20.0, Observe::Paper),
+               o_all = measure(on, n, 20.0, Observe::All);
+  fmt::print("\nobservers, N = {} sawtooth, blocks of 20 tau:\n", N);
+  fmt::print("  none                         {:8.1f} ns/collision ({:.3g} collisions/s)\n", o_none.ns_per_collision,
+             o_none.rate);
+  fmt::print("  paper set                    {:8.1f} ns/collision ({:+.1f} %)\n", o_paper.ns_per_collision,
+             100 * (o_paper.ns_per_collision / o_none.ns_per_collision - 1));
+  fmt::print("  all, with histograms         {:8.1f} ns/collision ({:+.1f} %)\n", o_all.ns_per_collision,
+             100 * (o_all.ns_per_collision / o_none.ns_per_collision - 1));
   return 0;
 }

@@ -44,11 +44,33 @@ bad "simulate tiny Ly" "system.Ly" simulate "$SRC/examples/fig2.toml" -o "$T/b.h
 pid=$!; sleep 1; kill -INT $pid; wait $pid; rc=$?
 check "SIGINT stops with 130" '[ $rc -eq 130 ]'
 check "SIGINT keeps the file" "/usr/bin/python3 -c 'import h5py,sys; s=h5py.File(\"$T/i.h5\")[\"/simulation\"].attrs[\"stopped\"]; s=s.decode() if isinstance(s, bytes) else s; sys.exit(0 if \"SIGINT\" in s else 1)'"
-"$G" simulate "$SRC/examples/fig2.toml" -o "$T/A.h5" --set simulation.collisions=200000 >/dev/null 2>&1
-"$G" simulate "$SRC/examples/fig2.toml" -o "$T/B1.h5" --set simulation.collisions=100000 >/dev/null 2>&1
-"$G" simulate "$SRC/examples/fig2.toml" -o "$T/B2.h5" --resume "$T/B1.h5" --set simulation.collisions=200000 >/dev/null 2>&1
+# A larger budget on resume would move a warm-up forced at half the budget, so the split run uses a
+# given warm-up: here one longer than the run (engine and time series only), then one that ends early.
+W="--set measure.warmup=1e9"
+"$G" simulate "$SRC/examples/fig2.toml" -o "$T/A.h5" --set simulation.collisions=200000 $W >/dev/null 2>&1
+"$G" simulate "$SRC/examples/fig2.toml" -o "$T/B1.h5" --set simulation.collisions=100000 $W >/dev/null 2>&1
+"$G" simulate "$SRC/examples/fig2.toml" -o "$T/B2.h5" --resume "$T/B1.h5" --set simulation.collisions=200000 $W >/dev/null 2>&1
 check "resumed run equals the uninterrupted one bit for bit" "/usr/bin/python3 -c 'import h5py,numpy as np,sys; a=h5py.File(\"$T/A.h5\"); b=h5py.File(\"$T/B2.h5\"); sys.exit(0 if all(np.array_equal(a[k][()], b[k][()]) for k in (\"/checkpoint/engine_state\", \"/simulation/timeseries/kinetic_energy_per_particle\", \"/simulation/timeseries/time\")) else 1)'"
+"$G" simulate "$SRC/examples/fig2.toml" -o "$T/C.h5" --set simulation.collisions=200000 --set measure.warmup=500 >/dev/null 2>&1
+"$G" simulate "$SRC/examples/fig2.toml" -o "$T/D1.h5" --set simulation.collisions=100000 --set measure.warmup=500 >/dev/null 2>&1
+"$G" simulate "$SRC/examples/fig2.toml" -o "$T/D2.h5" --resume "$T/D1.h5" --set simulation.collisions=200000 --set measure.warmup=500 >/dev/null 2>&1
+check "resumed while measuring: same profiles bit for bit" "/usr/bin/python3 -c 'import h5py,numpy as np,sys; a=h5py.File(\"$T/C.h5\"); b=h5py.File(\"$T/D2.h5\"); sys.exit(0 if \"/checkpoint/measure/state\" in h5py.File(\"$T/D1.h5\") and all(np.array_equal(a[k][()], b[k][()]) for k in (\"/checkpoint/engine_state\", \"/observables/q_x/value\", \"/observables/q_x/error\", \"/observables/global/T0/value\")) else 1)'"
 bad "resume from a file without checkpoint" "checkpoint" simulate "$SRC/examples/fig2.toml" -o "$T/b.h5" --resume "$T/a.h5"
+# Measurements
+bad "unknown observer" "measure.observers" simulate "$SRC/examples/fig2.toml" -o "$T/b.h5" --set measure.observers=bogus
+bad "stripe width zero" "measure.stripe_width" simulate "$SRC/examples/fig2.toml" -o "$T/b.h5" --set measure.stripe_width=0
+bad "warm-up word" "measure.warmup" simulate "$SRC/examples/fig2.toml" -o "$T/b.h5" --set measure.warmup=soon
+bad "unknown target" "measure.target" simulate "$SRC/examples/fig2.toml" -o "$T/b.h5" --set measure.target=kappa
+bad "histogram stripe" "measure.histogram_stripes" simulate "$SRC/examples/fig2.toml" -o "$T/b.h5" --set measure.observers=all --set "measure.histogram_stripes=[40]"
+bad "target without its observers" "q_outer" simulate "$SRC/examples/fig2.toml" -o "$T/b.h5" --set 'measure.observers=["n"]' --set measure.target=q_outer
+"$G" simulate "$SRC/examples/fig2.toml" -o "$T/m.h5" --set measure.observers=all --set simulation.collisions=600000 --json >"$T/m.json" 2>/dev/null; rc=$?
+check "measuring run exits 0" '[ $rc -eq 0 ]'
+check "observables: profiles, errors, stripes, finite" "/usr/bin/python3 -c 'import h5py,numpy as np,sys; o=h5py.File(\"$T/m.h5\")[\"/observables\"]; ok=all(np.all(np.isfinite(o[k][\"value\"][()])) and np.all(o[k][\"error\"][()] >= 0) and len(o[k][\"value\"]) == 20 for k in (\"n\",\"T\",\"T_xx\",\"u_x\",\"q_kin\",\"q_int\",\"q_x\",\"zeta\",\"p_xx\")); ok = ok and len(o[\"stripes/edges\"]) == 21 and \"units\" in o[\"q_x\"].attrs and \"pdf_vx\" in o[\"histograms\"] and o.attrs[\"blocks\"] > 8; sys.exit(0 if ok else 1)'"
+check "json reports the checks and warm-up" "/usr/bin/python3 -c 'import json,sys; j=json.load(open(\"$T/m.json\")); sys.exit(0 if \"energy_balance_stripes\" in j[\"checks\"] and j[\"warmup\"] and j[\"measure_blocks\"] > 8 else 1)'"
+"$G" simulate "$SRC/examples/fig2.toml" -o "$T/t.h5" --set measure.target=q_outer --set measure.target_rel_error=0.05 --set simulation.collisions=20000000 --json >"$T/t.json" 2>/dev/null; rc=$?
+check "accuracy-targeted run stops when reached" "[ $rc -eq 0 ] && /usr/bin/python3 -c 'import json,sys; j=json.load(open(\"$T/t.json\")); sys.exit(0 if j[\"target_reached\"] and j[\"reached_rel_error\"] < 0.05 and j[\"collisions\"] < 20000000 and j[\"stopped\"] == \"target accuracy reached\" else 1)'"
+"$G" simulate "$SRC/examples/fig2.toml" -o "$T/n.h5" --set simulation.collisions=100000 --set 'measure.observers=["n"]' --set measure.warmup=1e9 2>"$T/n.err" >/dev/null; rc=$?
+check "a run that ends in its warm-up says so" "[ $rc -eq 0 ] && grep -q 'before the measurement began' \"$T/n.err\""
 "$G" solve --help >/dev/null 2>&1; check "solve --help" '[ $? -eq 0 ]'
 "$G" simulate --help >/dev/null 2>&1; check "simulate --help" '[ $? -eq 0 ]'
 rm -rf "$T"
