@@ -88,7 +88,7 @@ std::vector<BlockEstimate> BlockSeries::analyse(const Estimator& f, size_t dim) 
       }
     }
     double err = 0;
-    for (size_t m = chosen; m < std::min(L, chosen + 3); ++m) err = std::max(err, sigma[m][c]);
+    for (size_t m = chosen; m < L; ++m) err = std::max(err, sigma[m][c]);
     est[c].error = err;
     est[c].blocks = nblocks[chosen];
     est[c].converged = converged;
