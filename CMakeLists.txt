@@ -31,6 +31,7 @@ configure_file(core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/granflux/versio
 add_subdirectory(core)
 add_subdirectory(continuum)
 add_subdirectory(particles)
+add_subdirectory(coupling)
 add_subdirectory(app)
 
 enable_testing()

@@ -20,6 +20,7 @@
 #include "core/error.hpp"
 #include "core/units.hpp"
 #include "app/observables_output.hpp"
+#include "coupling/run_setup.hpp"
 #include "particles/engine.hpp"
 #include "particles/measurement.hpp"
 #include "particles/profiles.hpp"
@@ -37,35 +38,6 @@ struct SimulateArgs {
   std::vector<std::string> sets;
   bool json = false, check = false;
 };
-
-WallLaw wall_law(const Wall& w) {
-  switch (w.kind) {
-    case WallKind::Sawtooth: return {WallLawKind::Sawtooth, w.v_drive, 0.0};
-    case WallKind::Thermal: return {WallLawKind::Thermal, 0.0, w.temperature};
-    default: return {WallLawKind::Elastic, 0.0, 0.0};
-  }
-}
-
-EngineConfig engine_config(const Scene& s, bool check) {
-  EngineConfig c;
-  c.N = s.N;
-  c.Lx = s.Lx;
-  c.Ly = s.Ly;
-  c.alpha = s.alpha;
-  c.periodic_x = s.left.kind == WallKind::Periodic;
-  c.left = wall_law(s.left);
-  c.right = wall_law(s.right);
-  c.seed = s.simulation.seed;
-  c.check = check || s.simulation.check;
-  const double v = 0.5 * (s.v_left() + s.v_right());
-  c.temperature = s.simulation.temperature > 0 ? s.simulation.temperature
-                  : (v > 0 && s.alpha < 1)     ? paper_eq1_temperature(v, s.alpha, s.line_density(), s.phi0())
-                                               : 1.0;
-  const double n = s.N / (s.Lx * s.Ly);
-  const double tau = 1.0 / (2.0 * n * std::sqrt(kPi * c.temperature));  // dilute mean free time
-  c.tc = s.simulation.tc >= 0 ? s.simulation.tc : (s.alpha < 1 ? 1e-4 * tau : 0.0);
-  return c;
-}
 
 struct Series {
   std::vector<double> time, ke, collisions, wall_left, wall_right, loss, px, py;
@@ -88,28 +60,6 @@ struct Series {
             {"momentum_x", &px}, {"momentum_y", &py}};
   }
 };
-
-bool symmetric_driving(const Scene& s) {
-  return s.left.kind == s.right.kind && s.left.kind != WallKind::Periodic && s.v_left() == s.v_right() &&
-         s.left.temperature == s.right.temperature;
-}
-
-MeasurementConfig measurement_config(const Scene& s) {
-  const MeasureSpec& m = s.measure;
-  MeasurementConfig c;
-  c.N = s.N, c.Lx = s.Lx, c.Ly = s.Ly;
-  c.periodic = s.left.kind == WallKind::Periodic;
-  c.stripes = static_cast<int>(std::max(1L, std::lround(s.Lx / m.stripe_width)));
-  c.flight = m.wants("n") || m.wants("T") || m.wants("u") || m.wants("q_kin") || m.wants("p_xx") ||
-             m.wants("histograms");
-  c.collisional = m.wants("q_int") || m.wants("zeta") || m.wants("p_xx");
-  if (m.wants("histograms"))
-    for (long k : m.histogram_stripes) c.histogram_stripes.push_back(static_cast<int>(k));
-  c.histogram_bins = static_cast<int>(m.histogram_bins);
-  c.histogram_vmax = m.histogram_vmax;
-  c.v_left = s.v_left(), c.v_right = s.v_right();
-  return c;
-}
 
 // The measurement side of a run: warm-up (given or detected), then observers attached and one block per
 // sample interval, optionally until a target accuracy is reached.

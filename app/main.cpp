@@ -12,7 +12,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string(granflux::kVersion));
   app.require_subcommand(1);
   std::vector<std::function<int()>> actions = {granflux::app::add_solve(app), granflux::app::add_closures(app),
-                                                granflux::app::add_simulate(app)};
+                                                granflux::app::add_simulate(app),
+                                                granflux::app::add_compare(app),    granflux::app::add_fit(app),
+                                                granflux::app::add_optimise_bc(app), granflux::app::add_design(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -39,12 +39,27 @@ void BlockSeries::push(const double* raw, double duration) {
   pending_count_ = 0;
 }
 
-std::vector<BlockEstimate> BlockSeries::analyse(const Estimator& f, size_t dim) const {
+BlockSeries BlockSeries::without(size_t b0, size_t b1) const {
+  BlockSeries r(width_, capacity_);
+  r.factor_ = factor_;
+  std::fill(r.totals_.begin(), r.totals_.end(), 0.0);
+  for (size_t b = 0; b < count_; ++b) {
+    if (b >= b0 && b < b1) continue;
+    r.data_.insert(r.data_.end(), data_.begin() + b * width_, data_.begin() + (b + 1) * width_);
+    r.durations_.push_back(durations_[b]);
+    for (size_t c = 0; c < width_; ++c) r.totals_[c] += data_[b * width_ + c];
+    r.total_duration_ += durations_[b];
+    ++r.count_;
+  }
+  return r;
+}
+
+std::vector<BlockEstimate> BlockSeries::analyse(Mode mode, const Estimator& f, size_t dim) const {
   std::vector<BlockEstimate> est(dim);
   std::vector<double> out(dim);
   f(totals_.data(), total_duration_, out.data());
   for (size_t c = 0; c < dim; ++c) est[c].value = out[c];
-  if (count_ < 2) {
+  if (count_ < 2 || mode == kValuesOnly) {
     for (auto& e : est) e.blocks = static_cast<int>(count_);
     return est;
   }

@@ -299,7 +299,7 @@ MeasuredProfiles analyse_measurement(const Measurement& m, const ProfileOptions&
   size_t total = d.size();
   for (const auto& s : specs) check_offset.push_back(total), total += s.where.empty() ? 1 : s.where.size();
 
-  const std::vector<BlockEstimate> est = m.blocks().analyse(
+  const std::vector<BlockEstimate> est = m.blocks().analyse(opt.errors ? BlockSeries::kAnalyse : BlockSeries::kValuesOnly,
       [&](const double* raw, double D, double* out) {
         d.derive(raw, D, out);
         for (size_t i = 0; i < specs.size(); ++i) specs[i].f(out, out + check_offset[i]);
@@ -354,7 +354,7 @@ BlockEstimate target_estimate(const Measurement& m, const std::string& quantity)
     throw InputError(fmt::format("measure.target = \"{}\" is not measured by this scene's observers (allowed: {})",
                                  quantity, fmt::join(target_quantities(), ", ")));
   std::vector<double> buf(d.size());
-  return m.blocks().analyse(
+  return m.blocks().analyse(BlockSeries::kAnalyse,
       [&](const double* raw, double D, double* out) {
         d.derive(raw, D, buf.data());
         out[0] = buf[o];

@@ -43,6 +43,7 @@ struct MeasuredProfiles {
 struct ProfileOptions {
   bool symmetric_driving = false;
   bool histograms = true;
+  bool errors = true;  // false: values from the totals only (no blocking analysis)
 };
 
 MeasuredProfiles analyse_measurement(const Measurement& m, const ProfileOptions& opt);

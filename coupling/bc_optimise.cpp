@@ -1,0 +1,195 @@
+// Boundary-condition fit with GSL's nonlinear least squares (see bc_optimise.hpp).
+#include "coupling/bc_optimise.hpp"
+
+#include <fmt/format.h>
+#include <gsl/gsl_blas.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_multifit_nlinear.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "coupling/run_setup.hpp"
+#include "coupling/theory_stripes.hpp"
+
+namespace granflux {
+
+namespace {
+
+struct Problem {
+  Scene base;
+  const Observed* obs;
+  std::string family;
+  bool shared;
+  std::vector<int> stripes;  // bulk stripes used
+  SolveOptions opt;
+  Guess warm;
+  int solves = 0;
+  std::string last_error;
+  std::vector<std::string> names;
+
+  Scene scene_for(const gsl_vector* u) const {
+    Scene s = base;
+    s.bc.family = family;
+    auto val = [&](int i) { return std::exp(gsl_vector_get(u, i)); };
+    const int per = family == "temperature-jump" ? 2 : 1;
+    for (int side = 0; side < 2; ++side) {
+      const int o = shared ? 0 : side * per;
+      if (family == "flux-efficiency") (side ? s.bc.eta_right : s.bc.eta_left) = val(o);
+      if (family == "temperature") (side ? s.bc.T_right : s.bc.T_left) = val(o);
+      if (family == "temperature-jump") {
+        (side ? s.bc.T_right : s.bc.T_left) = val(o);
+        (side ? s.bc.jump_right : s.bc.jump_left) = gsl_vector_get(u, o + 1);  // linear: may reach 0
+      }
+    }
+    return s;
+  }
+  size_t residuals() const { return 3 * stripes.size(); }
+};
+
+int residual_fn(const gsl_vector* u, void* data, gsl_vector* f) {
+  Problem& p = *static_cast<Problem*>(data);
+  const Scene s = p.scene_for(u);
+  SolveOptions opt = p.opt;
+  if (!p.warm.empty()) opt.warm = &p.warm;
+  ++p.solves;
+  try {
+    const TheoryStripes t = theory_on_stripes(s, p.obs->grid, opt);
+    p.warm = t.report.guess;
+    for (size_t i = 0; i < p.stripes.size(); ++i) {
+      const int k = p.stripes[i];
+      gsl_vector_set(f, 3 * i, (t.T[k] - p.obs->T[k]) / p.obs->T_err[k]);
+      gsl_vector_set(f, 3 * i + 1, (t.n[k] - p.obs->n[k]) / p.obs->n_err[k]);
+      gsl_vector_set(f, 3 * i + 2, (t.q[k] - p.obs->q[k]) / p.obs->q_err[k]);
+    }
+  } catch (const ComputeError& e) {
+    // No steady state for these parameters: a large residual steers the trust region away.
+    p.last_error = e.what();
+    for (size_t i = 0; i < f->size; ++i) gsl_vector_set(f, i, 1e3);
+  }
+  return GSL_SUCCESS;
+}
+
+}  // namespace
+
+std::vector<std::string> bc_families() { return {"flux-efficiency", "temperature", "temperature-jump"}; }
+
+BcFit optimise_bc(const Scene& scene, const Observed& obs, const std::string& family, double bulk,
+                  const SolveOptions& opt_in, bool per_wall) {
+  const auto fams = bc_families();
+  if (std::find(fams.begin(), fams.end(), family) == fams.end())
+    throw InputError(fmt::format("--family {}: not a fitted family (allowed: {})", family, fmt::join(fams, ", ")));
+  if (!(bulk > 0 && bulk <= 1)) throw InputError(fmt::format("--bulk {}: must be in (0, 1]", bulk));
+  if (obs.T.empty() || obs.n.empty() || obs.q.empty())
+    throw InputError("optimise-bc: the run must have measured T, n and q_x (observers T, q_kin, q_int)");
+  const auto t0 = std::chrono::steady_clock::now();
+  Problem p;
+  p.base = scene;
+  p.obs = &obs;
+  p.family = family;
+  p.shared = symmetric_driving(scene) && !per_wall;
+  p.opt = opt_in;
+  p.opt.tol = std::min(p.opt.tol, 1e-10);  // finite-difference Jacobians need a quiet residual
+  for (int k = 0; k < obs.grid.size(); ++k)
+    if (obs.f[k] >= 1 && std::abs(obs.grid.centre(k)) <= bulk * scene.Lx / 2 && obs.T_err[k] > 0 &&
+        obs.n_err[k] > 0 && obs.q_err[k] > 0)
+      p.stripes.push_back(k);
+  // Initial parameters: eta = 1, wall temperature from the outermost reachable stripes, jump length 0.5.
+  auto wall_T = [&](int side) {
+    for (int i = 0; i < obs.grid.size(); ++i) {
+      const int k = side ? obs.grid.size() - 1 - i : i;
+      if (obs.f[k] >= 1) return obs.T[k];
+    }
+    return obs.T0;
+  };
+  std::vector<double> u0;
+  for (int side = 0; side < (p.shared ? 1 : 2); ++side) {
+    const std::string w = p.shared ? "" : (side ? "_right" : "_left");
+    if (family == "flux-efficiency") u0.push_back(0.0), p.names.push_back("eta" + w);
+    if (family == "temperature") u0.push_back(std::log(wall_T(side))), p.names.push_back("T" + w);
+    if (family == "temperature-jump") {
+      u0.push_back(std::log(wall_T(side))), p.names.push_back("T" + w);
+      u0.push_back(0.5), p.names.push_back("jump" + w);
+    }
+  }
+  const size_t np = u0.size(), nr = p.residuals();
+  if (nr <= np)
+    throw InputError(fmt::format("optimise-bc: {} data points in the bulk (--bulk {}) for {} parameters of '{}'; the "
+                                 "family cannot be identified (widen --bulk or use narrower stripes)",
+                                 nr, bulk, np, family));
+  gsl_multifit_nlinear_fdf fdf;
+  fdf.f = residual_fn;
+  fdf.df = nullptr;  // forward differences
+  fdf.fvv = nullptr;
+  fdf.n = nr;
+  fdf.p = np;
+  fdf.params = &p;
+  gsl_multifit_nlinear_parameters params = gsl_multifit_nlinear_default_parameters();
+  params.h_df = 1e-5;
+  gsl_multifit_nlinear_workspace* work = gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &params, nr, np);
+  gsl_vector* u = gsl_vector_alloc(np);
+  for (size_t i = 0; i < np; ++i) gsl_vector_set(u, i, u0[i]);
+  gsl_multifit_nlinear_init(u, &fdf, work);
+  int info = 0;
+  const int status = gsl_multifit_nlinear_driver(100, 1e-8, 1e-8, 1e-10, nullptr, nullptr, &info, work);
+  BcFit r;
+  r.family = family;
+  r.names = p.names;
+  r.iterations = static_cast<int>(gsl_multifit_nlinear_niter(work));
+  const gsl_vector* best = gsl_multifit_nlinear_position(work);
+  const gsl_matrix* J = gsl_multifit_nlinear_jac(work);
+  const gsl_vector* f = gsl_multifit_nlinear_residual(work);
+  gsl_matrix* cov = gsl_matrix_alloc(np, np);
+  double chi2 = 0;
+  gsl_blas_ddot(f, f, &chi2);
+  // Identifiability: a parameter that does not move the profiles leaves a zero Jacobian column.
+  std::string unidentified;
+  for (size_t j = 0; j < np; ++j) {
+    double norm = 0;
+    for (size_t i = 0; i < nr; ++i) norm += std::pow(gsl_matrix_get(J, i, j), 2);
+    if (std::sqrt(norm) < 1e-6) unidentified = p.names[j];
+  }
+  gsl_multifit_nlinear_covar(J, 1e-12, cov);
+  for (size_t i = 0; i < np; ++i) {
+    const bool linear = p.names[i].rfind("jump", 0) == 0;
+    const double u = gsl_vector_get(best, i), su = std::sqrt(std::max(gsl_matrix_get(cov, i, i), 0.0));
+    r.values.push_back(linear ? u : std::exp(u));
+    r.errors.push_back(linear ? su : std::exp(u) * su);
+  }
+  r.fitted = p.scene_for(best);
+  gsl_matrix_free(cov);
+  gsl_vector_free(u);
+  const bool failed_solve = chi2 >= 1e6 * static_cast<double>(nr) * 0.999;
+  gsl_multifit_nlinear_free(work);
+  if (status != GSL_SUCCESS && status != GSL_EMAXITER && status != GSL_ENOPROG)
+    throw ComputeError(fmt::format("optimise-bc: the least-squares driver stopped: {}", gsl_strerror(status)));
+  if (failed_solve)
+    throw ComputeError(fmt::format("optimise-bc: no steady state anywhere along the fit ({})", p.last_error));
+  if (!unidentified.empty())
+    throw InputError(fmt::format("optimise-bc: family '{}' cannot be identified from the data: parameter {} does not "
+                                 "change the bulk profiles",
+                                 family, unidentified));
+  for (size_t j = 0; j < np; ++j)
+    if (!std::isfinite(r.errors[j]) || r.errors[j] > 10.0 * std::max(std::abs(r.values[j]), 0.1 * (j % 2 ? 1.0 : 0.0)))
+      throw InputError(fmt::format("optimise-bc: family '{}' cannot be identified from the data: {} is undetermined "
+                                   "({:.4g} ± {:.3g})",
+                                   family, p.names[j], r.values[j], r.errors[j]));
+  r.points = static_cast<int>(nr);
+  r.chi2_dof = chi2 / static_cast<double>(nr - np);
+  r.solves = p.solves;
+  // Residual profiles at the optimum.
+  SolveOptions opt = p.opt;
+  opt.warm = &p.warm;
+  const TheoryStripes t = theory_on_stripes(r.fitted, obs.grid, opt);
+  for (int k : p.stripes) {
+    r.x.push_back(obs.grid.centre(k));
+    r.residual_T.push_back((obs.T[k] - t.T[k]) / obs.T_err[k]);
+    r.residual_n.push_back((obs.n[k] - t.n[k]) / obs.n_err[k]);
+    r.residual_q.push_back((obs.q[k] - t.q[k]) / obs.q_err[k]);
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace granflux

@@ -1,0 +1,34 @@
+// Wall boundary conditions fitted to a run (DESIGN.md §5): the free parameters of a family (shared by
+// both walls under symmetric driving, else per wall) that make the continuum T, n and q_x profiles best
+// match the measured ones in the bulk, by weighted least squares (GSL multifit_nlinear, trust region,
+// the boundary-value solve inside the residual, warm-started from the previous solve). eta and wall
+// temperatures are fitted in log space (positive), jump lengths linearly; errors from the covariance at
+// the optimum (weights are the measured error bars, so it is not rescaled by chi^2/dof). A parameter
+// whose error exceeds ten times its value (jump lengths: ten times max(|l|, 0.1)) is not identified.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "continuum/steady_solver.hpp"
+#include "coupling/run_data.hpp"
+
+namespace granflux {
+
+struct BcFit {
+  std::string family;
+  std::vector<std::string> names;
+  std::vector<double> values, errors;
+  double chi2_dof = 0;
+  int points = 0, solves = 0, iterations = 0;
+  double seconds = 0;
+  Scene fitted;  // the scene with the fitted boundary
+  std::vector<double> x, residual_T, residual_n, residual_q;  // z per bulk stripe
+};
+
+std::vector<std::string> bc_families();
+// bulk: fraction of the box (centred) whose stripes enter the fit.
+// per_wall: separate parameters for each wall even under symmetric driving.
+BcFit optimise_bc(const Scene& scene, const Observed& obs, const std::string& family, double bulk,
+                  const SolveOptions& opt, bool per_wall = false);
+
+}  // namespace granflux

@@ -1,0 +1,33 @@
+// Theory against measurement, stripe by stripe: residuals z = (measured - theory)/error, and
+// chi^2/dof over the whole box and over the bulk (stripes at least `wall_layer` from both walls).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "coupling/run_data.hpp"
+#include "coupling/theory_stripes.hpp"
+
+namespace granflux {
+
+struct FieldComparison {
+  std::string name;
+  std::vector<double> measured, error, theory, z;
+  double chi2_dof_all = 0, chi2_dof_bulk = 0, worst_z_bulk = 0;
+  int points_all = 0, points_bulk = 0;
+};
+
+struct Comparison {
+  std::string closure, closure_status;
+  std::vector<double> x;
+  std::vector<bool> bulk;
+  std::vector<FieldComparison> fields;  // T, n, q, zeta, p_xx where measured
+  double chi2_dof_all = 0, chi2_dof_bulk = 0, worst_z_bulk = 0;  // T, n and q together
+  double T0_measured = 0, T0_measured_err = 0, T0_theory = 0;
+  double P_measured = 0, P_measured_err = 0, P_theory = 0;
+  TheoryStripes theory;
+};
+
+std::vector<bool> bulk_stripes(const StripeGrid& g, double Lx, double wall_layer);
+Comparison compare_run(const Scene& scene, const Observed& obs, double wall_layer, const SolveOptions& opt);
+
+}  // namespace granflux

@@ -1,0 +1,38 @@
+// kappa and mu from measured profiles, as in the paper: q_x = -kappa dT/dx - mu dn/dx (DESIGN.md §1 sign)
+// with constant coefficients over a region, by weighted least squares. Gradients are central differences
+// of neighbouring stripes, (T[k+1] - T[k-1])/(2 dx), their errors propagated as independent; the fit
+// weights use the effective variance sigma_q^2 + kappa^2 sigma_T'^2 + mu^2 sigma_n'^2 (errors in the
+// regressors), iterated to convergence. Errors: from the weighted normal equations, and for runs also
+// by a jackknife over blocks of the run (which carries every correlation).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "coupling/run_data.hpp"
+
+namespace granflux {
+
+struct GradientData {
+  std::vector<double> x, q, q_err, dT, dT_err, dn, dn_err;
+};
+
+// Central differences at stripes whose neighbours are fully reachable; needs T, n and q_x.
+GradientData gradients(const Observed& o);
+
+struct TransportFit {
+  std::string region;  // whole | inner (|x| < Lx/4) | outer
+  int points = 0;
+  double kappa = 0, mu = 0, kappa_err = 0, mu_err = 0, covariance = 0, correlation = 0;
+  double condition = 0;  // of the weighted design matrix with unit columns
+  double chi2_dof = 0;
+  double kappa_jk_err = -1, mu_jk_err = -1;  // jackknife, when run blocks are available
+  bool ill_conditioned = false;
+  std::string warning;
+};
+
+std::vector<std::string> fit_regions();
+TransportFit fit_transport(const GradientData& g, const std::string& region, double Lx);
+// The fit with a jackknife over `groups` groups of the run's blocks added.
+TransportFit fit_transport(const RunData& run, const std::string& region, int groups = 16);
+
+}  // namespace granflux

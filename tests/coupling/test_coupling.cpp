@@ -1,0 +1,154 @@
+// Coupling on synthetic runs with known answers: continuum profiles with known kappa, mu and wall
+// parameters plus Gaussian noise of known size must be recovered within their reported errors, with
+// chi^2/dof as the chi^2 distribution allows; the designed drive must obey the exact v^2 scaling.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "continuum/energy_balance.hpp"
+#include "continuum/closure_registry.hpp"
+#include "core/error.hpp"
+#include "coupling/bc_optimise.hpp"
+#include "coupling/compare.hpp"
+#include "coupling/drive_design.hpp"
+#include "coupling/transport_fit.hpp"
+
+using namespace granflux;
+
+namespace {
+Scene fig2_scene(const std::string& extra = "") {
+  return parse_scene(R"(
+[system]
+N = 256
+Lx = 20.0
+Ly = 25.0
+alpha = 0.9
+[solver]
+tol = 1e-10
+)" + extra,
+                     "synthetic");
+}
+// 99.9 % bounds of chi^2/dof for `dof` degrees of freedom (Wilson-Hilferty).
+bool chi2_plausible(double chi2_dof, int dof) {
+  const double s = std::sqrt(2.0 / (9.0 * dof)), z = 3.29;
+  const double lo = std::pow(1 - 2.0 / (9 * dof) - z * s, 3), hi = std::pow(1 - 2.0 / (9 * dof) + z * s, 3);
+  return chi2_dof > lo && chi2_dof < hi;
+}
+// Measured-like data from the theory's stripe averages, with relative noise rel (q: relative to max |q|).
+Observed noisy(const TheoryStripes& t, const StripeGrid& g, const Scene& s, double rel, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> gauss;
+  Observed o;
+  o.grid = g;
+  double qmax = 0;
+  for (double q : t.q) qmax = std::max(qmax, std::abs(q));
+  for (int k = 0; k < g.size(); ++k) {
+    o.f.push_back(g.accessible_fraction(k, s.x_left(), s.x_right()));
+    const double eT = rel * t.T[k], en = rel * t.n[k], eq = rel * qmax;
+    o.T.push_back(t.T[k] + eT * gauss(rng)), o.T_err.push_back(eT);
+    o.n.push_back(t.n[k] + en * gauss(rng)), o.n_err.push_back(en);
+    o.q.push_back(t.q[k] + eq * gauss(rng)), o.q_err.push_back(eq);
+  }
+  o.T0 = t.T0, o.P = t.P;
+  return o;
+}
+}  // namespace
+
+// q = -kappa T' - mu n' holds pointwise for the constant closure: sample the solution at stripe centres.
+TEST(TransportFit, RecoversKnownCoefficientsFromNoisyProfiles) {
+  const double K = 0.12, M = -0.002;
+  const Scene s = fig2_scene(R"(
+[closure]
+name = "constant"
+kappa = 0.12
+mu_value = -0.002
+base = "jenkins-richman"
+)");
+  const SolveReport rep = solve_steady(s, options_from(s));
+  ASSERT_TRUE(rep.converged) << rep.error;
+  auto closure = make_closure(s);
+  const EnergyBalance model(s, *closure);
+  const StripeGrid g(s.Lx, 40, false);
+  std::vector<double> xi;
+  for (int k = 0; k < g.size(); ++k) xi.push_back(std::clamp((g.centre(k) - s.x_left()) / model.length(), 0.0, 1.0));
+  const auto y = model.from_guess(rep.guess, xi);
+  TheoryStripes t;
+  for (size_t k = 0; k < xi.size(); ++k) {
+    const LocalFields f = model.fields(xi[k], y[k]);
+    t.T.push_back(f.T), t.n.push_back(f.n), t.q.push_back(f.q);
+  }
+  int pulls = 0;
+  double chi2 = 0;
+  for (unsigned seed = 1; seed <= 10; ++seed) {
+    const Observed o = noisy(t, g, s, 0.002, seed);
+    const TransportFit f = fit_transport(gradients(o), "whole", s.Lx);
+    const double zk = (f.kappa - K) / f.kappa_err, zm = (f.mu - M) / f.mu_err;
+    std::printf("seed %u: kappa %.5f ± %.5f (z %.2f), mu %.6f ± %.6f (z %.2f), chi2/dof %.2f, corr %.3f\n", seed,
+                f.kappa, f.kappa_err, zk, f.mu, f.mu_err, zm, f.chi2_dof, f.correlation);
+    EXPECT_LT(std::abs(zk), 4.0);
+    EXPECT_LT(std::abs(zm), 4.0);
+    chi2 += zk * zk;
+    ++pulls;
+    EXPECT_TRUE(chi2_plausible(f.chi2_dof, f.points - 2)) << f.chi2_dof;
+  }
+  // The pulls of kappa over ten seeds are chi^2 with 10 dof: 99.9 % bounds 1.48 to 29.6.
+  EXPECT_GT(chi2, 1.48);
+  EXPECT_LT(chi2, 29.6);
+}
+
+TEST(BcOptimise, RecoversFluxEfficiencyAndWallTemperature) {
+  for (const char* family : {"flux-efficiency", "temperature"}) {
+    const std::string bc = std::string(family) == "flux-efficiency"
+                               ? "[boundary]\nfamily = \"flux-efficiency\"\neta_left = 0.8\neta_right = 0.8\n"
+                               : "[boundary]\nfamily = \"temperature\"\nT_left = 0.02\nT_right = 0.02\n";
+    const double truth = std::string(family) == "flux-efficiency" ? 0.8 : 0.02;
+    const Scene s = fig2_scene(bc);
+    const StripeGrid g(s.Lx, 20, false);
+    const TheoryStripes t = theory_on_stripes(s, g, options_from(s));
+    for (unsigned seed = 1; seed <= 3; ++seed) {
+      const Observed o = noisy(t, g, s, 0.003, seed);
+      const BcFit f = optimise_bc(fig2_scene(), o, family, 0.8, options_from(s));
+      const double z = (f.values[0] - truth) / f.errors[0];
+      std::printf("%s seed %u: %.6f ± %.6f (z %.2f), chi2/dof %.2f, %d solves, %.3f s\n", family, seed, f.values[0],
+                  f.errors[0], z, f.chi2_dof, f.solves, f.seconds);
+      EXPECT_LT(std::abs(z), 4.0);
+      EXPECT_TRUE(chi2_plausible(f.chi2_dof, f.points - 1)) << f.chi2_dof;
+    }
+  }
+}
+
+TEST(BcOptimise, RejectsAFamilyTheDataCannotIdentify) {
+  const Scene s = fig2_scene();
+  const StripeGrid g(s.Lx, 20, false);
+  const Observed o = noisy(theory_on_stripes(s, g, options_from(s)), g, s, 0.003, 1);
+  EXPECT_THROW(optimise_bc(s, o, "flux-efficiency", 0.01, options_from(s)), InputError);  // no bulk stripes
+  EXPECT_THROW(optimise_bc(s, o, "robin", 0.8, options_from(s)), InputError);
+}
+
+TEST(Compare, TheoryAgainstItselfGivesChiSquareOne) {
+  const Scene s = fig2_scene();
+  const StripeGrid g(s.Lx, 20, false);
+  const TheoryStripes t = theory_on_stripes(s, g, options_from(s));
+  const Observed exact = noisy(t, g, s, 0.0, 1);
+  for (size_t k = 0; k < exact.T.size(); ++k) EXPECT_EQ(exact.T[k], t.T[k]);
+  Observed o = noisy(t, g, s, 0.01, 2);
+  const Comparison c = compare_run(s, o, 2.0, options_from(s));
+  EXPECT_TRUE(chi2_plausible(c.chi2_dof_all, 3 * 20)) << c.chi2_dof_all;
+  EXPECT_NEAR(c.P_theory, t.P, 1e-12 * t.P);
+}
+
+// The exact-flux problem is homogeneous: T -> s^2 T, q -> s^3 q under v -> s v, so T0 and P scale as v^2.
+TEST(DriveDesign, FollowsTheExactVSquaredScaling) {
+  const Scene s = fig2_scene();
+  const SolveReport rep = solve_steady(s, options_from(s));
+  ASSERT_TRUE(rep.converged);
+  const double v0 = s.v_left(), T0 = theory_mean_temperature(s, rep);
+  const DriveDesign d = design_drive(s, "T0", 3.0 * T0, options_from(s));
+  EXPECT_NEAR(d.v_drive, v0 * std::sqrt(3.0), 1e-7 * v0);
+  const DriveDesign p = design_drive(s, "P", 0.5 * rep.pressure, options_from(s));
+  EXPECT_NEAR(p.v_drive, v0 * std::sqrt(0.5), 1e-7 * v0);
+  EXPECT_THROW(design_drive(s, "T", 1.0, options_from(s)), InputError);
+  EXPECT_THROW(design_drive(s, "T0", -1.0, options_from(s)), InputError);
+}
