@@ -91,23 +91,25 @@ int run_compare(const CompareArgs& a) {
   if (names.empty()) names.push_back(run.scene.closure.name);
   const std::string out =
       a.output.empty() ? std::filesystem::path(a.run).stem().string() + "_compare.h5" : a.output;
-  H5File f(out, H5File::Mode::Create);
-  write_scene_and_program(f, run.scene);
   nlohmann::json all = nlohmann::json::array();
-  for (const auto& name : names) {
-    const Scene s = with_closure(run, name, a.sets);
-    const Comparison c = compare_run(s, obs, a.wall_layer, options_from(s));
-    write_comparison(f, c);
-    all.push_back(comparison_json(c));
-    if (!a.json) print_comparison(c);
+  {
+    H5File f(out, H5File::Mode::Create);
+    write_scene_and_program(f, run.scene);
+    for (const auto& name : names) {
+      const Scene s = with_closure(run, name, a.sets);
+      const Comparison c = compare_run(s, obs, a.wall_layer, options_from(s));
+      write_comparison(f, c);
+      all.push_back(comparison_json(c));
+      if (!a.json) print_comparison(c);
+    }
+    f.attr("/compare", "wall_layer", a.wall_layer);
+    f.attr("/compare", "run", a.run);
   }
-  f.attr("/compare", "wall_layer", a.wall_layer);
-  f.attr("/compare", "run", a.run);
   if (a.json) fmt::print("{}\n", all.dump(2));
   fmt::print(stderr, "granflux compare: wrote {}\n", out);
   if (!a.png.empty()) {
     const std::string script = std::string(GRANFLUX_SOURCE_DIR) + "/examples/plot_compare.py";
-    const std::string cmd = fmt::format("/usr/bin/python3 '{}' '{}' '{}'", script, out, a.png);
+    const std::string cmd = fmt::format("/usr/bin/python3 '{}' '{}' '{}' 1>&2", script, out, a.png);
     if (std::system(cmd.c_str()) != 0) throw ComputeError(fmt::format("--png: the plot script failed ({})", cmd));
     fmt::print(stderr, "granflux compare: wrote {}\n", a.png);
   }

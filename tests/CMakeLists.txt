@@ -20,3 +20,6 @@ gtest_discover_tests(test_measurement PROPERTIES LABELS quick DISCOVERY_TIMEOUT 
 add_executable(test_coupling coupling/test_coupling.cpp)
 target_link_libraries(test_coupling PRIVATE granflux_coupling GTest::gtest_main)
 gtest_discover_tests(test_coupling PROPERTIES LABELS quick DISCOVERY_TIMEOUT 60)
+add_executable(test_fit_honesty coupling/test_fit_honesty.cpp)
+target_link_libraries(test_fit_honesty PRIVATE granflux_coupling GTest::gtest_main)
+gtest_discover_tests(test_fit_honesty PROPERTIES LABELS long DISCOVERY_TIMEOUT 60)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Command-line contract: exit codes, one-line errors naming the key, JSON keys, HDF5 without NaN.
 set -u
-G="$1"; SRC="$2"; T=$(mktemp -d); fails=0; passes=0
+G=$(readlink -f "$1"); SRC=$(readlink -f "$2"); T=$(mktemp -d); fails=0; passes=0
 check() { if eval "$2"; then passes=$((passes+1)); else echo "FAIL: $1"; fails=$((fails+1)); fi; }
 
 "$G" solve "$SRC/examples/fig2.toml" -o "$T/a.h5" --json >"$T/a.json" 2>"$T/a.err"; rc=$?
@@ -71,6 +71,29 @@ check "json reports the checks and warm-up" "/usr/bin/python3 -c 'import json,sy
 check "accuracy-targeted run stops when reached" "[ $rc -eq 0 ] && /usr/bin/python3 -c 'import json,sys; j=json.load(open(\"$T/t.json\")); sys.exit(0 if j[\"target_reached\"] and j[\"reached_rel_error\"] < 0.05 and j[\"collisions\"] < 20000000 and j[\"stopped\"] == \"target accuracy reached\" else 1)'"
 "$G" simulate "$SRC/examples/fig2.toml" -o "$T/n.h5" --set simulation.collisions=100000 --set 'measure.observers=["n"]' --set measure.warmup=1e9 2>"$T/n.err" >/dev/null; rc=$?
 check "a run that ends in its warm-up says so" "[ $rc -eq 0 ] && grep -q 'before the measurement began' \"$T/n.err\""
+"$G" simulate "$SRC/examples/fig2.toml" -o "$T/n2.h5" --set simulation.collisions=300000 --set 'measure.observers=["n","T"]' >/dev/null 2>&1
+# Coupling: compare, fit, optimise-bc, design, closures --against (on the measured run m.h5)
+"$G" compare "$T/m.h5" -o "$T/cmp.h5" --closure jenkins-richman --closure garzo-dufty --png "$T/cmp.png" --json >"$T/cmp.json" 2>/dev/null; rc=$?
+check "compare exits 0 and draws its PNG" "[ $rc -eq 0 ] && [ -s \"$T/cmp.png\" ]"
+check "compare json and theory in hdf5" "/usr/bin/python3 -c 'import json,h5py,numpy as np,sys; j=json.load(open(\"$T/cmp.json\")); f=h5py.File(\"$T/cmp.h5\"); ok=len(j)==2 and \"chi2_dof_bulk\" in j[0] and np.all(np.isfinite(f[\"/compare/garzo-dufty/T/theory\"][()])); sys.exit(0 if ok else 1)'"
+"$G" fit "$T/m.h5" -o "$T/fit.h5" --json >"$T/fit.json" 2>/dev/null; rc=$?
+check "fit exits 0 with jackknife errors for three regions" "[ $rc -eq 0 ] && /usr/bin/python3 -c 'import json,sys; j=json.load(open(\"$T/fit.json\")); sys.exit(0 if all(j[\"fits\"][r][\"kappa_error_jackknife\"] > 0 for r in (\"whole\",\"inner\",\"outer\")) and \"garzo-dufty\" in j[\"closures\"] else 1)'"
+feed=$(/usr/bin/python3 -c "import json; print(json.load(open('$T/fit.json'))['feed_back'])")
+(cd "$T" && eval "${feed/granflux/\"$G\"} -o '$T/feed.h5'" >/dev/null 2>&1); rc=$?
+check "the fitted coefficients feed back as the constant closure in one command" "[ $rc -eq 0 ]"
+"$G" optimise-bc "$T/m.h5" --family flux-efficiency --per-wall -o "$T/bc.h5" --json >"$T/bc.json" 2>/dev/null; rc=$?
+check "optimise-bc fits two wall efficiencies" "[ $rc -eq 0 ] && /usr/bin/python3 -c 'import json,sys; j=json.load(open(\"$T/bc.json\")); sys.exit(0 if j[\"parameters\"][\"eta_left\"][\"error\"] > 0 and \"eta_right\" in j[\"parameters\"] else 1)'"
+"$G" design "$SRC/examples/fig2.toml" --target T0=0.01 --json >"$T/des.json" 2>/dev/null; rc=$?
+check "design finds a drive" "[ $rc -eq 0 ] && /usr/bin/python3 -c 'import json,sys; j=json.load(open(\"$T/des.json\")); sys.exit(0 if abs(j[\"achieved\"]/0.01-1) < 1e-6 else 1)'"
+"$G" closures --against "$T/m.h5" >"$T/rank" 2>&1; rc=$?
+check "closures --against ranks" "[ $rc -eq 0 ] && grep -q garzo-dufty \"$T/rank\" && grep -q 'best first' \"$T/rank\""
+bad "compare a file without profiles" "/observables" compare "$T/a.h5"
+bad "compare with a changed system" "--set system.N" compare "$T/m.h5" --set system.N=100
+bad "optimise-bc unknown family" "--family" optimise-bc "$T/m.h5" --family robin
+bad "optimise-bc without bulk data" "cannot be identified" optimise-bc "$T/m.h5" --family temperature --bulk 0.01
+bad "fit a run without q" "q_x" fit "$T/n2.h5"
+bad "design unknown quantity" "T0 or P" design "$SRC/examples/fig2.toml" --target X=1
+bad "design target not a number" "not a number" design "$SRC/examples/fig2.toml" --target T0=abc
 "$G" solve --help >/dev/null 2>&1; check "solve --help" '[ $? -eq 0 ]'
 "$G" simulate --help >/dev/null 2>&1; check "simulate --help" '[ $? -eq 0 ]'
 rm -rf "$T"
