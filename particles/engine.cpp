@@ -34,11 +34,16 @@ Engine::Engine(const EngineConfig& cfg) : cfg_(cfg), rng_(cfg.seed) {
   cell_h_ = cfg.Ly / ncy_;
   const size_t n = static_cast<size_t>(cfg.N);
   d_.assign(n, Disk{}), t_last_.assign(n, -kInf);
-  ctr_.assign(n, 0), cx_.resize(n), cy_.resize(n), next_.assign(n, -1), prev_.assign(n, -1);
-  cell_head_.assign(static_cast<size_t>(ncx_) * ncy_, -1);
+  ctr_.assign(n, 0), cx_.resize(n), cy_.resize(n), slot_.assign(n, -1);
+  // Cell members in fixed slots: at most 1.155 (w + 1)(h + 1) centres at distance >= 1 fit in a w x h cell
+  // (hexagonal packing of the disks in the cell grown by a radius), so 8 slots do up to w = h = 1.63.
+  const double most = 1.155 * (cell_w_ + 1) * (cell_h_ + 1);
+  stride_ = most < 8 ? 8 : 16;
+  cell_count_.assign(static_cast<size_t>(ncx_) * ncy_, 0);
+  members_.assign(cell_count_.size() * stride_, -1);
   // Each cell's distinct neighbour cells (3 x 3, wrapped where periodic; fewer on small grids).
-  nbr_.assign(9 * cell_head_.size(), -1);
-  nbr_count_.assign(cell_head_.size(), 0);
+  nbr_.assign(9 * cell_count_.size(), -1);
+  nbr_count_.assign(cell_count_.size(), 0);
   for (int cy = 0; cy < ncy_; ++cy)
     for (int cx = 0; cx < ncx_; ++cx) {
       const int c = cell_index(cx, cy);
@@ -74,18 +79,25 @@ Engine::Engine(const EngineConfig& cfg) : cfg_(cfg), rng_(cfg.seed) {
 void Engine::insert_in_cell(int i) {
   cx_[i] = std::clamp(static_cast<int>((d_[i].x + cfg_.Lx / 2) / cell_w_), 0, ncx_ - 1);
   cy_[i] = std::clamp(static_cast<int>(d_[i].y / cell_h_), 0, ncy_ - 1);
+  link(i);
+}
+
+void Engine::link(int i) {
   const int c = cell_index(cx_[i], cy_[i]);
-  prev_[i] = -1;
-  next_[i] = cell_head_[c];
-  if (next_[i] >= 0) prev_[next_[i]] = i;
-  cell_head_[c] = i;
+  if (cell_count_[c] == stride_)
+    throw ComputeError(fmt::format("cell ({}, {}) holds more than {} disks: overlapping disks at t = {:.9g}", cx_[i],
+                                   cy_[i], stride_, now_));
+  slot_[i] = cell_count_[c]++;
+  members_[static_cast<size_t>(c) * stride_ + slot_[i]] = i;
 }
 
 void Engine::remove_from_cell(int i) {
-  if (prev_[i] >= 0) next_[prev_[i]] = next_[i];
-  else cell_head_[cell_index(cx_[i], cy_[i])] = next_[i];
-  if (next_[i] >= 0) prev_[next_[i]] = prev_[i];
-  next_[i] = prev_[i] = -1;
+  const size_t base = static_cast<size_t>(cell_index(cx_[i], cy_[i])) * stride_;
+  const int last = members_[base + --cell_count_[cell_index(cx_[i], cy_[i])]];
+  members_[base + slot_[i]] = last;
+  slot_[last] = slot_[i];
+  members_[base + cell_count_[cell_index(cx_[i], cy_[i])]] = -1;
+  slot_[i] = -1;
 }
 
 void Engine::wrap_y(double& dy) const {
@@ -98,44 +110,48 @@ void Engine::wrap_x(double& dx) const {
   else if (dx < -0.5 * cfg_.Lx) dx += cfg_.Lx;
 }
 
+// Written with selects rather than branches: the signs of v_x and v_y are random from event to event.
+// In the outermost cells the wall comes before the cell edge; ties go to x, as do walls.
 template <bool kWalls>
 double Engine::boundary_event(int i, uint8_t& type) const {
-  double best = kInf;
-  type = kNone;
+  constexpr double inf = std::numeric_limits<double>::infinity();
   const double x = d_[i].x, y = d_[i].y, vx = d_[i].vx, vy = d_[i].vy;
+  const bool right = vx > 0, up = vy > 0;
+  const double left_edge = -cfg_.Lx / 2 + cx_[i] * cell_w_, bottom = cy_[i] * cell_h_;
+  double ex = right ? left_edge + cell_w_ : left_edge;
+  uint8_t xtype = kCellX;
   if constexpr (kWalls) {
-    if (vx < 0) {
-      best = now_ + std::max(0.0, (x_lo_ - x) / vx);
-      type = kWallLeft;
-    } else if (vx > 0) {
-      best = now_ + std::max(0.0, (x_hi_ - x) / vx);
-      type = kWallRight;
-    }
+    const bool at_wall = right ? cx_[i] == ncx_ - 1 : cx_[i] == 0;
+    ex = at_wall ? (right ? x_hi_ : x_lo_) : ex;
+    xtype = at_wall ? static_cast<uint8_t>(right ? kWallRight : kWallLeft) : xtype;
   }
-  // Cell crossings (at the outermost cells the wall comes first).
-  const double left_edge = -cfg_.Lx / 2 + cx_[i] * cell_w_;
-  if (vx > 0 && !(kWalls && cx_[i] == ncx_ - 1)) {
-    const double t = now_ + std::max(0.0, (left_edge + cell_w_ - x) / vx);
-    if (t < best) best = t, type = kCellX;
-  } else if (vx < 0 && !(kWalls && cx_[i] == 0)) {
-    const double t = now_ + std::max(0.0, (left_edge - x) / vx);
-    if (t < best) best = t, type = kCellX;
+  const double ey = up ? bottom + cell_h_ : bottom;
+  const double tx = vx != 0 ? std::max(0.0, (ex - x) / vx) : inf;
+  const double ty = vy != 0 ? std::max(0.0, (ey - y) / vy) : inf;
+  const bool xfirst = tx <= ty;
+  const double t = xfirst ? tx : ty;
+  type = t == inf ? static_cast<uint8_t>(kNone) : (xfirst ? xtype : static_cast<uint8_t>(kCellY));
+  return now_ + t;
+}
+
+// The members of up to nine cells are first copied slot-block by slot-block (no data-dependent branch)
+// into one list, so that the pair loop runs once instead of once per cell.
+int Engine::gather(const int* cells, int count, int* out) const {
+  int pos = 0;
+  for (int k = 0; k < count; ++k) {
+    const int* m = &members_[static_cast<size_t>(cells[k]) * stride_];
+    for (int s = 0; s < stride_; s += 8)
+      for (int u = 0; u < 8; ++u) out[pos + s + u] = m[s + u];
+    pos += cell_count_[cells[k]];
   }
-  const double bottom = cy_[i] * cell_h_;
-  if (vy > 0) {
-    const double t = now_ + std::max(0.0, (bottom + cell_h_ - y) / vy);
-    if (t < best) best = t, type = kCellY;
-  } else if (vy < 0) {
-    const double t = now_ + std::max(0.0, (bottom - y) / vy);
-    if (t < best) best = t, type = kCellY;
-  }
-  return best;
+  return pos;
 }
 
 template <bool kWalls>
-void Engine::scan_cell(int i, int cell, double& best, int& partner) const {
+void Engine::scan(int i, const int* cand, int count, double& best, int& partner) const {
   const double x = d_[i].x, y = d_[i].y, vx = d_[i].vx, vy = d_[i].vy;
-  for (int j = cell_head_[cell]; j >= 0; j = next_[j]) {
+  for (int s = 0; s < count; ++s) {
+    const int j = cand[s];
     if (j == i) continue;
     const double dtj = now_ - d_[j].t;
     double rx = x - (d_[j].x + d_[j].vx * dtj), ry = y - (d_[j].y + d_[j].vy * dtj);
@@ -143,12 +159,13 @@ void Engine::scan_cell(int i, int cell, double& best, int& partner) const {
     wrap_y(ry);
     const double ux = vx - d_[j].vx, uy = vy - d_[j].vy;
     const double b = rx * ux + ry * uy;
-    if (b >= 0) continue;
     const double u2 = ux * ux + uy * uy, c = rx * rx + ry * ry - kDiameter * kDiameter;
     const double disc = b * b - u2 * c;
-    if (disc < 0) continue;
-    const double t = now_ + (c <= 0 ? 0.0 : c / (-b + std::sqrt(disc)));
-    if (t < best) best = t, partner = j;
+    // One branch for "approaching and meeting": the two tests separately are each unpredictable.
+    if ((b < 0) & (disc >= 0)) {
+      const double t = now_ + (c <= 0 ? 0.0 : c / (-b + std::sqrt(disc)));
+      if (t < best) best = t, partner = j;
+    }
   }
 }
 
@@ -170,7 +187,8 @@ void Engine::schedule(int i) {
   double tc = kInf;
   int partner = -1;
   const int c = cell_index(cx_[i], cy_[i]);
-  for (int k = 0; k < nbr_count_[c]; ++k) scan_cell<kWalls>(i, nbr_[9 * c + k], tc, partner);
+  int cand[9 * 16];
+  scan<kWalls>(i, cand, gather(&nbr_[9 * c], nbr_count_[c], cand), tc, partner);
   commit_event(i, tb, type, tc, partner);
 }
 
@@ -183,6 +201,7 @@ void Engine::schedule_after_crossing(int i, uint8_t type, int step) {
   const double tb = boundary_event<kWalls>(i, btype);
   double tc = coll_t_[i];
   int partner = coll_partner_[i];
+  int cells[3], n = 0;
   for (int d = -1; d <= 1; ++d) {
     int ux = cx_[i], uy = cy_[i];
     if (type == kCellX) ux += step, uy += d;
@@ -192,8 +211,11 @@ void Engine::schedule_after_crossing(int i, uint8_t type, int step) {
       ux = (ux + ncx_) % ncx_;
     }
     uy = (uy + ncy_) % ncy_;
-    scan_cell<kWalls>(i, cell_index(ux, uy), tc, partner);
+    const int u = cell_index(ux, uy);
+    if (std::find(cells, cells + n, u) == cells + n) cells[n++] = u;  // small grids: no cell twice
   }
+  int cand[3 * 16];
+  scan<kWalls>(i, cand, gather(cells, n, cand), tc, partner);
   commit_event(i, tb, btype, tc, partner);
 }
 
@@ -270,10 +292,7 @@ void Engine::cross(int i, EventType type) {
       d_[i].y = (cy_[i] + 1) * cell_h_;
     }
   }
-  const int c = cell_index(cx_[i], cy_[i]);
-  next_[i] = cell_head_[c];
-  if (next_[i] >= 0) prev_[next_[i]] = i;
-  cell_head_[c] = i;
+  link(i);
 }
 
 void Engine::run(double t_stop, long max_collisions) {
@@ -390,7 +409,8 @@ void Engine::momentum(double& px, double& py) const {
 void Engine::check_invariants(int i) const {
   const int c = cell_index(cx_[i], cy_[i]);
   for (int k = 0; k < nbr_count_[c]; ++k)
-    for (int j = cell_head_[nbr_[9 * c + k]]; j >= 0; j = next_[j]) {
+    for (int s = 0; s < cell_count_[nbr_[9 * c + k]]; ++s) {
+      const int j = members_[static_cast<size_t>(nbr_[9 * c + k]) * stride_ + s];
       if (j == i) continue;
       double rx = d_[i].x + d_[i].vx * (now_ - d_[i].t) - (d_[j].x + d_[j].vx * (now_ - d_[j].t));
       double ry = d_[i].y + d_[i].vy * (now_ - d_[i].t) - (d_[j].y + d_[j].vy * (now_ - d_[j].t));
@@ -414,7 +434,7 @@ void Engine::check_invariants(int i) const {
 size_t Engine::memory_bytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   return bytes(d_) + bytes(t_last_) + bytes(ctr_) + bytes(cx_) +
-         bytes(cy_) + bytes(cell_head_) + bytes(next_) + bytes(prev_) + bytes(nbr_) + bytes(nbr_count_) +
+         bytes(cy_) + bytes(slot_) + bytes(cell_count_) + bytes(members_) + bytes(nbr_) + bytes(nbr_count_) +
          bytes(ev_t_) + bytes(ev_type_) + bytes(coll_t_) + bytes(coll_partner_) + bytes(coll_partner_ctr_) +
          calendar_.memory_bytes();
 }

@@ -79,8 +79,9 @@ class Engine {
   void run_impl(double t_stop, long max_collisions);
   template <bool kWalls>
   double boundary_event(int i, uint8_t& type) const;
+  int gather(const int* cells, int count, int* out) const;
   template <bool kWalls>
-  void scan_cell(int i, int cell, double& best, int& partner) const;
+  void scan(int i, const int* cand, int count, double& best, int& partner) const;
   void commit_event(int i, double t_boundary, uint8_t boundary_type, double t_coll, int partner);
   template <bool kWalls>
   void schedule(int i);
@@ -106,6 +107,7 @@ class Engine {
   }
   int cell_index(int cx, int cy) const { return cy * ncx_ + cx; }
   void insert_in_cell(int i);
+  void link(int i);
   void remove_from_cell(int i);
   void wrap_y(double& dy) const;
   void wrap_x(double& dx) const;
@@ -128,7 +130,9 @@ class Engine {
   std::vector<double> t_last_;
   std::vector<uint32_t> ctr_;
   std::vector<int> cx_, cy_;
-  std::vector<int> cell_head_, next_, prev_;
+  // Each cell's disks in stride_ fixed slots (unused slots -1), their number, and each disk's slot.
+  int stride_ = 8;
+  std::vector<int> members_, cell_count_, slot_;
   std::vector<int> nbr_, nbr_count_;  // per cell: its distinct neighbour cells (up to 9)
   // Each particle's scheduled event, and its earliest predicted collision (kept across cell crossings).
   std::vector<double> ev_t_;

@@ -64,9 +64,9 @@ struct LoadArchive {
 
 template <class Archive>
 void Engine::serialize(Archive& a) {
-  double version = 1.0;
+  double version = 2.0;
   a(version);
-  if (version != 1.0) throw InputError(fmt::format("checkpoint: state version {} is not supported (1)", version));
+  if (version != 2.0) throw InputError(fmt::format("checkpoint: state version {} is not supported (2)", version));
   a(now_), a(kinetic_), a(kinetic0_), a(vxx_), a(mean_free_time_), a(watch_time_), a(watch_collisions_);
   a(same_time_events_);
   a(totals_.collisions), a(totals_.elastic_tc_collisions), a(totals_.events), a(totals_.stale_events);
@@ -85,7 +85,7 @@ void Engine::serialize(Archive& a) {
   a(disks);
   for (size_t i = 0; i < d_.size(); ++i)
     d_[i] = {disks[5 * i], disks[5 * i + 1], disks[5 * i + 2], disks[5 * i + 3], disks[5 * i + 4]};
-  a(t_last_), a(ctr_), a(cx_), a(cy_), a(cell_head_), a(next_), a(prev_);
+  a(t_last_), a(ctr_), a(cx_), a(cy_), a(members_), a(cell_count_), a(slot_);
   a(ev_t_), a(ev_type_), a(coll_t_), a(coll_partner_), a(coll_partner_ctr_);
 }
 

@@ -39,7 +39,9 @@ void Engine::place_initial(Rng& rng) {
           if (!cfg_.periodic_x) continue;
           ux = (ux + ncx_) % ncx_;
         }
-        for (int j = cell_head_[cell_index(ux, uy)]; j >= 0; j = next_[j]) {
+        const int cell = cell_index(ux, uy);
+        for (int s = 0; s < cell_count_[cell]; ++s) {
+          const int j = members_[static_cast<size_t>(cell) * stride_ + s];
           double ddx = x - d_[j].x, ddy = y - d_[j].y;
           wrap_x(ddx);
           wrap_y(ddy);
@@ -52,7 +54,8 @@ void Engine::place_initial(Rng& rng) {
     if (free) put(static_cast<int>(placed++), x, y);
   }
   if (!ok) {
-    std::fill(cell_head_.begin(), cell_head_.end(), -1);
+    std::fill(cell_count_.begin(), cell_count_.end(), 0);
+    std::fill(members_.begin(), members_.end(), -1);
     const int nx = static_cast<int>(std::ceil(std::sqrt(N * width / cfg_.Ly)));
     const int ny = static_cast<int>((N + nx - 1) / nx);
     const double sx = width / nx, sy = cfg_.Ly / ny;
