@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <type_traits>
 
@@ -140,8 +141,7 @@ int Engine::gather(const int* cells, int count, int* out) const {
   int pos = 0;
   for (int k = 0; k < count; ++k) {
     const int* m = &members_[static_cast<size_t>(cells[k]) * stride_];
-    for (int s = 0; s < stride_; s += 8)
-      for (int u = 0; u < 8; ++u) out[pos + s + u] = m[s + u];
+    for (int s = 0; s < stride_; s += 8) std::memcpy(out + pos + s, m + s, 8 * sizeof(int));
     pos += cell_count_[cells[k]];
   }
   return pos;
