@@ -8,6 +8,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(GRANFLUX_WERROR "Treat warnings as errors" OFF)
 option(GRANFLUX_SANITIZE "Build with ASan/UBSan" OFF)
 option(GRANFLUX_BENCH "Build benchmarks" ON)
+option(GRANFLUX_MPI "Sweeps over MPI ranks (OpenMPI)" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(GRANFLUX_WERROR)

@@ -30,14 +30,9 @@ namespace granflux::app {
 
 namespace {
 
-std::atomic<int> g_signal{0};
+std::atomic<int>& g_signal = interrupt_signal();
 extern "C" void on_signal(int s) { g_signal = s; }
 
-struct SimulateArgs {
-  std::string scene, output, resume;
-  std::vector<std::string> sets;
-  bool json = false, check = false;
-};
 
 struct Series {
   std::vector<double> time, ke, collisions, wall_left, wall_right, loss, px, py;
@@ -141,9 +136,20 @@ bool step_measurement(MeasureControl& mc, const Scene& scene, Engine& engine, lo
   return true;
 }
 
-int run_simulate(const SimulateArgs& a) {
-  Scene scene = load_scene(a.scene, a.sets);
-  const std::string out = a.output.empty() ? std::filesystem::path(a.scene).stem().string() + "_run.h5" : a.output;
+}  // namespace
+
+std::atomic<int>& interrupt_signal() {
+  static std::atomic<int> s{0};
+  return s;
+}
+void install_interrupt_handlers() {
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+}
+
+// One simulation of a scene into `out`; `quiet` (sweeps) prints nothing. Returns the exit code and the
+// summary in *summary.
+int simulate_scene(const Scene& scene, const std::string& out, const SimulateArgs& a, nlohmann::json* summary) {
   EngineConfig cfg = engine_config(scene, a.check);
   Engine engine(cfg);
   Series series;
@@ -188,9 +194,8 @@ int run_simulate(const SimulateArgs& a) {
   if (mc && a.resume.empty()) mc->last_time = engine.time();
   const std::string checkpoint_path = out + ".checkpoint";
 
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-  const bool tty = isatty(STDERR_FILENO);
+  install_interrupt_handlers();
+  const bool tty = !a.quiet && isatty(STDERR_FILENO);
   const std::clock_t c0 = std::clock();
   const long coll0 = engine.totals().collisions;
   auto wall0 = std::chrono::steady_clock::now(), last_print = wall0;
@@ -212,7 +217,7 @@ int run_simulate(const SimulateArgs& a) {
       break;
     }
     const auto now = std::chrono::steady_clock::now();
-    if (now - last_print > std::chrono::milliseconds(tty ? 200 : 5000)) {
+    if (!a.quiet && now - last_print > std::chrono::milliseconds(tty ? 200 : 5000)) {
       last_print = now;
       const double el = std::chrono::duration<double>(now - wall0).count();
       const double done = static_cast<double>(engine.totals().collisions) / max_coll;
@@ -310,7 +315,9 @@ int run_simulate(const SimulateArgs& a) {
   }
   std::error_code ec;
   std::filesystem::remove(checkpoint_path, ec);  // the result file holds the final checkpoint
-  if (a.json) {
+  if (summary) *summary = j;
+  if (a.quiet) {
+  } else if (a.json) {
     fmt::print("{}\n", j.dump(2));
   } else {
     fmt::print("scene {}: N = {}, Lx = {}, Ly = {}, alpha = {}, phi0 = {:.4f}; {}\n", scene.path, scene.N, scene.Lx,
@@ -330,10 +337,17 @@ int run_simulate(const SimulateArgs& a) {
                  scene.measure.target, mc->target.value, mc->target.error, j["reached_rel_error"].get<double>(),
                  scene.measure.target_rel_error, mc->target_reached ? "reached" : "NOT reached", t.collisions, cpu);
   }
-  fmt::print(stderr, "granflux simulate: wrote {}\n", out);
+  if (!a.quiet) fmt::print(stderr, "granflux simulate: wrote {}\n", out);
   return g_signal ? 130 : 0;
 }
 
+
+namespace {
+int run_simulate(const SimulateArgs& a) {
+  const Scene scene = load_scene(a.scene, a.sets);
+  const std::string out = a.output.empty() ? std::filesystem::path(a.scene).stem().string() + "_run.h5" : a.output;
+  return simulate_scene(scene, out, a, nullptr);
+}
 }  // namespace
 
 std::function<int()> add_simulate(CLI::App& app) {

@@ -107,6 +107,23 @@ std::pair<std::string, std::vector<double>> parse_scan(const std::string& spec) 
   return {spec.substr(0, eq), v};
 }
 
+}  // namespace
+
+int solve_scene(const Scene& scene, const std::string& out, nlohmann::json* summary) {
+  auto closure = make_closure(scene);
+  SolveReport rep = solve_steady(scene, options_from(scene));
+  Diagnostics d = diagnose(scene, *closure, rep);
+  {
+    H5File f(out, H5File::Mode::Create);
+    write_scene_and_program(f, scene);
+    write_solution(f, "/continuum", scene, *closure, rep, d);
+  }
+  if (summary) *summary = summary_json(scene, *closure, rep, d);
+  return rep.converged ? 0 : 1;
+}
+
+namespace {
+
 int run_solve(const SolveArgs& a) {
   std::vector<std::string> overrides = scene_overrides(a);
   Scene scene = load_scene(a.scene, overrides);

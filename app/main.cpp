@@ -14,7 +14,8 @@ int main(int argc, char** argv) {
   std::vector<std::function<int()>> actions = {granflux::app::add_solve(app), granflux::app::add_closures(app),
                                                 granflux::app::add_simulate(app),
                                                 granflux::app::add_compare(app),    granflux::app::add_fit(app),
-                                                granflux::app::add_optimise_bc(app), granflux::app::add_design(app)};
+                                                granflux::app::add_optimise_bc(app), granflux::app::add_design(app),
+                                                granflux::app::add_sweep(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

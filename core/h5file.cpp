@@ -16,7 +16,14 @@ struct Silence {
 const Silence silence_hdf5_stack_printing;
 }  // namespace
 
-H5File::H5File(const std::string& path, Mode mode) : path_(path) {
+namespace {
+std::recursive_mutex& hdf5_mutex() {
+  static std::recursive_mutex m;
+  return m;
+}
+}  // namespace
+
+H5File::H5File(const std::string& path, Mode mode) : lock_(hdf5_mutex()), path_(path) {
   id_ = mode == Mode::Create ? H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT)
                              : H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (id_ < 0)
@@ -25,6 +32,16 @@ H5File::H5File(const std::string& path, Mode mode) : path_(path) {
 
 H5File::~H5File() {
   if (id_ >= 0) H5Fclose(id_);
+}
+
+void H5File::copy_from(const H5File& src, const std::string& from, const std::string& to) {
+  const size_t slash = to.rfind('/');
+  if (slash != std::string::npos && slash > 0) group(to.substr(0, slash));
+  hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
+  H5Pset_create_intermediate_group(lcpl, 1);
+  const herr_t rc = H5Ocopy(src.id_, from.c_str(), id_, to.c_str(), H5P_DEFAULT, lcpl);
+  H5Pclose(lcpl);
+  if (rc < 0) throw ComputeError(fmt::format("HDF5: cannot copy '{}' from '{}' to '{}'", from, src.path_, to));
 }
 
 bool H5File::exists(const std::string& path) const {

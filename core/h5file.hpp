@@ -1,7 +1,10 @@
 // Thin RAII layer over the HDF5 C API: groups, 1D datasets with unit attributes, string attributes.
+// Debian's serial HDF5 is not thread-safe: an open file holds a process-wide (recursive) lock, so threads
+// of a sweep take turns with their short writes.
 #pragma once
 #include <hdf5.h>
 
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -26,8 +29,11 @@ class H5File {
   std::string read_attr_string(const std::string& object, const std::string& name) const;
   double read_attr_double(const std::string& object, const std::string& name) const;
   bool exists(const std::string& path) const;
+  // Copies an object (group or dataset, recursively) from another open file.
+  void copy_from(const H5File& src, const std::string& from, const std::string& to);
 
  private:
+  std::unique_lock<std::recursive_mutex> lock_;
   hid_t id_ = -1;
   std::string path_;
 };

@@ -94,6 +94,35 @@ bad "optimise-bc without bulk data" "cannot be identified" optimise-bc "$T/m.h5"
 bad "fit a run without q" "q_x" fit "$T/n2.h5"
 bad "design unknown quantity" "T0 or P" design "$SRC/examples/fig2.toml" --target X=1
 bad "design target not a number" "not a number" design "$SRC/examples/fig2.toml" --target T0=abc
+# Sweeps: thread pool, resume, MPI (2 ranks) against the thread pool, bad sweep files
+cp "$SRC/examples/fig2.toml" "$T/base.toml"
+cat >"$T/sw.toml" <<'SWEEP'
+[sweep]
+scene = "base.toml"
+run = ["simulate", "solve"]
+[grid]
+"system.alpha" = [0.9, 0.95]
+"simulation.seed" = [1, 2]
+"simulation.collisions" = [150000]
+SWEEP
+sed 's/^\[grid\]/output = "mpi.h5"\nworkdir = "mpi.d"\n[grid]/' "$T/sw.toml" >"$T/mpi.toml"
+"$G" sweep "$T/sw.toml" --threads 2 >"$T/sw.out" 2>"$T/sw.err"; rc=$?
+check "sweep runs every point into one file" "[ $rc -eq 0 ] && /usr/bin/python3 -c 'import h5py,sys; f=h5py.File(\"$T/sw.h5\"); ok=len(f[\"/points\"])==4 and \"continuum\" in f[\"/points/point_00003\"] and \"observables\" in f[\"/points/point_00003\"] and len(f[\"/summary/system.alpha\"])==4; sys.exit(0 if ok else 1)'"
+"$G" sweep "$T/sw.toml" >/dev/null 2>"$T/sw2.err"
+check "a finished sweep recomputes nothing" "grep -q '0 run now, 4 from earlier' \"$T/sw2.err\""
+rm -rf "$T/sw.d/point_00002" "$T/sw.d/point_00001/done"
+"$G" sweep "$T/sw.toml" >/dev/null 2>"$T/sw3.err"
+check "an interrupted sweep continues with the missing points" "grep -q '2 run now, 2 from earlier' \"$T/sw3.err\""
+if command -v mpirun >/dev/null; then
+  ASAN_OPTIONS=detect_leaks=0 mpirun -x ASAN_OPTIONS --allow-run-as-root --oversubscribe -n 2 "$G" sweep "$T/mpi.toml" >/dev/null 2>"$T/mpi.err"; rc=$?
+  check "sweep over 2 MPI ranks equals the thread pool bit for bit" "[ $rc -eq 0 ] && /usr/bin/python3 -c 'import h5py,numpy as np,sys; a=h5py.File(\"$T/sw.h5\")[\"/summary\"]; b=h5py.File(\"$T/mpi.h5\")[\"/summary\"]; bad=[k for k in a if \"seconds\" not in k and \"per_second\" not in k and not np.array_equal(a[k][()], b[k][()])]; sys.exit(0 if not bad and len(a)==len(b) else 1)'"
+else
+  check "mpirun is installed (scripts/install-deps.sh)" "false"
+fi
+printf '[sweep]\nscene = "base.toml"\nrun = ["solve"]\nspeed = 1\n[grid]\n"system.alpha" = [0.9]\n' >"$T/bad1.toml"
+bad "sweep unknown key" "sweep.speed" sweep "$T/bad1.toml"
+printf '[sweep]\nscene = "base.toml"\nrun = ["solve"]\n[grid]\n"system.alpha" = [0.9, 1.5]\n' >"$T/bad2.toml"
+bad "sweep point with a bad value" "point 1" sweep "$T/bad2.toml"
 "$G" solve --help >/dev/null 2>&1; check "solve --help" '[ $? -eq 0 ]'
 "$G" simulate --help >/dev/null 2>&1; check "simulate --help" '[ $? -eq 0 ]'
 rm -rf "$T"

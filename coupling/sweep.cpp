@@ -1,0 +1,194 @@
+// Sweep files, bookkeeping and the thread pool (see sweep.hpp).
+#include "coupling/sweep.hpp"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+#include <toml++/toml.h>
+
+#include "core/error.hpp"
+
+namespace granflux {
+
+namespace fs = std::filesystem;
+
+std::string SweepPoint::label() const {
+  std::string s;
+  for (const auto& [k, v] : overrides) s += (s.empty() ? "" : " ") + k + "=" + v;
+  return s;
+}
+std::vector<std::string> SweepPoint::sets() const {
+  std::vector<std::string> out;
+  for (const auto& [k, v] : overrides) out.push_back(k + "=" + v);
+  return out;
+}
+
+namespace {
+std::string toml_value(const toml::node& n, const std::string& key) {
+  if (auto s = n.value_exact<std::string>()) return "\"" + *s + "\"";
+  if (auto d = n.value_exact<double>()) {
+    std::string v = fmt::format("{}", *d);  // shortest representation that reads back exactly
+    return v.find_first_of(".en") == std::string::npos ? v + ".0" : v;
+  }
+  if (auto i = n.value_exact<int64_t>()) return fmt::format("{}", *i);
+  if (auto b = n.value_exact<bool>()) return *b ? "true" : "false";
+  throw InputError(fmt::format("sweep: values of '{}' must be numbers, booleans or strings", key));
+}
+}  // namespace
+
+SweepSpec load_sweep(const std::string& path) {
+  SweepSpec s;
+  s.path = path;
+  toml::table root;
+  try {
+    root = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    throw InputError(fmt::format("sweep {}: TOML error at line {}: {}", path, e.source().begin.line, e.description()));
+  }
+  for (const auto& [k, v] : root)
+    if (k.str() != "sweep" && k.str() != "grid" && k.str() != "points")
+      throw InputError(fmt::format("sweep: unknown table '{}' (allowed: sweep, grid, points)", k.str()));
+  const toml::table* sw = root["sweep"].as_table();
+  if (!sw) throw InputError(fmt::format("sweep {}: a [sweep] table is required (scene, run)", path));
+  for (const auto& [k, v] : *sw)
+    if (k.str() != "scene" && k.str() != "run" && k.str() != "threads" && k.str() != "output" && k.str() != "workdir")
+      throw InputError(fmt::format("sweep: unknown key 'sweep.{}' (allowed: scene, run, threads, output, workdir)",
+                                   k.str()));
+  const auto scene = (*sw)["scene"].value<std::string>();
+  if (!scene) throw InputError("sweep: key 'sweep.scene' is required (the base scene file)");
+  const fs::path dir = fs::path(path).parent_path();
+  s.scene_path = (dir / *scene).string();
+  if (const toml::array* run = (*sw)["run"].as_array()) {
+    for (const auto& r : *run) {
+      const auto v = r.value<std::string>();
+      if (v && *v == "simulate") s.simulate = true;
+      else if (v && *v == "solve") s.solve = true;
+      else throw InputError("sweep: 'sweep.run' entries must be \"simulate\" or \"solve\"");
+    }
+  }
+  if (!s.simulate && !s.solve)
+    throw InputError("sweep: key 'sweep.run' must list \"simulate\" and/or \"solve\"");
+  const long threads = (*sw)["threads"].value_or(0L);
+  if (threads < 0 || threads > 1024) throw InputError(fmt::format("sweep: 'sweep.threads' = {}: allowed 0 to 1024", threads));
+  s.threads = static_cast<int>(threads);
+  const std::string stem = fs::path(path).stem().string();
+  // Relative paths are relative to the sweep file, like the scene.
+  s.output = (dir / (*sw)["output"].value_or(stem + ".h5")).string();
+  s.workdir = (*sw)["workdir"] ? (dir / *(*sw)["workdir"].value<std::string>()).string()
+                               : fs::path(s.output).replace_extension(".d").string();
+
+  const toml::table* grid = root["grid"].as_table();
+  const toml::array* points = root["points"].as_array();
+  if (grid && points) throw InputError("sweep: give either [grid] or [[points]], not both");
+  if (grid) {
+    std::vector<std::vector<std::string>> values;
+    for (const auto& [k, v] : *grid) {
+      const toml::array* a = v.as_array();
+      if (!a || a->empty()) throw InputError(fmt::format("sweep: 'grid.\"{}\"' must be a non-empty list", k.str()));
+      s.keys.emplace_back(k.str());
+      values.emplace_back();
+      for (const auto& x : *a) values.back().push_back(toml_value(x, std::string(k.str())));
+    }
+    size_t total = 1;
+    for (const auto& v : values) total *= v.size();
+    if (total > 1000000) throw InputError(fmt::format("sweep: the grid has {} points (at most 1e6)", total));
+    for (size_t p = 0; p < total; ++p) {
+      SweepPoint pt;
+      pt.index = static_cast<int>(p);
+      size_t rest = p;
+      for (size_t k = s.keys.size(); k-- > 0;) {  // last key varies fastest
+        pt.overrides.insert(pt.overrides.begin(), {s.keys[k], values[k][rest % values[k].size()]});
+        rest /= values[k].size();
+      }
+      s.points.push_back(pt);
+    }
+  } else if (points) {
+    for (const auto& e : *points) {
+      const toml::table* t = e.as_table();
+      if (!t) throw InputError("sweep: each [[points]] entry must be a table of KEY = VALUE");
+      SweepPoint pt;
+      pt.index = static_cast<int>(s.points.size());
+      for (const auto& [k, v] : *t) {
+        pt.overrides.emplace_back(std::string(k.str()), toml_value(v, std::string(k.str())));
+        if (std::find(s.keys.begin(), s.keys.end(), std::string(k.str())) == s.keys.end()) s.keys.emplace_back(k.str());
+      }
+      s.points.push_back(pt);
+    }
+  }
+  if (s.points.empty()) throw InputError("sweep: no points (give a [grid] or [[points]])");
+  return s;
+}
+
+std::string point_dir(const SweepSpec& s, int index) { return (fs::path(s.workdir) / fmt::format("point_{:05d}", index)).string(); }
+
+bool point_done(const SweepSpec& s, int index) { return fs::exists(fs::path(point_dir(s, index)) / "done"); }
+
+void run_point(const SweepSpec& s, const SweepPoint& p, const PointRunner& run) {
+  const std::string dir = point_dir(s, p.index);
+  fs::create_directories(dir);
+  const PointSummary sum = run(p, dir);
+  const std::string tmp = (fs::path(dir) / "done.tmp").string();
+  {
+    std::ofstream out(tmp);
+    out << "# " << p.label() << "\n";
+    out.precision(17);
+    for (const auto& [k, v] : sum) out << k << " " << v << "\n";
+  }
+  fs::rename(tmp, fs::path(dir) / "done");
+}
+
+PointSummary read_done(const SweepSpec& s, int index) {
+  std::ifstream in(fs::path(point_dir(s, index)) / "done");
+  PointSummary sum;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ls(line);
+    std::string k;
+    double v;
+    if (ls >> k >> v) sum[k] = v;
+  }
+  return sum;
+}
+
+int run_on_pool(const SweepSpec& s, const PointRunner& run, int threads, const std::atomic<int>* stop,
+                const std::function<void(int, int)>& progress) {
+  std::vector<int> todo;
+  for (const auto& p : s.points)
+    if (!point_done(s, p.index)) todo.push_back(p.index);
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::atomic<size_t> next{0};
+  std::atomic<int> done{0};
+  std::mutex err_mutex;
+  std::string first_error;
+  auto worker = [&] {
+    for (;;) {
+      if (stop && *stop) return;
+      const size_t k = next++;
+      if (k >= todo.size()) return;
+      try {
+        run_point(s, s.points[todo[k]], run);
+      } catch (const std::exception& e) {
+        std::lock_guard<std::mutex> g(err_mutex);
+        if (first_error.empty()) first_error = fmt::format("point {} ({}): {}", todo[k], s.points[todo[k]].label(), e.what());
+        return;
+      }
+      const int d = ++done;
+      if (progress) {
+        std::lock_guard<std::mutex> g(err_mutex);
+        progress(d, static_cast<int>(todo.size()));
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < std::min<int>(threads, static_cast<int>(todo.size())); ++t) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  if (!first_error.empty()) throw ComputeError("sweep: " + first_error);
+  return done;
+}
+
+}  // namespace granflux

@@ -1,0 +1,50 @@
+// Parameter sweeps (DESIGN.md §7): a grid (the product of value lists) or an explicit list of points,
+// each a set of --set overrides of one base scene, run as simulation and/or theory. Bookkeeping is one
+// directory per point whose `done` file is written last (atomically), so a finished point is never
+// recomputed and an interrupted sweep continues where it stopped. Points run on a thread pool here, or
+// on MPI ranks (app/sweep_mpi.cpp); each point is deterministic, so both give the same bits.
+#pragma once
+#include <atomic>
+#include <functional>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace granflux {
+
+struct SweepPoint {
+  int index = 0;
+  std::vector<std::pair<std::string, std::string>> overrides;  // KEY, VALUE (TOML)
+  std::string label() const;                                   // "system.alpha=0.9 simulation.seed=2"
+  std::vector<std::string> sets() const;                       // KEY=VALUE
+};
+
+struct SweepSpec {
+  std::string path, scene_path;
+  bool simulate = false, solve = false;
+  int threads = 0;  // 0: all cores
+  std::string output, workdir;
+  std::vector<std::string> keys;  // swept keys, in order
+  std::vector<SweepPoint> points;
+};
+
+// Throws InputError naming the key for a malformed sweep file.
+SweepSpec load_sweep(const std::string& path);
+
+// Per point: its numbers (summary) for the gathered table.
+using PointSummary = std::map<std::string, double>;
+using PointRunner = std::function<PointSummary(const SweepPoint&, const std::string& dir)>;
+
+std::string point_dir(const SweepSpec& s, int index);
+bool point_done(const SweepSpec& s, int index);
+// Runs one point and writes its `done` file (the summary as "name value" lines).
+void run_point(const SweepSpec& s, const SweepPoint& p, const PointRunner& run);
+PointSummary read_done(const SweepSpec& s, int index);
+
+// Runs the points not yet done on `threads` workers (points are handed out one by one); stops early
+// when *stop becomes true. Returns the number of points run now.
+int run_on_pool(const SweepSpec& s, const PointRunner& run, int threads, const std::atomic<int>* stop,
+                const std::function<void(int done, int total)>& progress);
+
+}  // namespace granflux
