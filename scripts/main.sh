@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# The main job: install, build, solve the paper's Fig. 2 scene, write HDF5 and a PNG of T, n, q.
+# The main job: install, build, and run the paper's Fig. 2 pipeline in quick mode (simulate, solve,
+# compare, fit, plot); prints where its PNG and HDF5 files are.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+start=$(date +%s)
 bash scripts/install-deps.sh
 cmake --preset release >/dev/null
 cmake --build --preset release
-mkdir -p out
-./build/release/app/granflux solve examples/fig2.toml -o out/fig2_theory.h5
-/usr/bin/python3 scripts/plot_profile.py out/fig2_theory.h5 out/fig2_theory.png
-echo "main: wrote out/fig2_theory.h5 and out/fig2_theory.png"
+bash examples/fig2/run.sh quick out
+echo "main: done in $(( $(date +%s) - start )) s"
