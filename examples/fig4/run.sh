@@ -21,6 +21,8 @@ cp "$root/examples/fig2.toml" "$out/fig4_base.toml"
       "$L" "$(awk "BEGIN { print $L / 20 }")" "$coll"
   done
 } >"$out/fig4_$mode.toml"
-"$root/build/release/app/granflux" sweep "$out/fig4_$mode.toml" >/dev/null
-/usr/bin/python3 "$here/plot.py" "$out/fig4_$mode.h5" "$out/fig4_$mode.png"
+G="$root/build/release/app/granflux"
+"$G" sweep "$out/fig4_$mode.toml" >/dev/null
+for d in "$out/fig4_$mode.d"/point_*; do "$G" fit "$d/run.h5" -o "$d/fit.h5" --json >"$d/fit.json" 2>/dev/null; done
+/usr/bin/python3 "$here/plot.py" "$out/fig4_$mode.h5" "$out/fig4_$mode.png" "$out/fig4_$mode.d/point_00000"
 echo "fig4 ($mode): PNG $out/fig4_$mode.png, HDF5 $out/fig4_$mode.h5"
