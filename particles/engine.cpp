@@ -29,8 +29,12 @@ Engine::Engine(const EngineConfig& cfg) : cfg_(cfg), rng_(cfg.seed) {
   if (cfg.N > 100000000) throw InputError(fmt::format("simulation: N = {} exceeds 1e8", cfg.N));
   x_lo_ = cfg.periodic_x ? -cfg.Lx / 2 : -(cfg.Lx - kDiameter) / 2;
   x_hi_ = cfg.periodic_x ? cfg.Lx / 2 : (cfg.Lx - kDiameter) / 2;
-  ncx_ = std::max(1, static_cast<int>(std::floor(cfg.Lx / kDiameter)));
-  ncy_ = std::max(1, static_cast<int>(std::floor(cfg.Ly / kDiameter)));
+  // Cells of one diameter in dense gases; in dilute ones (n < 0.1) about one disk per cell, up to 6.4
+  // diameters, so that a flight between collisions does not cross hundreds of cells.
+  const double n_mean = cfg.N / (cfg.Lx * cfg.Ly);
+  const double side = n_mean >= 0.1 ? kDiameter : std::clamp(std::sqrt(1.0 / n_mean), kDiameter, 6.4);
+  ncx_ = std::max(1, static_cast<int>(std::floor(cfg.Lx / side)));
+  ncy_ = std::max(1, static_cast<int>(std::floor(cfg.Ly / side)));
   cell_w_ = cfg.Lx / ncx_;
   cell_h_ = cfg.Ly / ncy_;
   const size_t n = static_cast<size_t>(cfg.N);
@@ -39,7 +43,8 @@ Engine::Engine(const EngineConfig& cfg) : cfg_(cfg), rng_(cfg.seed) {
   // Cell members in fixed slots: at most 1.155 (w + 1)(h + 1) centres at distance >= 1 fit in a w x h cell
   // (hexagonal packing of the disks in the cell grown by a radius), so 8 slots do up to w = h = 1.63.
   const double most = 1.155 * (cell_w_ + 1) * (cell_h_ + 1);
-  stride_ = most < 8 ? 8 : 16;
+  stride_ = 8 * (static_cast<int>(most) / 8 + 1);
+  candidates_.assign(9 * static_cast<size_t>(stride_), -1);
   cell_count_.assign(static_cast<size_t>(ncx_) * ncy_, 0);
   members_.assign(cell_count_.size() * stride_, -1);
   // Each cell's distinct neighbour cells (3 x 3, wrapped where periodic; fewer on small grids).
@@ -141,7 +146,9 @@ int Engine::gather(const int* cells, int count, int* out) const {
   int pos = 0;
   for (int k = 0; k < count; ++k) {
     const int* m = &members_[static_cast<size_t>(cells[k]) * stride_];
-    for (int s = 0; s < stride_; s += 8) std::memcpy(out + pos + s, m + s, 8 * sizeof(int));
+    if (stride_ == 8) std::memcpy(out + pos, m, 8 * sizeof(int));  // the dense case: one block
+    else
+      for (int s = 0; s < stride_; s += 8) std::memcpy(out + pos + s, m + s, 8 * sizeof(int));
     pos += cell_count_[cells[k]];
   }
   return pos;
@@ -187,7 +194,7 @@ void Engine::schedule(int i) {
   double tc = kInf;
   int partner = -1;
   const int c = cell_index(cx_[i], cy_[i]);
-  int cand[9 * 16];
+  int* cand = candidates_.data();
   scan<kWalls>(i, cand, gather(&nbr_[9 * c], nbr_count_[c], cand), tc, partner);
   commit_event(i, tb, type, tc, partner);
 }
@@ -214,7 +221,7 @@ void Engine::schedule_after_crossing(int i, uint8_t type, int step) {
     const int u = cell_index(ux, uy);
     if (std::find(cells, cells + n, u) == cells + n) cells[n++] = u;  // small grids: no cell twice
   }
-  int cand[3 * 16];
+  int* cand = candidates_.data();
   scan<kWalls>(i, cand, gather(cells, n, cand), tc, partner);
   commit_event(i, tb, btype, tc, partner);
 }

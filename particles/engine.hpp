@@ -133,6 +133,7 @@ class Engine {
   // Each cell's disks in stride_ fixed slots (unused slots -1), their number, and each disk's slot.
   int stride_ = 8;
   std::vector<int> members_, cell_count_, slot_;
+  mutable std::vector<int> candidates_;  // scratch of one scan: up to nine cells' slots
   std::vector<int> nbr_, nbr_count_;  // per cell: its distinct neighbour cells (up to 9)
   // Each particle's scheduled event, and its earliest predicted collision (kept across cell crossings).
   std::vector<double> ev_t_;

@@ -6,6 +6,6 @@ cd "$(dirname "$0")/.."
 start=$(date +%s)
 bash scripts/install-deps.sh
 cmake --preset release >/dev/null
-cmake --build --preset release
+cmake --build --preset release --target granflux
 bash examples/fig2/run.sh quick out
 echo "main: done in $(( $(date +%s) - start )) s"

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Paper Fig. 4: Lx q_x against x / Lx for a range of Lx at N / Ly = 10.24, alpha = 0.99 (phi0 = 8.04 / Lx,
 # from 0.4 down to 0.001 in full mode), measured and theory (jenkins-richman), stripes of Lx / 20.
-#   quick: Lx = 20, 40, 100, 400 with 2e6 collisions;  full: up to Lx = 8040 with 4e7 collisions
+#   quick: Lx = 20, 40, 100, 400 with 2e6 collisions;  full: up to Lx = 8040 with 1e7 collisions
 # usage: examples/fig4/run.sh [quick|full] [OUTDIR]
 set -euo pipefail
 mode="${1:-quick}"
@@ -9,7 +9,7 @@ here="$(cd "$(dirname "$0")" && pwd)"; root="$(cd "$here/../.." && pwd)"
 out="${2:-$root/out}"
 case "$mode" in
   quick) lengths="20 40 100 400"; coll=2000000 ;;
-  full) lengths="20 40 100 400 1000 2000 8040"; coll=40000000 ;;
+  full) lengths="20 40 100 400 1000 2000 8040"; coll=10000000 ;;
   *) echo "usage: $0 [quick|full] [OUTDIR]" >&2; exit 2 ;;
 esac
 mkdir -p "$out"
