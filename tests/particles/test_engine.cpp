@@ -156,7 +156,8 @@ TEST_P(EquationOfState, VirialPressureMatchesHenderson) {
   EXPECT_LT(std::abs(mean - expect), 4 * err + model_error);
   EXPECT_LT(std::abs(mean - expect), 0.01 * expect);
 }
-INSTANTIATE_TEST_SUITE_P(Henderson, EquationOfState, ::testing::Values(0.1, 0.3, 0.5));
+// phi = 0.01 runs on the dilute grid (cells of 6.4 diameters with 64 slots).
+INSTANTIATE_TEST_SUITE_P(Henderson, EquationOfState, ::testing::Values(0.01, 0.1, 0.3, 0.5));
 
 // Homogeneous cooling in a periodic box ends with a clear message, never a hang.
 TEST(Engine, CoolingWithoutInputStopsWithAMessage) {
