@@ -295,8 +295,18 @@ Scene parse_scene(const std::string& text, const std::string& origin, const std:
   require(s.N > 0, "system.N", static_cast<double>(s.N), "integer > 0");
   s.Lx = sys.real("Lx", 0.0);
   s.Ly = sys.real("Ly", 0.0);
-  require(s.Lx > kDiameter, "system.Lx", s.Lx, "> a = 1");
   require(s.Ly > kDiameter, "system.Ly", s.Ly, "> a = 1");
+  // phi0 may be given instead of Lx (sweeps over the area fraction): Lx = N pi a^2 / (4 phi0 Ly).
+  if (sys.has("phi0")) {
+    const double phi0 = sys.real("phi0", 0.0);
+    if (sys.has("Lx"))
+      throw InputError(fmt::format("scene: keys 'system.Lx' and 'system.phi0' = {} are both given (give one: phi0 "
+                                   "sets Lx)",
+                                   phi0));
+    require(phi0 > 0 && phi0 < kClosePacking, "system.phi0", phi0, fmt::format("(0, {:.4f})", kClosePacking));
+    s.Lx = static_cast<double>(s.N) * kPi * kDiameter * kDiameter / (4.0 * phi0 * s.Ly);
+  }
+  require(s.Lx > kDiameter, "system.Lx", s.Lx, "> a = 1");
   s.alpha = sys.real("alpha", 0.0);
   if (!sys.has("alpha")) throw InputError("scene: key 'system.alpha' is required (restitution, in (0, 1])");
   require(s.alpha > 0.0 && s.alpha <= 1.0, "system.alpha", s.alpha, "(0, 1]");

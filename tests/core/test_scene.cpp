@@ -85,3 +85,26 @@ TEST(Scene, OverridesApplyAndAreEchoed) {
   EXPECT_NE(s.echo().find("system.alpha = 0.8"), std::string::npos);
   EXPECT_NE(s.echo().find("N = 256"), std::string::npos);
 }
+
+TEST(Scene, Phi0SetsTheBoxLength) {
+  const Scene s = parse_scene("[system]\nN = 256\nLy = 25.0\nphi0 = 0.1\nalpha = 0.9\n", "t");
+  EXPECT_NEAR(s.Lx, 256 * 3.141592653589793 / (4 * 0.1 * 25.0), 1e-12);
+  EXPECT_NEAR(s.phi0(), 0.1, 1e-15);
+  expect_error(kBase, {"system.Lx", "system.phi0", "both"}, {"system.phi0=0.2"});
+  expect_error("[system]\nN = 256\nLy = 25.0\nphi0 = 0.95\nalpha = 0.9\n", {"system.phi0", "0.95"});
+}
+
+TEST(Scene, MeasureTableIsValidated) {
+  const Scene s = parse_scene(std::string(kBase) + "[measure]\nobservers = \"paper\"\nwarmup = 100.0\n", "t");
+  EXPECT_TRUE(s.measure.enabled);
+  EXPECT_TRUE(s.measure.wants("q_int"));
+  EXPECT_FALSE(s.measure.wants("p_xx"));
+  EXPECT_FALSE(s.measure.warmup_auto);
+  EXPECT_DOUBLE_EQ(s.measure.warmup, 100.0);
+  expect_error(std::string(kBase) + "[measure]\nobservers = [\"n\", \"kappa\"]\n", {"measure.observers", "kappa"});
+  expect_error(std::string(kBase) + "[measure]\n", {"measure.observers", "required"});
+  expect_error(std::string(kBase) + "[measure]\nobservers = \"all\"\nstripe_width = 30.0\n",
+               {"measure.stripe_width", "30"});
+  expect_error(std::string(kBase) + "[measure]\nobservers = \"all\"\nhistogram_stripes = [25]\n",
+               {"measure.histogram_stripes", "25"});
+}
