@@ -30,7 +30,7 @@ GradientData gradients(const Observed& o) {
 
 std::vector<std::string> fit_regions() { return {"whole", "inner", "outer"}; }
 
-TransportFit fit_transport(const GradientData& g, const std::string& region, double Lx) {
+TransportFit fit_transport(const GradientData& g, const std::string& region, double Lx, bool require_gradients) {
   TransportFit r;
   r.region = region;
   std::vector<size_t> use;
@@ -42,6 +42,16 @@ TransportFit fit_transport(const GradientData& g, const std::string& region, dou
   if (r.points < 3)
     throw InputError(fmt::format("fit: region '{}' has {} usable stripes (need at least 3; use narrower stripes)",
                                  region, r.points));
+  if (require_gradients) {
+    // Both gradients zero within their errors (an equilibrium or undriven run): nothing to fit.
+    double zT = 0, zn = 0;
+    for (size_t i : use) zT += std::pow(g.dT[i] / g.dT_err[i], 2), zn += std::pow(g.dn[i] / g.dn_err[i], 2);
+    const double d = static_cast<double>(use.size()), limit = d + 3.29 * std::sqrt(2.0 * d);  // 99.9 % of chi^2
+    if (zT < limit && zn < limit)
+      throw InputError(fmt::format("fit: in region '{}' dT/dx and dn/dx vanish within their errors (chi^2 {:.3g} and "
+                                   "{:.3g} for {} stripes): kappa and mu cannot be fitted from this run",
+                                   region, zT, zn, use.size()));
+  }
   Eigen::MatrixXd A(use.size(), 2);
   Eigen::VectorXd b(use.size()), w(use.size());
   for (size_t i = 0; i < use.size(); ++i) {
@@ -96,7 +106,7 @@ TransportFit fit_transport(const RunData& run, const std::string& region, int gr
     GradientData gj = gradients(observed_from(profiles_without(run, b0, b1)));
     // Same weights as the full fit: only the values change between jackknife samples.
     gj.q_err = g.q_err, gj.dT_err = g.dT_err, gj.dn_err = g.dn_err;
-    const TransportFit fj = fit_transport(gj, region, run.scene.Lx);
+    const TransportFit fj = fit_transport(gj, region, run.scene.Lx, false);
     kj.push_back(fj.kappa), mj.push_back(fj.mu);
   }
   auto jk = [&](const std::vector<double>& v) {

@@ -31,7 +31,9 @@ struct TransportFit {
 };
 
 std::vector<std::string> fit_regions();
-TransportFit fit_transport(const GradientData& g, const std::string& region, double Lx);
+// require_gradients: refuse (InputError) when dT/dx and dn/dx both vanish within their errors.
+TransportFit fit_transport(const GradientData& g, const std::string& region, double Lx,
+                           bool require_gradients = true);
 // The fit with a jackknife over `groups` groups of the run's blocks added.
 TransportFit fit_transport(const RunData& run, const std::string& region, int groups = 16);
 

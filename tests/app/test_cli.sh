@@ -92,6 +92,8 @@ bad "compare with a changed system" "--set system.N" compare "$T/m.h5" --set sys
 bad "optimise-bc unknown family" "--family" optimise-bc "$T/m.h5" --family robin
 bad "optimise-bc without bulk data" "cannot be identified" optimise-bc "$T/m.h5" --family temperature --bulk 0.01
 bad "fit a run without q" "q_x" fit "$T/n2.h5"
+"$G" simulate "$SRC/examples/fig2.toml" -o "$T/eq.h5" --set 'walls.left.kind="elastic"' --set 'walls.right.kind="elastic"' --set system.alpha=1.0 --set simulation.collisions=200000 >/dev/null 2>&1
+bad "fit an equilibrium run (no gradients)" "vanish within their errors" fit "$T/eq.h5"
 bad "design unknown quantity" "T0 or P" design "$SRC/examples/fig2.toml" --target X=1
 bad "design target not a number" "not a number" design "$SRC/examples/fig2.toml" --target T0=abc
 # Sweeps: thread pool, resume, MPI (2 ranks) against the thread pool, bad sweep files
