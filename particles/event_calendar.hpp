@@ -1,7 +1,8 @@
 // Event calendar after Paul (2007): one pending event per particle, kept in a ring of time buckets
-// (O(1) insert and removal through per-particle links), a small binary heap that orders the current
-// bucket only, and an overflow list for events beyond the ring, which is re-spread when the ring has
-// been traversed. The bucket width adapts to the observed event rate at each re-spread.
+// (O(1) insert and removal through per-particle links), the current bucket as a small unsorted array
+// searched linearly for the earliest event (it holds a few events: cheaper and more predictable than a
+// heap; ties go to the lower particle index), and an overflow list for events beyond the ring, which is
+// re-spread when the ring has been traversed. The bucket width adapts to the observed event rate.
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -18,9 +19,9 @@ class EventCalendar {
     nb_ = 1;
     while (nb_ < n) nb_ <<= 1;
     head_.assign(nb_, -1);
-    next_.assign(n, -1), prev_.assign(n, -1), where_.assign(n, kNowhere), time_.assign(n, 0.0), stamp_.assign(n, 0);
+    next_.assign(n, -1), prev_.assign(n, -1), where_.assign(n, kNowhere), time_.assign(n, 0.0);
     over_head_ = -1;
-    front_ = decltype(front_)();
+    front_.clear();
     t0_ = t0;
     width_ = std::max(width, 1e-300);
     current_ = 0;
@@ -38,8 +39,7 @@ class EventCalendar {
     const double rel = (t - t0_) / width_;
     const long b = rel < 0 ? -1 : static_cast<long>(std::min(rel, 4e18));
     if (b <= current_) {
-      where_[i] = kFront;
-      front_.push({t, i, ++stamp_[i]});
+      to_front(i);
     } else if (b < current_ + nb_) {
       link(i, static_cast<int>(b & (nb_ - 1)));
     } else {
@@ -48,40 +48,52 @@ class EventCalendar {
   }
   void remove(int i) {
     if (where_[i] == kNowhere) return;
-    if (where_[i] == kFront) ++stamp_[i];  // lazy: the heap entry goes stale
-    else unlink(i);
+    if (where_[i] == kFront) {
+      const int last = front_.back();
+      front_[next_[i]] = last;  // in the front, next_ holds the position in front_
+      next_[last] = next_[i];
+      front_.pop_back();
+    } else {
+      unlink(i);
+    }
     where_[i] = kNowhere;
     --size_;
   }
   // The particle with the earliest pending event, and its time; the event stays pending.
   int top(double& t) {
-    for (;;) {
-      while (!front_.empty() && front_.top().stamp != stamp_[front_.top().i]) front_.pop();
-      if (!front_.empty()) {
-        t = front_.top().t;
-        return front_.top().i;
-      }
+    while (front_.empty()) {
       if (size_ == 0) return -1;
       advance_bucket();
     }
+    int best = front_[0];
+    double tb = time_[best];
+    for (size_t k = 1; k < front_.size(); ++k) {
+      const int i = front_[k];
+      const double ti = time_[i];
+      const bool earlier = ti < tb || (ti == tb && i < best);
+      best = earlier ? i : best;
+      tb = earlier ? ti : tb;
+    }
+    t = tb;
+    return best;
   }
   void pop(int i) {
     remove(i);
     ++events_since_spread_;
   }
   size_t memory_bytes() const {
-    return (head_.capacity() + next_.capacity() + prev_.capacity() + where_.capacity()) * sizeof(int) +
-           time_.capacity() * sizeof(double) + stamp_.capacity() * sizeof(uint32_t) + front_.size() * sizeof(Entry);
+    return (head_.capacity() + next_.capacity() + prev_.capacity() + where_.capacity() + front_.capacity()) *
+               sizeof(int) +
+           time_.capacity() * sizeof(double);
   }
 
  private:
   static constexpr int kNowhere = -3, kFront = -2, kOverflow = -1;
-  struct Entry {
-    double t;
-    int i;
-    uint32_t stamp;
-    bool operator>(const Entry& o) const { return t > o.t || (t == o.t && i > o.i); }
-  };
+  void to_front(int i) {
+    where_[i] = kFront;
+    next_[i] = static_cast<int>(front_.size());
+    front_.push_back(i);
+  }
   int& list_head(int where) { return where == kOverflow ? over_head_ : head_[where]; }
   void link(int i, int where) {
     where_[i] = where;
@@ -103,8 +115,7 @@ class EventCalendar {
     const int b = static_cast<int>(current_ & (nb_ - 1));
     for (int i = head_[b]; i >= 0;) {
       const int nx = next_[i];
-      where_[i] = kFront;
-      front_.push({time_[i], i, ++stamp_[i]});
+      to_front(i);
       i = nx;
     }
     head_[b] = -1;
@@ -133,9 +144,8 @@ class EventCalendar {
   int nb_ = 1;
   std::vector<int> head_, next_, prev_, where_;
   std::vector<double> time_;
-  std::vector<uint32_t> stamp_;
   int over_head_ = -1;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> front_;
+  std::vector<int> front_;
   double t0_ = 0.0, width_ = 1.0;
   long current_ = 0;
   size_t size_ = 0;
