@@ -107,19 +107,29 @@ std::pair<std::string, std::vector<double>> parse_scan(const std::string& spec) 
   return {spec.substr(0, eq), v};
 }
 
+struct Solved {
+  std::unique_ptr<Closure> closure;
+  SolveReport rep;
+  Diagnostics d;
+};
+
+Solved solve_and_write(const Scene& scene, const std::string& out) {
+  Solved s;
+  s.closure = make_closure(scene);
+  s.rep = solve_steady(scene, options_from(scene));
+  s.d = diagnose(scene, *s.closure, s.rep);
+  H5File f(out, H5File::Mode::Create);
+  write_scene_and_program(f, scene);
+  write_solution(f, "/continuum", scene, *s.closure, s.rep, s.d);
+  return s;
+}
+
 }  // namespace
 
 int solve_scene(const Scene& scene, const std::string& out, nlohmann::json* summary) {
-  auto closure = make_closure(scene);
-  SolveReport rep = solve_steady(scene, options_from(scene));
-  Diagnostics d = diagnose(scene, *closure, rep);
-  {
-    H5File f(out, H5File::Mode::Create);
-    write_scene_and_program(f, scene);
-    write_solution(f, "/continuum", scene, *closure, rep, d);
-  }
-  if (summary) *summary = summary_json(scene, *closure, rep, d);
-  return rep.converged ? 0 : 1;
+  const Solved s = solve_and_write(scene, out);
+  if (summary) *summary = summary_json(scene, *s.closure, s.rep, s.d);
+  return s.rep.converged ? 0 : 1;
 }
 
 namespace {
@@ -129,18 +139,11 @@ int run_solve(const SolveArgs& a) {
   Scene scene = load_scene(a.scene, overrides);
   const std::string out = a.output.empty() ? std::filesystem::path(a.scene).stem().string() + ".h5" : a.output;
   if (a.scan.empty()) {
-    auto closure = make_closure(scene);
-    SolveReport rep = solve_steady(scene, options_from(scene));
-    Diagnostics d = diagnose(scene, *closure, rep);
-    {
-      H5File f(out, H5File::Mode::Create);
-      write_scene_and_program(f, scene);
-      write_solution(f, "/continuum", scene, *closure, rep, d);
-    }
-    if (a.json) fmt::print("{}\n", summary_json(scene, *closure, rep, d).dump(2));
-    else print_summary(scene, *closure, rep, d);
+    const Solved s = solve_and_write(scene, out);
+    if (a.json) fmt::print("{}\n", summary_json(scene, *s.closure, s.rep, s.d).dump(2));
+    else print_summary(scene, *s.closure, s.rep, s.d);
     fmt::print(stderr, "granflux solve: wrote {}\n", out);
-    return rep.converged ? 0 : 1;
+    return s.rep.converged ? 0 : 1;
   }
   auto [key, values] = parse_scan(a.scan);
   H5File f(out, H5File::Mode::Create);

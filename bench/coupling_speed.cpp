@@ -30,8 +30,7 @@ double median_seconds(const std::function<void()>& f) {
 }  // namespace
 
 int main() {
-  RunData run;
-  run.scene = parse_scene(R"(
+  const RunData run = simulate_in_memory(parse_scene(R"(
 [system]
 N = 256
 Lx = 20.0
@@ -40,22 +39,11 @@ alpha = 0.9
 [measure]
 observers = ["n", "T", "q_kin", "q_int", "zeta", "p_xx"]
 )",
-                          "fig2");
-  Engine e(engine_config(run.scene, false));
-  run.measurement = std::make_shared<Measurement>(measurement_config(run.scene));
-  const double tau = e.mean_free_time();
-  e.run(1000 * tau, std::numeric_limits<long>::max());
-  run.measurement->start(e);
-  e.set_observer(run.measurement.get());
-  while (e.totals().collisions < 4000000) {
-    e.run(e.time() + 20 * tau, std::numeric_limits<long>::max());
-    run.measurement->end_block(e);
-  }
-  e.set_observer(nullptr);
-  run.profiles = analyse_measurement(*run.measurement, {true, false, true});
+                                                    "fig2"),
+                                        1000, 20, 0, 4000000);
   const Observed obs = observed_from(run.profiles);
   const SolveOptions opt = options_from(run.scene);
-  fmt::print("Fig. 2 run: {} collisions, {} blocks\n", e.totals().collisions, run.measurement->blocks().blocks());
+  fmt::print("Fig. 2 run: {} blocks\n", run.measurement->blocks().blocks());
   BcFit two, one;
   const double t_compare = median_seconds([&] { compare_run(run.scene, obs, 2.0, opt); });
   const double t_fit = median_seconds([&] { fit_transport(run, "whole", 16); });

@@ -14,8 +14,7 @@ using namespace granflux;
 
 namespace {
 RunData short_run(unsigned long seed) {
-  RunData r;
-  r.scene = parse_scene(R"(
+  Scene s = parse_scene(R"(
 [system]
 N = 256
 Lx = 20.0
@@ -25,20 +24,8 @@ alpha = 0.9
 observers = ["n", "T", "q_kin", "q_int", "zeta"]
 )",
                         "honesty");
-  r.scene.simulation.seed = seed;
-  Engine e(engine_config(r.scene, false));
-  r.measurement = std::make_shared<Measurement>(measurement_config(r.scene));
-  const double tau = e.mean_free_time();
-  e.run(2000 * tau, std::numeric_limits<long>::max());  // warm-up, longer than the relaxation seen here
-  r.measurement->start(e);
-  e.set_observer(r.measurement.get());
-  for (int b = 0; b < 256; ++b) {
-    e.run(e.time() + 20 * tau, std::numeric_limits<long>::max());
-    r.measurement->end_block(e);
-  }
-  e.set_observer(nullptr);
-  r.profiles = analyse_measurement(*r.measurement, {true, false, true});
-  return r;
+  s.simulation.seed = seed;
+  return simulate_in_memory(s, 2000, 20, 256);  // warm-up longer than the relaxation seen here
 }
 // chi^2 with d dof, 99.9 % two-sided bounds (Wilson-Hilferty).
 void bounds(int d, double& lo, double& hi) {
