@@ -47,10 +47,13 @@ Engine::Engine(const EngineConfig& cfg) : cfg_(cfg), rng_(cfg.seed) {
   candidates_.assign(9 * static_cast<size_t>(stride_), -1);
   cell_count_.assign(static_cast<size_t>(ncx_) * ncy_, 0);
   members_.assign(cell_count_.size() * stride_, -1);
-  // Each cell's distinct neighbour cells (3 x 3, wrapped where periodic; fewer on small grids).
-  nbr_.assign(9 * cell_count_.size(), -1);
-  nbr_count_.assign(cell_count_.size(), 0);
-  for (int cy = 0; cy < ncy_; ++cy)
+  // A table of each cell's distinct neighbour cells where it stays in cache (and where neighbours repeat,
+  // on grids of fewer than three cells a side); on large grids they are computed, since the table's 40
+  // bytes per cell cost more in memory traffic than the index arithmetic.
+  small_grid_ = ncx_ < 3 || ncy_ < 3 || cell_count_.size() <= 16384;
+  nbr_.assign(small_grid_ ? 9 * cell_count_.size() : 0, -1);
+  nbr_count_.assign(small_grid_ ? cell_count_.size() : 0, 0);
+  for (int cy = 0; small_grid_ && cy < ncy_; ++cy)
     for (int cx = 0; cx < ncx_; ++cx) {
       const int c = cell_index(cx, cy);
       for (int dx = -1; dx <= 1; ++dx) {
@@ -140,6 +143,28 @@ double Engine::boundary_event(int i, uint8_t& type) const {
   return now_ + t;
 }
 
+// The 3 x 3 cells around (cx, cy), in the order of the small-grid table (x outer, y inner).
+const int* Engine::neighbour_cells(int cx, int cy, int* out, int& n) const {
+  if (small_grid_) {
+    const int c = cell_index(cx, cy);
+    n = nbr_count_[c];
+    return &nbr_[9 * static_cast<size_t>(c)];
+  }
+  n = 0;
+  for (int dx = -1; dx <= 1; ++dx) {
+    int ux = cx + dx;
+    if (ux < 0 || ux >= ncx_) {
+      if (!cfg_.periodic_x) continue;
+      ux = ux < 0 ? ux + ncx_ : ux - ncx_;
+    }
+    for (int dy = -1; dy <= 1; ++dy) {
+      const int uy = cy + dy < 0 ? cy + dy + ncy_ : (cy + dy >= ncy_ ? cy + dy - ncy_ : cy + dy);
+      out[n++] = cell_index(ux, uy);
+    }
+  }
+  return out;
+}
+
 // The members of up to nine cells are first copied slot-block by slot-block (no data-dependent branch)
 // into one list, so that the pair loop runs once instead of once per cell.
 int Engine::gather(const int* cells, int count, int* out) const {
@@ -193,9 +218,10 @@ void Engine::schedule(int i) {
   const double tb = boundary_event<kWalls>(i, type);
   double tc = kInf;
   int partner = -1;
-  const int c = cell_index(cx_[i], cy_[i]);
+  int buf[9], nc;
+  const int* cells = neighbour_cells(cx_[i], cy_[i], buf, nc);
   int* cand = candidates_.data();
-  scan<kWalls>(i, cand, gather(&nbr_[9 * c], nbr_count_[c], cand), tc, partner);
+  scan<kWalls>(i, cand, gather(cells, nc, cand), tc, partner);
   commit_event(i, tb, type, tc, partner);
 }
 
@@ -414,10 +440,11 @@ void Engine::momentum(double& px, double& py) const {
 // --check: no overlap of i with the disks of its neighbour cells (O(1)), and every 1024 collisions the
 // energy bookkeeping E - E0 = wall input - loss against a recomputation from the velocities (O(N)).
 void Engine::check_invariants(int i) const {
-  const int c = cell_index(cx_[i], cy_[i]);
-  for (int k = 0; k < nbr_count_[c]; ++k)
-    for (int s = 0; s < cell_count_[nbr_[9 * c + k]]; ++s) {
-      const int j = members_[static_cast<size_t>(nbr_[9 * c + k]) * stride_ + s];
+  int buf[9], nc;
+  const int* cells = neighbour_cells(cx_[i], cy_[i], buf, nc);
+  for (int k = 0; k < nc; ++k)
+    for (int s = 0; s < cell_count_[cells[k]]; ++s) {
+      const int j = members_[static_cast<size_t>(cells[k]) * stride_ + s];
       if (j == i) continue;
       double rx = d_[i].x + d_[i].vx * (now_ - d_[i].t) - (d_[j].x + d_[j].vx * (now_ - d_[j].t));
       double ry = d_[i].y + d_[i].vy * (now_ - d_[i].t) - (d_[j].y + d_[j].vy * (now_ - d_[j].t));

@@ -80,6 +80,8 @@ class Engine {
   template <bool kWalls>
   double boundary_event(int i, uint8_t& type) const;
   int gather(const int* cells, int count, int* out) const;
+  // The cells around (cx, cy): from the table, or computed into out; n receives their number.
+  const int* neighbour_cells(int cx, int cy, int* out, int& n) const;
   template <bool kWalls>
   void scan(int i, const int* cand, int count, double& best, int& partner) const;
   void commit_event(int i, double t_boundary, uint8_t boundary_type, double t_coll, int partner);
@@ -134,7 +136,8 @@ class Engine {
   int stride_ = 8;
   std::vector<int> members_, cell_count_, slot_;
   mutable std::vector<int> candidates_;  // scratch of one scan: up to nine cells' slots
-  std::vector<int> nbr_, nbr_count_;  // per cell: its distinct neighbour cells (up to 9)
+  bool small_grid_ = false;  // neighbour cells from the table
+  std::vector<int> nbr_, nbr_count_;  // small grids only: per cell its distinct neighbour cells (up to 9)
   // Each particle's scheduled event, and its earliest predicted collision (kept across cell crossings).
   std::vector<double> ev_t_;
   std::vector<uint8_t> ev_type_;
