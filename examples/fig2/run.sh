@@ -3,17 +3,8 @@
 # solve the continuum problem, compare (jenkins-richman, garzo-dufty), fit kappa and mu, draw Fig. 2.
 #   quick: 4e6 collisions (seconds);  full: 2e8 collisions (about two minutes on one core)
 # usage: examples/fig2/run.sh [quick|full] [OUTDIR]   (needs the release build: cmake --preset release)
-set -euo pipefail
-mode="${1:-quick}"
-here="$(cd "$(dirname "$0")" && pwd)"; root="$(cd "$here/../.." && pwd)"
-out="${2:-$root/out}"
-G="$root/build/release/app/granflux"
-case "$mode" in
-  quick) coll=4000000 ;;
-  full) coll=200000000 ;;
-  *) echo "usage: $0 [quick|full] [OUTDIR]" >&2; exit 2 ;;
-esac
-mkdir -p "$out"
+source "$(dirname "$0")/../figure_common.sh"
+if [ "$mode" = quick ]; then coll=4000000; else coll=200000000; fi
 scene="$root/examples/fig2.toml"
 "$G" simulate "$scene" -o "$out/fig2_run.h5" --set simulation.collisions=$coll
 "$G" solve "$scene" -o "$out/fig2_theory.h5" >/dev/null

@@ -131,8 +131,10 @@ TEST(Compare, TheoryAgainstItselfGivesChiSquareOne) {
   const Scene s = fig2_scene();
   const StripeGrid g(s.Lx, 20, false);
   const TheoryStripes t = theory_on_stripes(s, g, options_from(s));
-  const Observed exact = noisy(t, g, s, 0.0, 1);
-  for (size_t k = 0; k < exact.T.size(); ++k) EXPECT_EQ(exact.T[k], t.T[k]);
+  // Noise-free data with 1 % error bars: compare must evaluate the theory exactly as it was averaged.
+  Observed exact = noisy(t, g, s, 0.01, 1);
+  exact.T = t.T, exact.n = t.n, exact.q = t.q;
+  EXPECT_LT(compare_run(s, exact, 2.0, options_from(s)).chi2_dof_all, 1e-12);
   Observed o = noisy(t, g, s, 0.01, 2);
   const Comparison c = compare_run(s, o, 2.0, options_from(s));
   EXPECT_TRUE(chi2_plausible(c.chi2_dof_all, 3 * 20)) << c.chi2_dof_all;
