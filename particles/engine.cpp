@@ -38,21 +38,21 @@ Engine::Engine(const EngineConfig& cfg) : cfg_(cfg), rng_(cfg.seed) {
   cell_w_ = cfg.Lx / ncx_;
   cell_h_ = cfg.Ly / ncy_;
   const size_t n = static_cast<size_t>(cfg.N);
-  d_.assign(n, Disk{}), t_last_.assign(n, -kInf);
-  ctr_.assign(n, 0), cx_.resize(n), cy_.resize(n), slot_.assign(n, -1);
+  d_.assign(n, Disk{}), p_.assign(n, Place{});
   // Cell members in fixed slots: at most 1.155 (w + 1)(h + 1) centres at distance >= 1 fit in a w x h cell
-  // (hexagonal packing of the disks in the cell grown by a radius), so 8 slots do up to w = h = 1.63.
+  // (hexagonal packing of the disks in the cell grown by a radius), so 8 slots (7 and the count) do up
+  // to w = h = 1.46.
   const double most = 1.155 * (cell_w_ + 1) * (cell_h_ + 1);
-  stride_ = 8 * (static_cast<int>(most) / 8 + 1);
+  stride_ = 8 * (static_cast<int>(most + 1) / 8 + 1);
   candidates_.assign(9 * static_cast<size_t>(stride_), -1);
-  cell_count_.assign(static_cast<size_t>(ncx_) * ncy_, 0);
-  members_.assign(cell_count_.size() * stride_, -1);
+  const size_t cells = static_cast<size_t>(ncx_) * ncy_;
+  members_.assign(cells * stride_, -1);
+  for (size_t c = 0; c < cells; ++c) members_[c * stride_ + stride_ - 1] = 0;
   // A table of each cell's distinct neighbour cells where it stays in cache (and where neighbours repeat,
   // on grids of fewer than three cells a side); on large grids they are computed, since the table's 40
   // bytes per cell cost more in memory traffic than the index arithmetic.
-  small_grid_ = ncx_ < 3 || ncy_ < 3 || cell_count_.size() <= 16384;
-  nbr_.assign(small_grid_ ? 9 * cell_count_.size() : 0, -1);
-  nbr_count_.assign(small_grid_ ? cell_count_.size() : 0, 0);
+  small_grid_ = ncx_ < 3 || ncy_ < 3 || cells <= 16384;
+  nbr_.assign(small_grid_ ? 10 * cells : 0, -1);
   for (int cy = 0; small_grid_ && cy < ncy_; ++cy)
     for (int cx = 0; cx < ncx_; ++cx) {
       const int c = cell_index(cx, cy);
@@ -64,13 +64,13 @@ Engine::Engine(const EngineConfig& cfg) : cfg_(cfg), rng_(cfg.seed) {
         }
         for (int dy = -1; dy <= 1; ++dy) {
           const int u = cell_index(ux, (cy + dy + ncy_) % ncy_);
-          int* begin = &nbr_[9 * c];
-          if (std::find(begin, begin + nbr_count_[c], u) == begin + nbr_count_[c]) begin[nbr_count_[c]++] = u;
+          int* begin = &nbr_[10 * static_cast<size_t>(c)];
+          int& count = begin[9];
+          if (count < 0) count = 0;
+          if (std::find(begin, begin + count, u) == begin + count) begin[count++] = u;
         }
       }
     }
-  ev_t_.assign(n, kInf), ev_type_.assign(n, kNone);
-  coll_t_.assign(n, kInf), coll_partner_.assign(n, -1), coll_partner_ctr_.assign(n, 0);
   place_initial(rng_);
   kinetic0_ = kinetic_ = recomputed_kinetic_energy();
   for (long i = 0; i < cfg.N; ++i) vxx_ += d_[i].vx * d_[i].vx;
@@ -86,27 +86,31 @@ Engine::Engine(const EngineConfig& cfg) : cfg_(cfg), rng_(cfg.seed) {
 }
 
 void Engine::insert_in_cell(int i) {
-  cx_[i] = std::clamp(static_cast<int>((d_[i].x + cfg_.Lx / 2) / cell_w_), 0, ncx_ - 1);
-  cy_[i] = std::clamp(static_cast<int>(d_[i].y / cell_h_), 0, ncy_ - 1);
+  p_[i].cx = std::clamp(static_cast<int>((d_[i].x + cfg_.Lx / 2) / cell_w_), 0, ncx_ - 1);
+  p_[i].cy = std::clamp(static_cast<int>(d_[i].y / cell_h_), 0, ncy_ - 1);
   link(i);
 }
 
 void Engine::link(int i) {
-  const int c = cell_index(cx_[i], cy_[i]);
-  if (cell_count_[c] == stride_)
-    throw ComputeError(fmt::format("cell ({}, {}) holds more than {} disks: overlapping disks at t = {:.9g}", cx_[i],
-                                   cy_[i], stride_, now_));
-  slot_[i] = cell_count_[c]++;
-  members_[static_cast<size_t>(c) * stride_ + slot_[i]] = i;
+  Place& p = p_[i];
+  int* m = cell(cell_index(p.cx, p.cy));
+  int& count = m[stride_ - 1];
+  if (count == stride_ - 1)
+    throw ComputeError(fmt::format("cell ({}, {}) holds more than {} disks: overlapping disks at t = {:.9g}", p.cx,
+                                   p.cy, stride_ - 1, now_));
+  p.slot = count++;
+  m[p.slot] = i;
 }
 
 void Engine::remove_from_cell(int i) {
-  const size_t base = static_cast<size_t>(cell_index(cx_[i], cy_[i])) * stride_;
-  const int last = members_[base + --cell_count_[cell_index(cx_[i], cy_[i])]];
-  members_[base + slot_[i]] = last;
-  slot_[last] = slot_[i];
-  members_[base + cell_count_[cell_index(cx_[i], cy_[i])]] = -1;
-  slot_[i] = -1;
+  Place& p = p_[i];
+  int* m = cell(cell_index(p.cx, p.cy));
+  int& count = m[stride_ - 1];
+  const int last = m[--count];
+  m[p.slot] = last;
+  p_[last].slot = p.slot;
+  m[count] = -1;
+  p.slot = -1;
 }
 
 void Engine::wrap_y(double& dy) const {
@@ -126,11 +130,12 @@ double Engine::boundary_event(int i, uint8_t& type) const {
   constexpr double inf = std::numeric_limits<double>::infinity();
   const double x = d_[i].x, y = d_[i].y, vx = d_[i].vx, vy = d_[i].vy;
   const bool right = vx > 0, up = vy > 0;
-  const double left_edge = -cfg_.Lx / 2 + cx_[i] * cell_w_, bottom = cy_[i] * cell_h_;
+  const int cx = p_[i].cx;
+  const double left_edge = -cfg_.Lx / 2 + cx * cell_w_, bottom = p_[i].cy * cell_h_;
   double ex = right ? left_edge + cell_w_ : left_edge;
   uint8_t xtype = kCellX;
   if constexpr (kWalls) {
-    const bool at_wall = right ? cx_[i] == ncx_ - 1 : cx_[i] == 0;
+    const bool at_wall = right ? cx == ncx_ - 1 : cx == 0;
     ex = at_wall ? (right ? x_hi_ : x_lo_) : ex;
     xtype = at_wall ? static_cast<uint8_t>(right ? kWallRight : kWallLeft) : xtype;
   }
@@ -146,9 +151,9 @@ double Engine::boundary_event(int i, uint8_t& type) const {
 // The 3 x 3 cells around (cx, cy), in the order of the small-grid table (x outer, y inner).
 const int* Engine::neighbour_cells(int cx, int cy, int* out, int& n) const {
   if (small_grid_) {
-    const int c = cell_index(cx, cy);
-    n = nbr_count_[c];
-    return &nbr_[9 * static_cast<size_t>(c)];
+    const int* entry = &nbr_[10 * static_cast<size_t>(cell_index(cx, cy))];
+    n = entry[9];
+    return entry;
   }
   n = 0;
   for (int dx = -1; dx <= 1; ++dx) {
@@ -170,11 +175,11 @@ const int* Engine::neighbour_cells(int cx, int cy, int* out, int& n) const {
 int Engine::gather(const int* cells, int count, int* out) const {
   int pos = 0;
   for (int k = 0; k < count; ++k) {
-    const int* m = &members_[static_cast<size_t>(cells[k]) * stride_];
+    const int* m = cell(cells[k]);
     if (stride_ == 8) std::memcpy(out + pos, m, 8 * sizeof(int));  // the dense case: one block
     else
       for (int s = 0; s < stride_; s += 8) std::memcpy(out + pos + s, m + s, 8 * sizeof(int));
-    pos += cell_count_[cells[k]];
+    pos += m[stride_ - 1];
   }
   return pos;
 }
@@ -202,14 +207,16 @@ void Engine::scan(int i, const int* cand, int count, double& best, int& partner)
 }
 
 void Engine::commit_event(int i, double t_boundary, uint8_t boundary_type, double t_coll, int partner) {
-  coll_t_[i] = t_coll;
-  coll_partner_[i] = partner;
-  if (partner >= 0) coll_partner_ctr_[i] = ctr_[partner];
+  Disk& d = d_[i];
+  Place& p = p_[i];
+  p.coll_t = t_coll;
+  d.partner = partner;
+  if (partner >= 0) d.partner_ctr = d_[partner].ctr;
   const bool collision = partner >= 0 && t_coll < t_boundary;
-  ev_type_[i] = collision ? static_cast<uint8_t>(kCollision) : boundary_type;
-  ev_t_[i] = collision ? t_coll : t_boundary;
-  if (ev_type_[i] != kNone) calendar_.insert(i, ev_t_[i]);
-  else calendar_.remove(i);
+  p.type = collision ? static_cast<uint8_t>(kCollision) : boundary_type;
+  p.ev_t = collision ? t_coll : t_boundary;
+  ++d.stamp;  // any earlier calendar entry of i is stale from here on
+  if (p.type != kNone) calendar_.insert(i, p.ev_t, d.stamp);
 }
 
 template <bool kWalls>
@@ -219,7 +226,7 @@ void Engine::schedule(int i) {
   double tc = kInf;
   int partner = -1;
   int buf[9], nc;
-  const int* cells = neighbour_cells(cx_[i], cy_[i], buf, nc);
+  const int* cells = neighbour_cells(p_[i].cx, p_[i].cy, buf, nc);
   int* cand = candidates_.data();
   scan<kWalls>(i, cand, gather(cells, nc, cand), tc, partner);
   commit_event(i, tb, type, tc, partner);
@@ -229,14 +236,15 @@ void Engine::schedule(int i) {
 // partner has not changed course, and only the three cells that came into the neighbourhood are new.
 template <bool kWalls>
 void Engine::schedule_after_crossing(int i, uint8_t type, int step) {
-  if (coll_partner_[i] >= 0 && ctr_[coll_partner_[i]] != coll_partner_ctr_[i]) return schedule<kWalls>(i);
+  const int partner0 = d_[i].partner;
+  if (partner0 >= 0 && d_[partner0].ctr != d_[i].partner_ctr) return schedule<kWalls>(i);
   uint8_t btype;
   const double tb = boundary_event<kWalls>(i, btype);
-  double tc = coll_t_[i];
-  int partner = coll_partner_[i];
+  double tc = p_[i].coll_t;
+  int partner = partner0;
   int cells[3], n = 0;
   for (int d = -1; d <= 1; ++d) {
-    int ux = cx_[i], uy = cy_[i];
+    int ux = p_[i].cx, uy = p_[i].cy;
     if (type == kCellX) ux += step, uy += d;
     else uy += step, ux += d;
     if (ux < 0 || ux >= ncx_) {
@@ -261,11 +269,11 @@ void Engine::collide(int i, int j) {
   const double gn = (d_[i].vx - d_[j].vx) * nx + (d_[i].vy - d_[j].vy) * ny;
   double alpha = cfg_.alpha;
   if constexpr (kTC) {
-    if (now_ - t_last_[i] < cfg_.tc || now_ - t_last_[j] < cfg_.tc) {
+    if (now_ - d_[i].t_last < cfg_.tc || now_ - d_[j].t_last < cfg_.tc) {
       alpha = 1.0;
       ++totals_.elastic_tc_collisions;
     }
-    t_last_[i] = t_last_[j] = now_;
+    d_[i].t_last = d_[j].t_last = now_;
   }
   const double dv = 0.5 * (1.0 + alpha) * gn;
   const double loss = 0.25 * (1.0 - alpha * alpha) * gn * gn;
@@ -308,21 +316,22 @@ void Engine::wall(int i, int side) {
 template <bool kWalls>
 void Engine::cross(int i, EventType type) {
   remove_from_cell(i);
+  Place& p = p_[i];
   if (type == kCellX) {
     if (d_[i].vx > 0) {
-      if (++cx_[i] == ncx_) cx_[i] = 0;  // only reachable when x is periodic
-      d_[i].x = -cfg_.Lx / 2 + cx_[i] * cell_w_;
+      if (++p.cx == ncx_) p.cx = 0;  // only reachable when x is periodic
+      d_[i].x = -cfg_.Lx / 2 + p.cx * cell_w_;
     } else {
-      if (--cx_[i] < 0) cx_[i] = ncx_ - 1;
-      d_[i].x = -cfg_.Lx / 2 + (cx_[i] + 1) * cell_w_;
+      if (--p.cx < 0) p.cx = ncx_ - 1;
+      d_[i].x = -cfg_.Lx / 2 + (p.cx + 1) * cell_w_;
     }
   } else {
     if (d_[i].vy > 0) {
-      if (++cy_[i] == ncy_) cy_[i] = 0;
-      d_[i].y = cy_[i] * cell_h_;
+      if (++p.cy == ncy_) p.cy = 0;
+      d_[i].y = p.cy * cell_h_;
     } else {
-      if (--cy_[i] < 0) cy_[i] = ncy_ - 1;
-      d_[i].y = (cy_[i] + 1) * cell_h_;
+      if (--p.cy < 0) p.cy = ncy_ - 1;
+      d_[i].y = (p.cy + 1) * cell_h_;
     }
   }
   link(i);
@@ -345,11 +354,12 @@ void Engine::run(double t_stop, long max_collisions) {
 
 template <bool kWalls, bool kTC, bool kObs>
 void Engine::run_impl(double t_stop, long max_collisions) {
+  const auto valid = [this](const EventCalendar::Entry& e) { return d_[e.i].stamp == e.stamp; };
   while (totals_.collisions < max_collisions) {
     double te;
-    const int i = calendar_.top(te);
+    const int i = calendar_.top(te, valid);
     if (i < 0 || te > t_stop) break;
-    calendar_.pop(i);
+    calendar_.pop();
     ++totals_.events;
     // Guards against a run that can no longer advance: the clock stuck (events closer than its
     // resolution) or the gas frozen by cooling without energy input.
@@ -368,19 +378,20 @@ void Engine::run_impl(double t_stop, long max_collisions) {
     totals_.kinetic_time_integral += kinetic_ * (te - now_);
     totals_.vxx_time_integral += vxx_ * (te - now_);
     now_ = te;
-    switch (ev_type_[i]) {
+    const uint8_t type = p_[i].type;
+    switch (type) {
       case kCollision: {
-        const int j = coll_partner_[i];
+        const int j = d_[i].partner;
         advance<kObs>(i);
-        if (ctr_[j] != coll_partner_ctr_[i]) {  // the partner changed course: predict again
+        if (d_[j].ctr != d_[i].partner_ctr) {  // the partner changed course: predict again
           ++totals_.stale_events;
           schedule<kWalls>(i);
           break;
         }
         advance<kObs>(j);
         collide<kWalls, kTC, kObs>(i, j);
-        ++ctr_[i];
-        ++ctr_[j];
+        ++d_[i].ctr;
+        ++d_[j].ctr;
         if (cfg_.check) check_invariants(i), check_invariants(j);
         schedule<kWalls>(i);
         schedule<kWalls>(j);
@@ -401,15 +412,14 @@ void Engine::run_impl(double t_stop, long max_collisions) {
       case kWallRight:
         if constexpr (kWalls) {
           advance<kObs>(i);
-          wall(i, ev_type_[i] == kWallLeft ? 0 : 1);
-          ++ctr_[i];
+          wall(i, type == kWallLeft ? 0 : 1);
+          ++d_[i].ctr;
           schedule<kWalls>(i);
         }
         break;
       case kCellX:
       case kCellY: {
         advance<kObs>(i);
-        const uint8_t type = ev_type_[i];
         const int step = (type == kCellX ? d_[i].vx : d_[i].vy) > 0 ? 1 : -1;
         cross<kWalls>(i, static_cast<EventType>(type));
         schedule_after_crossing<kWalls>(i, type, step);
@@ -441,10 +451,10 @@ void Engine::momentum(double& px, double& py) const {
 // energy bookkeeping E - E0 = wall input - loss against a recomputation from the velocities (O(N)).
 void Engine::check_invariants(int i) const {
   int buf[9], nc;
-  const int* cells = neighbour_cells(cx_[i], cy_[i], buf, nc);
+  const int* cells = neighbour_cells(p_[i].cx, p_[i].cy, buf, nc);
   for (int k = 0; k < nc; ++k)
-    for (int s = 0; s < cell_count_[cells[k]]; ++s) {
-      const int j = members_[static_cast<size_t>(cells[k]) * stride_ + s];
+    for (int s = 0; s < cell_count(cells[k]); ++s) {
+      const int j = cell(cells[k])[s];
       if (j == i) continue;
       double rx = d_[i].x + d_[i].vx * (now_ - d_[i].t) - (d_[j].x + d_[j].vx * (now_ - d_[j].t));
       double ry = d_[i].y + d_[i].vy * (now_ - d_[i].t) - (d_[j].y + d_[j].vy * (now_ - d_[j].t));
@@ -467,10 +477,7 @@ void Engine::check_invariants(int i) const {
 
 size_t Engine::memory_bytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  return bytes(d_) + bytes(t_last_) + bytes(ctr_) + bytes(cx_) +
-         bytes(cy_) + bytes(slot_) + bytes(cell_count_) + bytes(members_) + bytes(nbr_) + bytes(nbr_count_) +
-         bytes(ev_t_) + bytes(ev_type_) + bytes(coll_t_) + bytes(coll_partner_) + bytes(coll_partner_ctr_) +
-         calendar_.memory_bytes();
+  return bytes(d_) + bytes(p_) + bytes(members_) + bytes(candidates_) + bytes(nbr_) + calendar_.memory_bytes();
 }
 
 double Engine::min_distance() const {

@@ -4,6 +4,7 @@
 // compile-time choices of the event loop, so a periodic box or a run without TC pays nothing for them.
 #pragma once
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -108,6 +109,11 @@ class Engine {
     d.t = now_;
   }
   int cell_index(int cx, int cy) const { return cy * ncx_ + cx; }
+  // A cell's disks sit in stride_ fixed slots; the last slot, never reached by the packing bound, holds
+  // their number, so that a gather reads one block per cell.
+  int* cell(int c) { return &members_[static_cast<size_t>(c) * stride_]; }
+  const int* cell(int c) const { return &members_[static_cast<size_t>(c) * stride_]; }
+  int cell_count(int c) const { return cell(c)[stride_ - 1]; }
   void insert_in_cell(int i);
   void link(int i);
   void remove_from_cell(int i);
@@ -123,27 +129,30 @@ class Engine {
   double x_lo_, x_hi_;      // reachable centre range (walls) or box [-Lx/2, Lx/2) (periodic)
   double cell_w_, cell_h_;  // cell sizes >= one diameter
   int ncx_, ncy_;
-  // Position (at the disk's own time t), velocity and local clock together: one cache line per disk
-  // for the neighbour scans.
-  struct Disk {
+  // What an event reads of a disk, in one cache line: position at its own time t, velocity, the TC
+  // clock, the counters that invalidate predictions and calendar entries, and its predicted partner.
+  struct alignas(64) Disk {
     double x = 0, y = 0, vx = 0, vy = 0, t = 0;
+    double t_last = -std::numeric_limits<double>::infinity();  // last collision (TC model)
+    uint32_t ctr = 0;    // velocity changes so far
+    uint32_t stamp = 0;  // of its calendar entry
+    int32_t partner = -1;  // of the earliest predicted collision (kept across cell crossings)
+    uint32_t partner_ctr = 0;  // the partner's ctr at prediction
+  };
+  // Where a disk is and what it waits for: read only by its own events.
+  struct Place {
+    double ev_t = std::numeric_limits<double>::infinity();    // scheduled event
+    double coll_t = std::numeric_limits<double>::infinity();  // earliest predicted collision
+    int32_t cx = 0, cy = 0, slot = -1;
+    uint8_t type = kNone;
   };
   std::vector<Disk> d_;
-  std::vector<double> t_last_;
-  std::vector<uint32_t> ctr_;
-  std::vector<int> cx_, cy_;
-  // Each cell's disks in stride_ fixed slots (unused slots -1), their number, and each disk's slot.
+  std::vector<Place> p_;
   int stride_ = 8;
-  std::vector<int> members_, cell_count_, slot_;
+  std::vector<int> members_;
   mutable std::vector<int> candidates_;  // scratch of one scan: up to nine cells' slots
   bool small_grid_ = false;  // neighbour cells from the table
-  std::vector<int> nbr_, nbr_count_;  // small grids only: per cell its distinct neighbour cells (up to 9)
-  // Each particle's scheduled event, and its earliest predicted collision (kept across cell crossings).
-  std::vector<double> ev_t_;
-  std::vector<uint8_t> ev_type_;
-  std::vector<double> coll_t_;
-  std::vector<int> coll_partner_;
-  std::vector<uint32_t> coll_partner_ctr_;
+  std::vector<int> nbr_;     // small grids only: per cell its distinct neighbour cells (up to 9), then their number
   EventCalendar calendar_;
   double kinetic_ = 0.0, kinetic0_ = 0.0, mean_free_time_ = 0.0;
   double vxx_ = 0.0;  // sum_i v_x,i^2, kept with the events

@@ -64,9 +64,9 @@ struct LoadArchive {
 
 template <class Archive>
 void Engine::serialize(Archive& a) {
-  double version = 2.0;
+  double version = 3.0;
   a(version);
-  if (version != 2.0) throw InputError(fmt::format("checkpoint: state version {} is not supported (2)", version));
+  if (version != 3.0) throw InputError(fmt::format("checkpoint: state version {} is not supported (3)", version));
   a(now_), a(kinetic_), a(kinetic0_), a(vxx_), a(mean_free_time_), a(watch_time_), a(watch_collisions_);
   a(same_time_events_);
   a(totals_.collisions), a(totals_.elastic_tc_collisions), a(totals_.events), a(totals_.stale_events);
@@ -77,16 +77,33 @@ void Engine::serialize(Archive& a) {
   for (int k = 0; k < 4; ++k) rs[k] = rng_.state()[k];
   for (auto& w : rs) a(w);
   rng_.set_state(rs);
-  std::vector<double> disks(5 * d_.size());
-  for (size_t i = 0; i < d_.size(); ++i) {
-    disks[5 * i] = d_[i].x, disks[5 * i + 1] = d_[i].y, disks[5 * i + 2] = d_[i].vx, disks[5 * i + 3] = d_[i].vy;
-    disks[5 * i + 4] = d_[i].t;
+  // Per-disk fields as columns; the calendar stamps are not state (the calendar is rebuilt).
+  const size_t n = d_.size();
+  std::vector<double> disks(6 * n), times(2 * n);
+  std::vector<uint32_t> counters(2 * n);
+  std::vector<int> place(4 * n), partners(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Disk& d = d_[i];
+    const Place& p = p_[i];
+    double* r = &disks[6 * i];
+    r[0] = d.x, r[1] = d.y, r[2] = d.vx, r[3] = d.vy, r[4] = d.t, r[5] = d.t_last;
+    times[2 * i] = p.ev_t, times[2 * i + 1] = p.coll_t;
+    counters[2 * i] = d.ctr, counters[2 * i + 1] = d.partner_ctr;
+    place[4 * i] = p.cx, place[4 * i + 1] = p.cy, place[4 * i + 2] = p.slot, place[4 * i + 3] = p.type;
+    partners[i] = d.partner;
   }
-  a(disks);
-  for (size_t i = 0; i < d_.size(); ++i)
-    d_[i] = {disks[5 * i], disks[5 * i + 1], disks[5 * i + 2], disks[5 * i + 3], disks[5 * i + 4]};
-  a(t_last_), a(ctr_), a(cx_), a(cy_), a(members_), a(cell_count_), a(slot_);
-  a(ev_t_), a(ev_type_), a(coll_t_), a(coll_partner_), a(coll_partner_ctr_);
+  a(disks), a(times), a(counters), a(place), a(partners), a(members_);
+  for (size_t i = 0; i < n; ++i) {
+    Disk& d = d_[i];
+    Place& p = p_[i];
+    const double* r = &disks[6 * i];
+    d.x = r[0], d.y = r[1], d.vx = r[2], d.vy = r[3], d.t = r[4], d.t_last = r[5];
+    p.ev_t = times[2 * i], p.coll_t = times[2 * i + 1];
+    d.ctr = counters[2 * i], d.partner_ctr = counters[2 * i + 1];
+    p.cx = place[4 * i], p.cy = place[4 * i + 1], p.slot = place[4 * i + 2];
+    p.type = static_cast<uint8_t>(place[4 * i + 3]);
+    d.partner = partners[i];
+  }
 }
 
 std::vector<double> Engine::state() const {
@@ -102,7 +119,7 @@ void Engine::restore(const std::vector<double>& state) {
   // The calendar holds no information beyond the pending event times: rebuild it.
   calendar_.reset(static_cast<int>(cfg_.N), now_, 2.0 * mean_free_time_ / (3.0 * cfg_.N));
   for (int i = 0; i < cfg_.N; ++i)
-    if (ev_type_[i] != kNone) calendar_.insert(i, ev_t_[i]);
+    if (p_[i].type != kNone) calendar_.insert(i, p_[i].ev_t, ++d_[i].stamp);
 }
 
 }  // namespace granflux

@@ -1,155 +1,180 @@
-// Event calendar after Paul (2007): one pending event per particle, kept in a ring of time buckets
-// (O(1) insert and removal through per-particle links), the current bucket as a small unsorted array
-// searched linearly for the earliest event (it holds a few events: cheaper and more predictable than a
-// heap; ties go to the lower particle index), and an overflow list for events beyond the ring, which is
-// re-spread when the ring has been traversed. The bucket width adapts to the observed event rate.
+// Event calendar after Paul (2007): a ring of time buckets over absolute bucket numbers
+// b = floor((t - T0) / width), an unsorted current bucket (the "front", a few events searched with
+// selects; ties go to the lower particle index) and an overflow list beyond the ring. Entries are
+// self-contained (time, particle, stamp) in 64-byte chunks, and a replaced event is not unlinked: its
+// entry goes stale (the particle's stamp moved on) and is dropped when it is reached. So an insertion
+// touches one recently used chunk, and no event touches another particle's calendar data.
 #pragma once
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <limits>
-#include <queue>
 #include <vector>
 
 namespace granflux {
 
 class EventCalendar {
  public:
+  struct Entry {
+    double t;
+    int32_t i;
+    uint32_t stamp;
+  };
+
+  // Empty calendar for about n pending events; bucket b covers [t0 + b width, t0 + (b + 1) width).
   void reset(int n, double t0, double width) {
     nb_ = 1;
     while (nb_ < n) nb_ <<= 1;
-    head_.assign(nb_, -1);
-    next_.assign(n, -1), prev_.assign(n, -1), where_.assign(n, kNowhere), time_.assign(n, 0.0);
-    over_head_ = -1;
-    front_.clear();
+    heads_.assign(static_cast<size_t>(nb_), Head{});
+    pool_.clear(), chunk_next_.clear(), free_.clear(), front_.clear(), overflow_.clear();
     t0_ = t0;
     width_ = std::max(width, 1e-300);
     current_ = 0;
-    size_ = 0;
-    events_since_spread_ = 0;
+    entries_ = 0;
+    popped_ = 0;
   }
-  bool empty() const { return size_ == 0; }
-  size_t size() const { return size_; }
 
-  // Sets particle i's pending event (replacing any earlier one).
-  void insert(int i, double t) {
-    remove(i);
-    time_[i] = t;
-    ++size_;
-    const double rel = (t - t0_) / width_;
-    const long b = rel < 0 ? -1 : static_cast<long>(std::min(rel, 4e18));
-    if (b <= current_) {
-      to_front(i);
-    } else if (b < current_ + nb_) {
-      link(i, static_cast<int>(b & (nb_ - 1)));
-    } else {
-      link(i, kOverflow);
+  // Schedules particle i at time t; the caller's stamp for i has moved on, so any earlier entry is stale.
+  void insert(int i, double t, uint32_t stamp) {
+    const Entry e{t, i, stamp};
+    ++entries_;
+    const long b = bucket_of(t);
+    if (b <= current_) front_.push_back(e);
+    else if (b < current_ + nb_) push(static_cast<size_t>(b & (nb_ - 1)), e);
+    else overflow_.push_back(e);
+  }
+
+  // The earliest valid entry (valid(entry) says whether it is still the particle's event): its
+  // particle, or -1 when nothing is pending; t receives its time. pop() then removes it.
+  template <class Valid>
+  int top(double& t, const Valid& valid) {
+    for (;;) {
+      int best = -1;
+      double tb = 0;
+      size_t at = 0;
+      for (size_t k = 0; k < front_.size();) {
+        const Entry& e = front_[k];
+        if (!valid(e)) {
+          front_[k] = front_.back();
+          front_.pop_back();
+          --entries_;
+          continue;
+        }
+        const bool earlier = best < 0 || e.t < tb || (e.t == tb && e.i < best);
+        best = earlier ? e.i : best;
+        tb = earlier ? e.t : tb;
+        at = earlier ? k : at;
+        ++k;
+      }
+      if (best >= 0) {
+        t = tb;
+        top_ = at;
+        return best;
+      }
+      if (entries_ == 0) return -1;
+      advance_bucket(valid);
     }
   }
-  void remove(int i) {
-    if (where_[i] == kNowhere) return;
-    if (where_[i] == kFront) {
-      const int last = front_.back();
-      front_[next_[i]] = last;  // in the front, next_ holds the position in front_
-      next_[last] = next_[i];
-      front_.pop_back();
-    } else {
-      unlink(i);
-    }
-    where_[i] = kNowhere;
-    --size_;
+  void pop() {
+    front_[top_] = front_.back();
+    front_.pop_back();
+    --entries_;
+    ++popped_;
   }
-  // The particle with the earliest pending event, and its time; the event stays pending.
-  int top(double& t) {
-    while (front_.empty()) {
-      if (size_ == 0) return -1;
-      advance_bucket();
-    }
-    int best = front_[0];
-    double tb = time_[best];
-    for (size_t k = 1; k < front_.size(); ++k) {
-      const int i = front_[k];
-      const double ti = time_[i];
-      const bool earlier = ti < tb || (ti == tb && i < best);
-      best = earlier ? i : best;
-      tb = earlier ? ti : tb;
-    }
-    t = tb;
-    return best;
-  }
-  void pop(int i) {
-    remove(i);
-    ++events_since_spread_;
-  }
+
   size_t memory_bytes() const {
-    return (head_.capacity() + next_.capacity() + prev_.capacity() + where_.capacity() + front_.capacity()) *
-               sizeof(int) +
-           time_.capacity() * sizeof(double);
+    return heads_.capacity() * sizeof(Head) + pool_.capacity() * sizeof(Chunk) +
+           (chunk_next_.capacity() + free_.capacity()) * sizeof(int32_t) +
+           (front_.capacity() + overflow_.capacity()) * sizeof(Entry);
   }
 
  private:
-  static constexpr int kNowhere = -3, kFront = -2, kOverflow = -1;
-  void to_front(int i) {
-    where_[i] = kFront;
-    next_[i] = static_cast<int>(front_.size());
-    front_.push_back(i);
+  static constexpr int kChunk = 4;
+  struct alignas(64) Chunk {
+    Entry e[kChunk];
+  };
+  struct Head {
+    int32_t chunk = -1;  // newest chunk of the bucket (partly filled); older ones, full, follow
+    int32_t n = 0;       // entries in it
+  };
+
+  // Monotone in t, so that a later bucket never holds an earlier event.
+  long bucket_of(double t) const {
+    const double rel = (t - t0_) / width_;
+    return rel < 0 ? -1 : static_cast<long>(std::min(rel, 4e18));
   }
-  int& list_head(int where) { return where == kOverflow ? over_head_ : head_[where]; }
-  void link(int i, int where) {
-    where_[i] = where;
-    int& h = list_head(where);
-    prev_[i] = -1;
-    next_[i] = h;
-    if (h >= 0) prev_[h] = i;
-    h = i;
+  void push(size_t b, const Entry& e) {
+    Head& h = heads_[b];
+    if (h.chunk < 0 || h.n == kChunk) {
+      int32_t c;
+      if (!free_.empty()) {
+        c = free_.back();  // the most recently freed chunk: still in cache
+        free_.pop_back();
+      } else {
+        c = static_cast<int32_t>(pool_.size());
+        pool_.emplace_back();
+        chunk_next_.push_back(-1);
+      }
+      chunk_next_[c] = h.chunk;
+      h.chunk = c;
+      h.n = 0;
+    }
+    pool_[h.chunk].e[h.n++] = e;
   }
-  void unlink(int i) {
-    if (prev_[i] >= 0) next_[prev_[i]] = next_[i];
-    else list_head(where_[i]) = next_[i];
-    if (next_[i] >= 0) prev_[next_[i]] = prev_[i];
+  template <class Valid>
+  void take_bucket(size_t b, const Valid& valid, std::vector<Entry>& out) {
+    Head& h = heads_[b];
+    for (int32_t c = h.chunk, n = h.n; c >= 0; n = kChunk) {
+      for (int k = 0; k < n; ++k) {
+        if (valid(pool_[c].e[k])) out.push_back(pool_[c].e[k]);
+        else --entries_;
+      }
+      free_.push_back(c);
+      c = chunk_next_[c];
+    }
+    h = Head{};
   }
-  // Moves to the next bucket and loads it into the heap; after a full ring, re-spreads the overflow.
-  void advance_bucket() {
+  // Moves to the next bucket and makes it the front. Once per ring the overflow is brought in, and the
+  // width is re-fitted (a full rebuild) when the ring saw fewer than 1 or more than 4 events per bucket.
+  template <class Valid>
+  void advance_bucket(const Valid& valid) {
     ++current_;
-    if (current_ % nb_ == 0) respread();
-    const int b = static_cast<int>(current_ & (nb_ - 1));
-    for (int i = head_[b]; i >= 0;) {
-      const int nx = next_[i];
-      to_front(i);
-      i = nx;
+    if ((current_ & (nb_ - 1)) == 0) {
+      const double per_bucket = static_cast<double>(popped_) / nb_;
+      popped_ = 0;
+      if (per_bucket < 1.0 || per_bucket > 4.0) return rebuild(valid, std::clamp(per_bucket, 1e-6, 1e6));
+      std::vector<Entry> far;
+      far.swap(overflow_);
+      for (const Entry& e : far) {
+        --entries_;
+        if (valid(e)) insert(e.i, e.t, e.stamp);
+      }
     }
-    head_[b] = -1;
+    take_bucket(static_cast<size_t>(current_ & (nb_ - 1)), valid, front_);
   }
-  void respread() {
-    // New width from the rate seen over the ring just traversed: about two events per bucket.
-    const double span = nb_ * width_;
-    if (events_since_spread_ > 0) width_ = std::clamp(2.0 * span / events_since_spread_, 1e-6 * width_, 1e6 * width_);
-    events_since_spread_ = 0;
-    t0_ += static_cast<double>(current_) * (span / nb_);
-    current_ = 0;
-    // Everything still in buckets or overflow is re-inserted relative to the new origin.
-    std::vector<int> pending;
-    for (int b = 0; b < nb_; ++b)
-      for (int i = head_[b]; i >= 0; i = next_[i]) pending.push_back(i);
-    for (int i = over_head_; i >= 0; i = next_[i]) pending.push_back(i);
-    std::fill(head_.begin(), head_.end(), -1);
-    over_head_ = -1;
-    for (int i : pending) {
-      where_[i] = kNowhere;
-      --size_;
-      insert(i, time_[i]);
-    }
+  // All valid entries re-inserted with a width of about two events per bucket, starting at the front.
+  template <class Valid>
+  void rebuild(const Valid& valid, double per_bucket) {
+    std::vector<Entry> all;
+    all.swap(overflow_);
+    for (size_t b = 0; b < heads_.size(); ++b) take_bucket(b, valid, all);
+    const double origin = t0_ + static_cast<double>(current_) * width_;
+    const double width = width_ * 2.0 / per_bucket;
+    const int n = nb_;
+    reset(n, origin, width);
+    for (const Entry& e : all)
+      if (valid(e)) insert(e.i, e.t, e.stamp);  // bucket 0 and earlier go straight to the front
   }
 
   int nb_ = 1;
-  std::vector<int> head_, next_, prev_, where_;
-  std::vector<double> time_;
-  int over_head_ = -1;
-  std::vector<int> front_;
+  std::vector<Head> heads_;
+  std::vector<Chunk> pool_;
+  std::vector<int32_t> chunk_next_, free_;
+  std::vector<Entry> front_, overflow_;
   double t0_ = 0.0, width_ = 1.0;
-  long current_ = 0;
-  size_t size_ = 0;
-  long events_since_spread_ = 0;
+  long current_ = 0;      // absolute number of the front bucket
+  long entries_ = 0;      // stored entries, stale ones included
+  long popped_ = 0;       // events taken since the last ring boundary
+  size_t top_ = 0;        // position in the front of the last top()
 };
 
 }  // namespace granflux

@@ -40,8 +40,8 @@ void Engine::place_initial(Rng& rng) {
           ux = (ux + ncx_) % ncx_;
         }
         const int cell = cell_index(ux, uy);
-        for (int s = 0; s < cell_count_[cell]; ++s) {
-          const int j = members_[static_cast<size_t>(cell) * stride_ + s];
+        for (int s = 0; s < cell_count(cell); ++s) {
+          const int j = this->cell(cell)[s];
           double ddx = x - d_[j].x, ddy = y - d_[j].y;
           wrap_x(ddx);
           wrap_y(ddy);
@@ -54,8 +54,8 @@ void Engine::place_initial(Rng& rng) {
     if (free) put(static_cast<int>(placed++), x, y);
   }
   if (!ok) {
-    std::fill(cell_count_.begin(), cell_count_.end(), 0);
     std::fill(members_.begin(), members_.end(), -1);
+    for (size_t c = 0; c < members_.size(); c += stride_) members_[c + stride_ - 1] = 0;
     const int nx = static_cast<int>(std::ceil(std::sqrt(N * width / cfg_.Ly)));
     const int ny = static_cast<int>((N + nx - 1) / nx);
     const double sx = width / nx, sy = cfg_.Ly / ny;
