@@ -8,6 +8,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#ifdef __SSE2__
+#include <immintrin.h>
+#endif
 #include <limits>
 #include <type_traits>
 
@@ -39,38 +42,29 @@ Engine::Engine(const EngineConfig& cfg) : cfg_(cfg), rng_(cfg.seed) {
   cell_h_ = cfg.Ly / ncy_;
   const size_t n = static_cast<size_t>(cfg.N);
   d_.assign(n, Disk{}), p_.assign(n, Place{});
-  // Cell members in fixed slots: at most 1.155 (w + 1)(h + 1) centres at distance >= 1 fit in a w x h cell
-  // (hexagonal packing of the disks in the cell grown by a radius), so 8 slots (7 and the count) do up
-  // to w = h = 1.46.
+  // Cell members in fixed slots. At most 4 centres at distance >= 1 fit in a square of side < sqrt(2)
+  // (5 need side sqrt(2)), so dense grids take 4 slots; larger cells at most 1.155 (w + 1)(h + 1)
+  // (hexagonal packing of the disks in the cell grown by a radius).
+  const bool small_cells = cell_w_ < std::sqrt(2.0) && cell_h_ < std::sqrt(2.0);
   const double most = 1.155 * (cell_w_ + 1) * (cell_h_ + 1);
-  stride_ = 8 * (static_cast<int>(most + 1) / 8 + 1);
-  candidates_.assign(9 * static_cast<size_t>(stride_), -1);
-  const size_t cells = static_cast<size_t>(ncx_) * ncy_;
-  members_.assign(cells * stride_, -1);
-  for (size_t c = 0; c < cells; ++c) members_[c * stride_ + stride_ - 1] = 0;
-  // A table of each cell's distinct neighbour cells where it stays in cache (and where neighbours repeat,
-  // on grids of fewer than three cells a side); on large grids they are computed, since the table's 40
-  // bytes per cell cost more in memory traffic than the index arithmetic.
-  small_grid_ = ncx_ < 3 || ncy_ < 3 || cells <= 16384;
-  nbr_.assign(small_grid_ ? 10 * cells : 0, -1);
-  for (int cy = 0; small_grid_ && cy < ncy_; ++cy)
-    for (int cx = 0; cx < ncx_; ++cx) {
-      const int c = cell_index(cx, cy);
-      for (int dx = -1; dx <= 1; ++dx) {
-        int ux = cx + dx;
-        if (ux < 0 || ux >= ncx_) {
-          if (!cfg.periodic_x) continue;
-          ux = (ux + ncx_) % ncx_;
-        }
-        for (int dy = -1; dy <= 1; ++dy) {
-          const int u = cell_index(ux, (cy + dy + ncy_) % ncy_);
-          int* begin = &nbr_[10 * static_cast<size_t>(c)];
-          int& count = begin[9];
-          if (count < 0) count = 0;
-          if (std::find(begin, begin + count, u) == begin + count) begin[count++] = u;
-        }
+  stride_ = small_cells ? 4 : 4 * (static_cast<int>(most) / 4 + 1);
+  candidates_.assign(9 * static_cast<size_t>(stride_) + 4, -1);
+  meetings_.resize(candidates_.size());
+  members_.assign(static_cast<size_t>(ncx_) * ncy_ * stride_, -1);
+  auto around = [](int c, int n, bool periodic, int scale) {
+    Around a{{0, 0, 0}, 0};
+    for (int d = -1; d <= 1; ++d) {
+      int u = c + d;
+      if (u < 0 || u >= n) {
+        if (!periodic) continue;
+        u = (u + n) % n;
       }
+      if (std::find(a.v, a.v + a.n, u * scale) == a.v + a.n) a.v[a.n++] = u * scale;
     }
+    return a;
+  };
+  for (int cx = 0; cx < ncx_; ++cx) cols_.push_back(around(cx, ncx_, cfg.periodic_x, 1));
+  for (int cy = 0; cy < ncy_; ++cy) rows_.push_back(around(cy, ncy_, true, ncx_));
   place_initial(rng_);
   kinetic0_ = kinetic_ = recomputed_kinetic_energy();
   for (long i = 0; i < cfg.N; ++i) vxx_ += d_[i].vx * d_[i].vx;
@@ -91,25 +85,31 @@ void Engine::insert_in_cell(int i) {
   link(i);
 }
 
+int Engine::cell_count(int c) const {
+  const int* m = cell(c);
+  int n = 0;
+  while (n < stride_ && m[n] >= 0) ++n;
+  return n;
+}
+
 void Engine::link(int i) {
   Place& p = p_[i];
-  int* m = cell(cell_index(p.cx, p.cy));
-  int& count = m[stride_ - 1];
-  if (count == stride_ - 1)
+  const int c = cell_index(p.cx, p.cy), count = cell_count(c);
+  if (count == stride_)
     throw ComputeError(fmt::format("cell ({}, {}) holds more than {} disks: overlapping disks at t = {:.9g}", p.cx,
-                                   p.cy, stride_ - 1, now_));
-  p.slot = count++;
-  m[p.slot] = i;
+                                   p.cy, stride_, now_));
+  p.slot = count;
+  cell(c)[count] = i;
 }
 
 void Engine::remove_from_cell(int i) {
   Place& p = p_[i];
-  int* m = cell(cell_index(p.cx, p.cy));
-  int& count = m[stride_ - 1];
-  const int last = m[--count];
+  const int c = cell_index(p.cx, p.cy), last_slot = cell_count(c) - 1;
+  int* m = cell(c);
+  const int last = m[last_slot];
   m[p.slot] = last;
   p_[last].slot = p.slot;
-  m[count] = -1;
+  m[last_slot] = -1;
   p.slot = -1;
 }
 
@@ -148,48 +148,57 @@ double Engine::boundary_event(int i, uint8_t& type) const {
   return now_ + t;
 }
 
-// The 3 x 3 cells around (cx, cy), in the order of the small-grid table (x outer, y inner).
-const int* Engine::neighbour_cells(int cx, int cy, int* out, int& n) const {
-  if (small_grid_) {
-    const int* entry = &nbr_[10 * static_cast<size_t>(cell_index(cx, cy))];
-    n = entry[9];
-    return entry;
-  }
-  n = 0;
-  for (int dx = -1; dx <= 1; ++dx) {
-    int ux = cx + dx;
-    if (ux < 0 || ux >= ncx_) {
-      if (!cfg_.periodic_x) continue;
-      ux = ux < 0 ? ux + ncx_ : ux - ncx_;
-    }
-    for (int dy = -1; dy <= 1; ++dy) {
-      const int uy = cy + dy < 0 ? cy + dy + ncy_ : (cy + dy >= ncy_ ? cy + dy - ncy_ : cy + dy);
-      out[n++] = cell_index(ux, uy);
-    }
-  }
-  return out;
+// A dense cell is copied as one block and its count read from the sign bits of its slots (members
+// first, so the count is the position of the first empty slot); larger cells block by block until one
+// is not full.
+[[gnu::always_inline]] inline int append_block(const int* m, int* out, int pos) {
+#ifdef __SSE2__
+  const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(m));
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(out + pos), v);
+  return pos + __builtin_ctz(static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(v))) | 16u);
+#else
+  std::memcpy(out + pos, m, 4 * sizeof(int));
+  return pos + (m[0] >= 0) + (m[1] >= 0) + (m[2] >= 0) + (m[3] >= 0);
+#endif
 }
-
-// The members of up to nine cells are first copied slot-block by slot-block (no data-dependent branch)
-// into one list, so that the pair loop runs once instead of once per cell.
-int Engine::gather(const int* cells, int count, int* out) const {
-  int pos = 0;
-  for (int k = 0; k < count; ++k) {
-    const int* m = cell(cells[k]);
-    if (stride_ == 8) std::memcpy(out + pos, m, 8 * sizeof(int));  // the dense case: one block
-    else
-      for (int s = 0; s < stride_; s += 8) std::memcpy(out + pos + s, m + s, 8 * sizeof(int));
-    pos += m[stride_ - 1];
+int Engine::gather_cell(int c, int* out, int pos) const {
+  const int* m = cell(c);
+  if (stride_ == 4) return append_block(m, out, pos);
+  for (int s = 0; s < stride_; s += 4) {
+    const int end = append_block(m + s, out, pos);
+    if (end - pos < 4) return end;
+    pos = end;
   }
   return pos;
 }
 
+// Row by row (rows y outer, columns x inner), so that each row's cells are adjacent in memory.
+int Engine::gather_around(int cx, int cy, int* __restrict out) const {
+  const Around cols = cols_[cx], rows = rows_[cy];
+  if (stride_ != 4) {
+    int pos = 0;
+    for (int r = 0; r < rows.n; ++r)
+      for (int k = 0; k < cols.n; ++k) pos = gather_cell(rows.v[r] + cols.v[k], out, pos);
+    return pos;
+  }
+  const int* const base = members_.data();
+  int pos = 0;
+  for (int r = 0; r < rows.n; ++r) {
+    const int* row = base + 4 * static_cast<ptrdiff_t>(rows.v[r]);
+    for (int k = 0; k < cols.n; ++k) pos = append_block(row + 4 * cols.v[k], out, pos);
+  }
+  return pos;
+}
+
+// Two passes: the pair test for every candidate stores its result without a branch (the outcome is
+// random from pair to pair), then the few meeting pairs get their contact times.
 template <bool kWalls>
 void Engine::scan(int i, const int* cand, int count, double& best, int& partner) const {
   const double x = d_[i].x, y = d_[i].y, vx = d_[i].vx, vy = d_[i].vy;
+  Meeting* meet = meetings_.data();
+  int hits = 0;
   for (int s = 0; s < count; ++s) {
     const int j = cand[s];
-    if (j == i) continue;
     const double dtj = now_ - d_[j].t;
     double rx = x - (d_[j].x + d_[j].vx * dtj), ry = y - (d_[j].y + d_[j].vy * dtj);
     if constexpr (!kWalls) wrap_x(rx);
@@ -198,11 +207,15 @@ void Engine::scan(int i, const int* cand, int count, double& best, int& partner)
     const double b = rx * ux + ry * uy;
     const double u2 = ux * ux + uy * uy, c = rx * rx + ry * ry - kDiameter * kDiameter;
     const double disc = b * b - u2 * c;
-    // One branch for "approaching and meeting": the two tests separately are each unpredictable.
-    if ((b < 0) & (disc >= 0)) {
-      const double t = now_ + (c <= 0 ? 0.0 : c / (-b + std::sqrt(disc)));
-      if (t < best) best = t, partner = j;
-    }
+    meet[hits] = {b, c, disc, j};
+    hits += (b < 0) & (disc >= 0) & (j != i);
+  }
+  for (int k = 0; k < hits; ++k) {
+    const Meeting& m = meet[k];
+    const double t = now_ + (m.c <= 0 ? 0.0 : m.c / (-m.b + std::sqrt(m.disc)));
+    const bool earlier = t < best;
+    best = earlier ? t : best;
+    partner = earlier ? m.j : partner;
   }
 }
 
@@ -225,10 +238,8 @@ void Engine::schedule(int i) {
   const double tb = boundary_event<kWalls>(i, type);
   double tc = kInf;
   int partner = -1;
-  int buf[9], nc;
-  const int* cells = neighbour_cells(p_[i].cx, p_[i].cy, buf, nc);
   int* cand = candidates_.data();
-  scan<kWalls>(i, cand, gather(cells, nc, cand), tc, partner);
+  scan<kWalls>(i, cand, gather_around(p_[i].cx, p_[i].cy, cand), tc, partner);
   commit_event(i, tb, type, tc, partner);
 }
 
@@ -242,21 +253,21 @@ void Engine::schedule_after_crossing(int i, uint8_t type, int step) {
   const double tb = boundary_event<kWalls>(i, btype);
   double tc = p_[i].coll_t;
   int partner = partner0;
-  int cells[3], n = 0;
-  for (int d = -1; d <= 1; ++d) {
-    int ux = p_[i].cx, uy = p_[i].cy;
-    if (type == kCellX) ux += step, uy += d;
-    else uy += step, ux += d;
-    if (ux < 0 || ux >= ncx_) {
-      if (kWalls) continue;
-      ux = (ux + ncx_) % ncx_;
-    }
-    uy = (uy + ncy_) % ncy_;
-    const int u = cell_index(ux, uy);
-    if (std::find(cells, cells + n, u) == cells + n) cells[n++] = u;  // small grids: no cell twice
-  }
+  // The leading column (x crossing) or row (y crossing) of the new neighbourhood; none beyond a wall.
   int* cand = candidates_.data();
-  scan<kWalls>(i, cand, gather(cells, n, cand), tc, partner);
+  int count = 0;
+  const Place& p = p_[i];
+  if (type == kCellX) {
+    int ux = p.cx + step;
+    if (ux < 0 || ux >= ncx_) ux = kWalls ? -1 : (ux + ncx_) % ncx_;
+    const Around& rows = rows_[p.cy];
+    for (int r = 0; ux >= 0 && r < rows.n; ++r) count = gather_cell(rows.v[r] + ux, cand, count);
+  } else {
+    const int uy = (p.cy + step + ncy_) % ncy_;
+    const Around& cols = cols_[p.cx];
+    for (int k = 0; k < cols.n; ++k) count = gather_cell(uy * ncx_ + cols.v[k], cand, count);
+  }
+  scan<kWalls>(i, cand, count, tc, partner);
   commit_event(i, tb, btype, tc, partner);
 }
 
@@ -354,7 +365,24 @@ void Engine::run(double t_stop, long max_collisions) {
 
 template <bool kWalls, bool kTC, bool kObs>
 void Engine::run_impl(double t_stop, long max_collisions) {
-  const auto valid = [this](const EventCalendar::Entry& e) { return d_[e.i].stamp == e.stamp; };
+  struct Hooks {
+    Engine* e;
+    bool operator()(const EventCalendar::Entry& x) const { return e->d_[x.i].stamp == x.stamp; }
+    void soon(int i) const {
+      __builtin_prefetch(&e->d_[i]);
+      __builtin_prefetch(&e->p_[i]);
+    }
+    void front(int i) const {
+      const Place& p = e->p_[i];
+      const Around& rows = e->rows_[p.cy];
+      const ptrdiff_t last = static_cast<ptrdiff_t>(e->members_.size()) - 1;
+      for (int r = 0; r < rows.n; ++r) {
+        const ptrdiff_t c = static_cast<ptrdiff_t>(e->stride_) * (rows.v[r] + p.cx);
+        __builtin_prefetch(e->members_.data() + std::clamp<ptrdiff_t>(c - e->stride_, 0, last));
+        __builtin_prefetch(e->members_.data() + std::clamp<ptrdiff_t>(c + 2 * e->stride_ - 1, 0, last));
+      }
+    }
+  } valid{this};
   while (totals_.collisions < max_collisions) {
     double te;
     const int i = calendar_.top(te, valid);
@@ -450,20 +478,19 @@ void Engine::momentum(double& px, double& py) const {
 // --check: no overlap of i with the disks of its neighbour cells (O(1)), and every 1024 collisions the
 // energy bookkeeping E - E0 = wall input - loss against a recomputation from the velocities (O(N)).
 void Engine::check_invariants(int i) const {
-  int buf[9], nc;
-  const int* cells = neighbour_cells(p_[i].cx, p_[i].cy, buf, nc);
-  for (int k = 0; k < nc; ++k)
-    for (int s = 0; s < cell_count(cells[k]); ++s) {
-      const int j = cell(cells[k])[s];
-      if (j == i) continue;
-      double rx = d_[i].x + d_[i].vx * (now_ - d_[i].t) - (d_[j].x + d_[j].vx * (now_ - d_[j].t));
-      double ry = d_[i].y + d_[i].vy * (now_ - d_[i].t) - (d_[j].y + d_[j].vy * (now_ - d_[j].t));
-      wrap_x(rx);
-      wrap_y(ry);
-      if (rx * rx + ry * ry < 1.0 - 1e-9)
-        throw ComputeError(fmt::format("--check: disks {} and {} overlap at t = {:.9g} (distance {:.12f})", i, j,
-                                       now_, std::sqrt(rx * rx + ry * ry)));
-    }
+  std::vector<int> near(9 * static_cast<size_t>(stride_) + 4);
+  const int count = gather_around(p_[i].cx, p_[i].cy, near.data());
+  for (int s = 0; s < count; ++s) {
+    const int j = near[s];
+    if (j == i) continue;
+    double rx = d_[i].x + d_[i].vx * (now_ - d_[i].t) - (d_[j].x + d_[j].vx * (now_ - d_[j].t));
+    double ry = d_[i].y + d_[i].vy * (now_ - d_[i].t) - (d_[j].y + d_[j].vy * (now_ - d_[j].t));
+    wrap_x(rx);
+    wrap_y(ry);
+    if (rx * rx + ry * ry < 1.0 - 1e-9)
+      throw ComputeError(fmt::format("--check: disks {} and {} overlap at t = {:.9g} (distance {:.12f})", i, j, now_,
+                                     std::sqrt(rx * rx + ry * ry)));
+  }
   if (totals_.collisions % 1024 == 0) {
     const double e = recomputed_kinetic_energy();
     const double books = kinetic0_ + totals_.wall_energy[0] + totals_.wall_energy[1] - totals_.collision_loss;
@@ -477,7 +504,7 @@ void Engine::check_invariants(int i) const {
 
 size_t Engine::memory_bytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  return bytes(d_) + bytes(p_) + bytes(members_) + bytes(candidates_) + bytes(nbr_) + calendar_.memory_bytes();
+  return bytes(d_) + bytes(p_) + bytes(members_) + bytes(candidates_) + bytes(cols_) + bytes(rows_) + calendar_.memory_bytes();
 }
 
 double Engine::min_distance() const {

@@ -80,9 +80,10 @@ class Engine {
   void run_impl(double t_stop, long max_collisions);
   template <bool kWalls>
   double boundary_event(int i, uint8_t& type) const;
-  int gather(const int* cells, int count, int* out) const;
-  // The cells around (cx, cy): from the table, or computed into out; n receives their number.
-  const int* neighbour_cells(int cx, int cy, int* out, int& n) const;
+  // Appends the members of cell c to out[pos...]; returns the new end.
+  int gather_cell(int c, int* out, int pos) const;
+  // The members of the 3 x 3 cells around (cx, cy), into out; returns their number.
+  int gather_around(int cx, int cy, int* __restrict out) const;
   template <bool kWalls>
   void scan(int i, const int* cand, int count, double& best, int& partner) const;
   void commit_event(int i, double t_boundary, uint8_t boundary_type, double t_coll, int partner);
@@ -109,11 +110,11 @@ class Engine {
     d.t = now_;
   }
   int cell_index(int cx, int cy) const { return cy * ncx_ + cx; }
-  // A cell's disks sit in stride_ fixed slots; the last slot, never reached by the packing bound, holds
-  // their number, so that a gather reads one block per cell.
+  // A cell's disks fill the first of its stride_ fixed slots; the rest hold -1, so that the count is
+  // read from the slots themselves and a dense cell is one 16-byte block.
   int* cell(int c) { return &members_[static_cast<size_t>(c) * stride_]; }
   const int* cell(int c) const { return &members_[static_cast<size_t>(c) * stride_]; }
-  int cell_count(int c) const { return cell(c)[stride_ - 1]; }
+  int cell_count(int c) const;
   void insert_in_cell(int i);
   void link(int i);
   void remove_from_cell(int i);
@@ -151,8 +152,18 @@ class Engine {
   int stride_ = 8;
   std::vector<int> members_;
   mutable std::vector<int> candidates_;  // scratch of one scan: up to nine cells' slots
-  bool small_grid_ = false;  // neighbour cells from the table
-  std::vector<int> nbr_;     // small grids only: per cell its distinct neighbour cells (up to 9), then their number
+  struct Meeting {
+    double b, c, disc;
+    int j;
+  };
+  mutable std::vector<Meeting> meetings_;  // scratch of one scan: the pairs that meet
+  // Per column its distinct neighbour columns, per row its distinct neighbour rows (as first cell
+  // indices): walls clip, periodic sides wrap, and grids narrower than three cells repeat nothing.
+  struct Around {
+    int v[3];
+    int n;
+  };
+  std::vector<Around> cols_, rows_;
   EventCalendar calendar_;
   double kinetic_ = 0.0, kinetic0_ = 0.0, mean_free_time_ = 0.0;
   double vxx_ = 0.0;  // sum_i v_x,i^2, kept with the events

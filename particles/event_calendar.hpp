@@ -150,6 +150,10 @@ class EventCalendar {
       }
     }
     take_bucket(static_cast<size_t>(current_ & (nb_ - 1)), valid, front_);
+    for (const Entry& e : front_) valid.front(e.i);
+    const Head& h = heads_[static_cast<size_t>((current_ + 1) & (nb_ - 1))];
+    for (int32_t c = h.chunk, n = h.n; c >= 0; n = kChunk, c = chunk_next_[c])
+      for (int k = 0; k < n; ++k) valid.soon(pool_[c].e[k].i);
   }
   // All valid entries re-inserted with a width of about two events per bucket, starting at the front.
   template <class Valid>

@@ -31,31 +31,20 @@ void Engine::place_initial(Rng& rng) {
     const double x = xlo + width * rng.uniform(), y = cfg_.Ly * rng.uniform();
     const int cx = std::clamp(static_cast<int>((x + cfg_.Lx / 2) / cell_w_), 0, ncx_ - 1);
     const int cy = std::clamp(static_cast<int>(y / cell_h_), 0, ncy_ - 1);
+    std::vector<int> near(9 * static_cast<size_t>(stride_) + 4);
+    const int count = gather_around(cx, cy, near.data());
     bool free = true;
-    for (int dx = -1; dx <= 1 && free; ++dx)
-      for (int dy = -1; dy <= 1 && free; ++dy) {
-        int ux = cx + dx, uy = (cy + dy + ncy_) % ncy_;
-        if (ux < 0 || ux >= ncx_) {
-          if (!cfg_.periodic_x) continue;
-          ux = (ux + ncx_) % ncx_;
-        }
-        const int cell = cell_index(ux, uy);
-        for (int s = 0; s < cell_count(cell); ++s) {
-          const int j = this->cell(cell)[s];
-          double ddx = x - d_[j].x, ddy = y - d_[j].y;
-          wrap_x(ddx);
-          wrap_y(ddy);
-          if (ddx * ddx + ddy * ddy < 1.0) {
-            free = false;
-            break;
-          }
-        }
-      }
+    for (int s = 0; s < count && free; ++s) {
+      const int j = near[s];
+      double ddx = x - d_[j].x, ddy = y - d_[j].y;
+      wrap_x(ddx);
+      wrap_y(ddy);
+      free = ddx * ddx + ddy * ddy >= 1.0;
+    }
     if (free) put(static_cast<int>(placed++), x, y);
   }
   if (!ok) {
     std::fill(members_.begin(), members_.end(), -1);
-    for (size_t c = 0; c < members_.size(); c += stride_) members_[c + stride_ - 1] = 0;
     const int nx = static_cast<int>(std::ceil(std::sqrt(N * width / cfg_.Ly)));
     const int ny = static_cast<int>((N + nx - 1) / nx);
     const double sx = width / nx, sy = cfg_.Ly / ny;
