@@ -70,8 +70,9 @@ Engine::Engine(const EngineConfig& cfg) : cfg_(cfg), rng_(cfg.seed) {
   for (long i = 0; i < cfg.N; ++i) vxx_ += d_[i].vx * d_[i].vx;
   const double density = cfg.N / (cfg.Lx * cfg.Ly);
   mean_free_time_ = 1.0 / (2.0 * density * kDiameter * std::sqrt(kPi * std::max(cfg.temperature, 1e-300)));
-  // About two events per bucket: a particle has some three events (collision, crossings) per free time.
-  calendar_.reset(static_cast<int>(cfg.N), 0.0, 2.0 * mean_free_time_ / (3.0 * cfg.N));
+  // About kPerBucket events per bucket: a particle has some three events (collisions, crossings) per free
+  // time.
+  calendar_.reset(static_cast<int>(cfg.N), 0.0, EventCalendar::kPerBucket * mean_free_time_ / (3.0 * cfg.N));
   if (cfg.periodic_x) {
     for (int i = 0; i < cfg.N; ++i) schedule<false>(i);
   } else {
@@ -365,24 +366,7 @@ void Engine::run(double t_stop, long max_collisions) {
 
 template <bool kWalls, bool kTC, bool kObs>
 void Engine::run_impl(double t_stop, long max_collisions) {
-  struct Hooks {
-    Engine* e;
-    bool operator()(const EventCalendar::Entry& x) const { return e->d_[x.i].stamp == x.stamp; }
-    void soon(int i) const {
-      __builtin_prefetch(&e->d_[i]);
-      __builtin_prefetch(&e->p_[i]);
-    }
-    void front(int i) const {
-      const Place& p = e->p_[i];
-      const Around& rows = e->rows_[p.cy];
-      const ptrdiff_t last = static_cast<ptrdiff_t>(e->members_.size()) - 1;
-      for (int r = 0; r < rows.n; ++r) {
-        const ptrdiff_t c = static_cast<ptrdiff_t>(e->stride_) * (rows.v[r] + p.cx);
-        __builtin_prefetch(e->members_.data() + std::clamp<ptrdiff_t>(c - e->stride_, 0, last));
-        __builtin_prefetch(e->members_.data() + std::clamp<ptrdiff_t>(c + 2 * e->stride_ - 1, 0, last));
-      }
-    }
-  } valid{this};
+  const auto valid = [this](const EventCalendar::Entry& e) { return d_[e.i].stamp == e.stamp; };
   while (totals_.collisions < max_collisions) {
     double te;
     const int i = calendar_.top(te, valid);

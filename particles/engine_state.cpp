@@ -117,7 +117,7 @@ void Engine::restore(const std::vector<double>& state) {
   serialize(a);
   if (a.pos != state.size()) throw InputError("checkpoint: state vector is longer than this engine's state");
   // The calendar holds no information beyond the pending event times: rebuild it.
-  calendar_.reset(static_cast<int>(cfg_.N), now_, 2.0 * mean_free_time_ / (3.0 * cfg_.N));
+  calendar_.reset(static_cast<int>(cfg_.N), now_, EventCalendar::kPerBucket * mean_free_time_ / (3.0 * cfg_.N));
   for (int i = 0; i < cfg_.N; ++i)
     if (p_[i].type != kNone) calendar_.insert(i, p_[i].ev_t, ++d_[i].stamp);
 }

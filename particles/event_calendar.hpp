@@ -1,9 +1,9 @@
 // Event calendar after Paul (2007): a ring of time buckets over absolute bucket numbers
 // b = floor((t - T0) / width), an unsorted current bucket (the "front", a few events searched with
 // selects; ties go to the lower particle index) and an overflow list beyond the ring. Entries are
-// self-contained (time, particle, stamp) in 64-byte chunks, and a replaced event is not unlinked: its
-// entry goes stale (the particle's stamp moved on) and is dropped when it is reached. So an insertion
-// touches one recently used chunk, and no event touches another particle's calendar data.
+// self-contained (time, particle, stamp) in list nodes, and a replaced event is not unlinked: its entry
+// goes stale (the particle's stamp moved on) and is dropped when it is reached. So an insertion writes
+// one recently freed node, and no event touches another particle's calendar data.
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -14,6 +14,9 @@ namespace granflux {
 
 class EventCalendar {
  public:
+  // Events per bucket the width aims at: the ring then spans most pending events (fewer go to the
+  // overflow), and the front stays a handful of entries.
+  static constexpr double kPerBucket = 4.0;
   struct Entry {
     double t;
     int32_t i;
@@ -24,8 +27,9 @@ class EventCalendar {
   void reset(int n, double t0, double width) {
     nb_ = 1;
     while (nb_ < n) nb_ <<= 1;
-    heads_.assign(static_cast<size_t>(nb_), Head{});
-    pool_.clear(), chunk_next_.clear(), free_.clear(), front_.clear(), overflow_.clear();
+    heads_.assign(static_cast<size_t>(nb_), -1);
+    nodes_.clear(), front_.clear(), overflow_.clear();
+    free_ = -1;
     t0_ = t0;
     width_ = std::max(width, 1e-300);
     current_ = 0;
@@ -82,19 +86,16 @@ class EventCalendar {
   }
 
   size_t memory_bytes() const {
-    return heads_.capacity() * sizeof(Head) + pool_.capacity() * sizeof(Chunk) +
-           (chunk_next_.capacity() + free_.capacity()) * sizeof(int32_t) +
+    return heads_.capacity() * sizeof(int32_t) + nodes_.capacity() * sizeof(Node) +
            (front_.capacity() + overflow_.capacity()) * sizeof(Entry);
   }
 
  private:
-  static constexpr int kChunk = 4;
-  struct alignas(64) Chunk {
-    Entry e[kChunk];
-  };
-  struct Head {
-    int32_t chunk = -1;  // newest chunk of the bucket (partly filled); older ones, full, follow
-    int32_t n = 0;       // entries in it
+  // An entry in a bucket's singly linked list; freed nodes are reused last-in first-out, so that an
+  // insertion writes a node that is still in cache.
+  struct Node {
+    Entry e;
+    int32_t next;
   };
 
   // Monotone in t, so that a later bucket never holds an earlier event.
@@ -103,45 +104,40 @@ class EventCalendar {
     return rel < 0 ? -1 : static_cast<long>(std::min(rel, 4e18));
   }
   void push(size_t b, const Entry& e) {
-    Head& h = heads_[b];
-    if (h.chunk < 0 || h.n == kChunk) {
-      int32_t c;
-      if (!free_.empty()) {
-        c = free_.back();  // the most recently freed chunk: still in cache
-        free_.pop_back();
-      } else {
-        c = static_cast<int32_t>(pool_.size());
-        pool_.emplace_back();
-        chunk_next_.push_back(-1);
-      }
-      chunk_next_[c] = h.chunk;
-      h.chunk = c;
-      h.n = 0;
+    int32_t k = free_;
+    if (k >= 0) {
+      free_ = nodes_[k].next;
+    } else {
+      k = static_cast<int32_t>(nodes_.size());
+      nodes_.emplace_back();
     }
-    pool_[h.chunk].e[h.n++] = e;
+    nodes_[k] = {e, heads_[b]};
+    heads_[b] = k;
   }
   template <class Valid>
   void take_bucket(size_t b, const Valid& valid, std::vector<Entry>& out) {
-    Head& h = heads_[b];
-    for (int32_t c = h.chunk, n = h.n; c >= 0; n = kChunk) {
-      for (int k = 0; k < n; ++k) {
-        if (valid(pool_[c].e[k])) out.push_back(pool_[c].e[k]);
-        else --entries_;
-      }
-      free_.push_back(c);
-      c = chunk_next_[c];
+    for (int32_t k = heads_[b]; k >= 0;) {
+      Node& n = nodes_[k];
+      if (valid(n.e)) out.push_back(n.e);
+      else --entries_;
+      const int32_t next = n.next;
+      n.next = free_;
+      free_ = k;
+      k = next;
     }
-    h = Head{};
+    heads_[b] = -1;
   }
   // Moves to the next bucket and makes it the front. Once per ring the overflow is brought in, and the
-  // width is re-fitted (a full rebuild) when the ring saw fewer than 1 or more than 4 events per bucket.
+  // width is re-fitted (a full rebuild) when the ring saw under half or over twice kPerBucket events per
+  // bucket.
   template <class Valid>
   void advance_bucket(const Valid& valid) {
     ++current_;
     if ((current_ & (nb_ - 1)) == 0) {
       const double per_bucket = static_cast<double>(popped_) / nb_;
       popped_ = 0;
-      if (per_bucket < 1.0 || per_bucket > 4.0) return rebuild(valid, std::clamp(per_bucket, 1e-6, 1e6));
+      if (per_bucket < 0.5 * kPerBucket || per_bucket > 2.0 * kPerBucket)
+        return rebuild(valid, std::clamp(per_bucket, 1e-6, 1e6));
       std::vector<Entry> far;
       far.swap(overflow_);
       for (const Entry& e : far) {
@@ -150,19 +146,15 @@ class EventCalendar {
       }
     }
     take_bucket(static_cast<size_t>(current_ & (nb_ - 1)), valid, front_);
-    for (const Entry& e : front_) valid.front(e.i);
-    const Head& h = heads_[static_cast<size_t>((current_ + 1) & (nb_ - 1))];
-    for (int32_t c = h.chunk, n = h.n; c >= 0; n = kChunk, c = chunk_next_[c])
-      for (int k = 0; k < n; ++k) valid.soon(pool_[c].e[k].i);
   }
-  // All valid entries re-inserted with a width of about two events per bucket, starting at the front.
+  // All valid entries re-inserted with a width of about kPerBucket events per bucket, from the front.
   template <class Valid>
   void rebuild(const Valid& valid, double per_bucket) {
     std::vector<Entry> all;
     all.swap(overflow_);
     for (size_t b = 0; b < heads_.size(); ++b) take_bucket(b, valid, all);
     const double origin = t0_ + static_cast<double>(current_) * width_;
-    const double width = width_ * 2.0 / per_bucket;
+    const double width = width_ * kPerBucket / per_bucket;
     const int n = nb_;
     reset(n, origin, width);
     for (const Entry& e : all)
@@ -170,9 +162,9 @@ class EventCalendar {
   }
 
   int nb_ = 1;
-  std::vector<Head> heads_;
-  std::vector<Chunk> pool_;
-  std::vector<int32_t> chunk_next_, free_;
+  std::vector<int32_t> heads_;  // per bucket its newest node, or -1
+  std::vector<Node> nodes_;
+  int32_t free_ = -1;
   std::vector<Entry> front_, overflow_;
   double t0_ = 0.0, width_ = 1.0;
   long current_ = 0;      // absolute number of the front bucket
