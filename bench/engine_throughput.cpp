@@ -1,12 +1,17 @@
 // Collisions per second of the event-driven engine on one core (no measurement attached): N = 256,
 // 4096, 65536 at phi0 = 0.4, alpha = 0.9, between sawtooth walls (v_drive = eps), and in an elastic periodic box;
 // then what each optional effect costs (TC, a thermal wall, a short diagnostics interval).
+// The box keeps the Fig. 2 width Lx = 20 and grows in y, so that every N simulates the same state (a
+// box grown in both directions changes the physics: long boxes cluster) and the scaling is the engine's.
 #include <fmt/format.h>
 
 #include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <limits>
+#include <memory>
+#include <vector>
+#include <algorithm>
 
 #include "particles/engine.hpp"
 #include "particles/measurement.hpp"
@@ -17,8 +22,8 @@ namespace {
 EngineConfig scene(long N, bool periodic) {
   EngineConfig c;
   c.N = N;
-  c.Ly = std::sqrt(N * 3.141592653589793 / (4 * 0.4) * 25.0 / 20.0);  // Lx : Ly = 20 : 25 as in Fig. 2
-  c.Lx = c.Ly * 20.0 / 25.0;
+  c.Lx = 20.0;
+  c.Ly = N * 3.141592653589793 / (4 * 0.4) / c.Lx;  // 25.1 at N = 256: the Fig. 2 box
   // A periodic box has no energy input: it is run elastic (alpha = 1) to stay stationary.
   c.alpha = periodic ? 1.0 : 0.9;
   c.periodic_x = periodic;
@@ -63,19 +68,51 @@ Result measure(const EngineConfig& c, long collisions, double interval = 0.0, Ob
 }
 }  // namespace
 
-int main() {
-  fmt::print("{:<10} {:>8} {:>16} {:>14} {:>14}\n", "boundary", "N", "collisions/s", "ns/collision", "bytes/particle");
-  for (bool periodic : {false, true}) {
-    double base = 0;
-    for (long N : {256L, 4096L, 65536L}) {
-      Result r = measure(scene(N, periodic), std::max(2000000L, 40 * N));
-      if (N == 256) base = r.ns_per_collision;
-      fmt::print("{:<10} {:>8} {:>16.3e} {:>14.1f} {:>14.0f}   ({:.2f}x the N = 256 cost)\n",
-                 periodic ? "periodic" : "sawtooth", N, r.rate, r.ns_per_collision, r.bytes_per_particle,
-                 r.ns_per_collision / base);
-      std::fflush(stdout);
-    }
+// One engine per N, warmed up for 100 collisions per disk (heat crosses the box), then timed in
+// interleaved rounds, so that all N see the same machine; best and median of the rounds.
+void scaling(bool periodic) {
+  const long sizes[] = {256, 4096, 65536};
+  constexpr int kRounds = 5;
+  std::vector<std::unique_ptr<Engine>> engines;
+  for (long N : sizes) {
+    engines.push_back(std::make_unique<Engine>(scene(N, periodic)));
+    engines.back()->run(std::numeric_limits<double>::infinity(), 100 * N);
   }
+  std::vector<std::vector<double>> ns(engines.size());
+  std::vector<double> events(engines.size()), stale(engines.size());
+  for (int round = 0; round < kRounds; ++round)
+    for (size_t k = 0; k < engines.size(); ++k) {
+      Engine& e = *engines[k];
+      const long start = e.totals().collisions, ev0 = e.totals().events, st0 = e.totals().stale_events;
+      const long collisions = std::max(1000000L, 20 * sizes[k]);
+      const std::clock_t t0 = std::clock();
+      e.run(std::numeric_limits<double>::infinity(), start + collisions);
+      const double sec = static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;
+      const double n = static_cast<double>(e.totals().collisions - start);
+      ns[k].push_back(1e9 * sec / n);
+      events[k] += static_cast<double>(e.totals().events - ev0) / n / kRounds;
+      stale[k] += static_cast<double>(e.totals().stale_events - st0) / n / kRounds;
+    }
+  double base_best = 0, base_median = 0;
+  for (size_t k = 0; k < engines.size(); ++k) {
+    std::sort(ns[k].begin(), ns[k].end());
+    const double best = ns[k].front(), median = ns[k][kRounds / 2];
+    if (k == 0) base_best = best, base_median = median;
+    fmt::print("{:<10} {:>6} {:>10.3e} {:>10.3e} {:>9.1f} {:>9.1f} {:>7.2f}x {:>7.2f}x {:>8.2f} {:>6.3f} {:>6.0f}\n",
+               periodic ? "periodic" : "sawtooth", sizes[k], 1e9 / best, 1e9 / median, best, best / events[k],
+               best / base_best, median / base_median, events[k], stale[k],
+               static_cast<double>(engines[k]->memory_bytes()) / sizes[k]);
+    std::fflush(stdout);
+  }
+}
+
+int main() {
+  fmt::print("{:<10} {:>6} {:>10} {:>10} {:>9} {:>9} {:>8} {:>8} {:>8} {:>6} {:>6}\n", "boundary", "N", "coll/s",
+             "coll/s", "ns/coll", "ns/event", "cost", "cost", "events", "stale", "bytes");
+  fmt::print("{:<10} {:>6} {:>10} {:>10} {:>9} {:>9} {:>8} {:>8} {:>8} {:>6} {:>6}\n", "", "", "best", "median",
+             "best", "best", "best", "median", "/coll", "/coll", "/disk");
+  scaling(false);
+  scaling(true);
   // Optional effects at N = 4096 between sawtooth walls, measured in one run each, same seed.
   const long N = 4096, n = 4000000;
   EngineConfig off = scene(N, false);
