@@ -12,6 +12,9 @@
 #include <memory>
 #include <vector>
 #include <algorithm>
+#include <chrono>
+#include <numeric>
+#include <random>
 
 #include "particles/engine.hpp"
 #include "particles/measurement.hpp"
@@ -33,40 +36,69 @@ EngineConfig scene(long N, bool periodic) {
   c.seed = 11;
   return c;
 }
-struct Result {
-  double rate, ns_per_collision, bytes_per_particle;
-};
 enum class Observe { None, Paper, All };
-// Warm up, then time `collisions` more, optionally in chunks of `interval` mean free times (one
-// measurement block each when observing).
-Result measure(const EngineConfig& c, long collisions, double interval = 0.0, Observe obs = Observe::None) {
-  Engine e(c);
-  e.run(std::numeric_limits<double>::infinity(), 20 * c.N);
-  MeasurementConfig mc;
-  mc.N = c.N, mc.Lx = c.Lx, mc.Ly = c.Ly, mc.periodic = c.periodic_x;
-  mc.stripes = static_cast<int>(std::lround(c.Lx));
-  mc.flight = mc.collisional = obs != Observe::None;
-  if (obs == Observe::All) mc.histogram_stripes = {0, mc.stripes / 2, mc.stripes - 1};
-  Measurement m(mc);
-  if (obs != Observe::None) {
-    m.start(e);
-    e.set_observer(&m);
+// One configuration, warmed up, timed chunk by chunk: `interval` > 0 runs in pieces of that many mean
+// free times (a diagnostics sample, or a measurement block when observing).
+struct Case {
+  std::unique_ptr<Engine> e;
+  std::unique_ptr<Measurement> m;
+  double interval = 0.0;
+  std::vector<double> ns;
+  Case(const EngineConfig& c, double interval_, Observe obs) : e(std::make_unique<Engine>(c)), interval(interval_) {
+    e->run(std::numeric_limits<double>::infinity(), 100 * c.N);
+    if (obs == Observe::None) return;
+    MeasurementConfig mc;
+    mc.N = c.N, mc.Lx = c.Lx, mc.Ly = c.Ly, mc.periodic = c.periodic_x;
+    mc.stripes = static_cast<int>(std::lround(c.Lx));
+    mc.flight = mc.collisional = true;
+    if (obs == Observe::All) mc.histogram_stripes = {0, mc.stripes / 2, mc.stripes - 1};
+    m = std::make_unique<Measurement>(mc);
+    m->start(*e);
+    e->set_observer(m.get());
   }
-  const long start = e.totals().collisions;
-  const std::clock_t t0 = std::clock();
-  if (interval > 0) {
-    while (e.totals().collisions < start + collisions) {
-      e.run(e.time() + interval * e.mean_free_time(), start + collisions);
-      if (obs != Observe::None) m.end_block(e);
+  void chunk(long collisions) {
+    const long stop = e->totals().collisions + collisions;
+    const std::clock_t t0 = std::clock();
+    if (interval > 0) {
+      while (e->totals().collisions < stop) {
+        e->run(e->time() + interval * e->mean_free_time(), stop);
+        if (m) m->end_block(*e);
+      }
+    } else {
+      e->run(std::numeric_limits<double>::infinity(), stop);
     }
-  } else {
-    e.run(std::numeric_limits<double>::infinity(), start + collisions);
+    ns.push_back(1e9 * static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC / static_cast<double>(collisions));
   }
-  const double sec = static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;
-  const double n = static_cast<double>(e.totals().collisions - start);
-  return {n / sec, 1e9 * sec / n, static_cast<double>(e.memory_bytes()) / c.N};
+  double median() {
+    std::sort(ns.begin(), ns.end());
+    return ns[ns.size() / 2];
+  }
+};
+// Interleaved rounds over the cases, so that they all see the same machine; the median per case.
+std::vector<double> medians(std::vector<Case>& cases, int rounds, long collisions) {
+  for (int r = 0; r < rounds; ++r)
+    for (Case& c : cases) c.chunk(collisions);
+  std::vector<double> out;
+  for (Case& c : cases) out.push_back(c.median());
+  return out;
 }
 }  // namespace
+
+// Random-access latency over a buffer of `bytes` (a pointer chase through a random cycle of cache
+// lines): on a shared host the last-level cache left to this process varies, and large N follows it.
+double chase_ns(size_t bytes) {
+  const size_t lines = bytes / 64;
+  std::vector<size_t> order(lines), next(lines * 8);
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::shuffle(order.begin(), order.end(), std::mt19937_64(1));
+  for (size_t k = 0; k < lines; ++k) next[order[k] * 8] = order[(k + 1) % lines] * 8;
+  size_t p = 0;
+  const long steps = 4000000;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (long s = 0; s < steps; ++s) p = next[p];
+  const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / steps;
+  return p == size_t(-1) ? 0.0 : ns;  // p is used, so the chase is not optimised away
+}
 
 // One engine per N, warmed up for 100 collisions per disk (heat crosses the box), then timed in
 // interleaved rounds, so that all N see the same machine; best and median of the rounds.
@@ -113,36 +145,41 @@ int main() {
              "best", "best", "best", "median", "/coll", "/coll", "/disk");
   scaling(false);
   scaling(true);
-  // Optional effects at N = 4096 between sawtooth walls, measured in one run each, same seed.
-  const long N = 4096, n = 4000000;
+  fmt::print("random-access latency now: {:.1f} ns over 1 MB, {:.1f} ns over 4 MB, {:.1f} ns over 16 MB\n",
+             chase_ns(1 << 20), chase_ns(4 << 20), chase_ns(16 << 20));
+  // Optional effects and observers at N = 4096 between sawtooth walls, same seed, interleaved rounds.
+  const long N = 4096, n = 1000000;
+  constexpr int kRounds = 7;
   EngineConfig off = scene(N, false);
   off.tc = 0.0;
-  EngineConfig on = scene(N, false);
+  const EngineConfig on = scene(N, false);
   EngineConfig thermal = scene(N, false);
   thermal.right = {WallLawKind::Thermal, 0.0, 0.01};
-  const Result r_off = measure(off, n), r_on = measure(on, n), r_th = measure(thermal, n);
-  const Result r_d1 = measure(on, n, 1.0), r_d100 = measure(on, n, 100.0);
-  fmt::print("\nN = {} sawtooth, {} collisions each:\n", N, n);
-  fmt::print("  TC off                       {:8.1f} ns/collision\n", r_off.ns_per_collision);
-  fmt::print("  TC on                        {:8.1f} ns/collision ({:+.1f} %)\n", r_on.ns_per_collision,
-             100 * (r_on.ns_per_collision / r_off.ns_per_collision - 1));
-  fmt::print("  thermal right wall (TC on)   {:8.1f} ns/collision ({:+.1f} % vs sawtooth)\n", r_th.ns_per_collision,
-             100 * (r_th.ns_per_collision / r_on.ns_per_collision - 1));
-  fmt::print("  diagnostics every 100 tau    {:8.1f} ns/collision ({:+.1f} %)\n", r_d100.ns_per_collision,
-             100 * (r_d100.ns_per_collision / r_on.ns_per_collision - 1));
-  fmt::print("  diagnostics every 1 tau      {:8.1f} ns/collision ({:+.1f} %)\n", r_d1.ns_per_collision,
-             100 * (r_d1.ns_per_collision / r_on.ns_per_collision - 1));
-  // Observers (N = 4096, sawtooth, TC on, blocks of 20 mean free times, stripes of width 1): none, the
-  // paper's set (flight moments and collisional parts: n, T, q_kin, q_int, zeta, p_xx), and all (plus
-  // velocity histograms in three stripes).
-  const Result o_none = measure(on, n, 20.0), o_paper = measure(on, n, 20.0, Observe::Paper),
-               o_all = measure(on, n, 20.0, Observe::All);
+  std::vector<Case> effects;
+  effects.emplace_back(off, 0.0, Observe::None);
+  effects.emplace_back(on, 0.0, Observe::None);
+  effects.emplace_back(thermal, 0.0, Observe::None);
+  effects.emplace_back(on, 100.0, Observe::None);
+  effects.emplace_back(on, 1.0, Observe::None);
+  const std::vector<double> e = medians(effects, kRounds, n);
+  fmt::print("\nN = {} sawtooth, median of {} interleaved rounds of {} collisions:\n", N, kRounds, n);
+  fmt::print("  TC off                       {:8.1f} ns/collision\n", e[0]);
+  fmt::print("  TC on                        {:8.1f} ns/collision ({:+.1f} %)\n", e[1], 100 * (e[1] / e[0] - 1));
+  fmt::print("  thermal right wall (TC on)   {:8.1f} ns/collision ({:+.1f} % vs sawtooth)\n", e[2],
+             100 * (e[2] / e[1] - 1));
+  fmt::print("  diagnostics every 100 tau    {:8.1f} ns/collision ({:+.1f} %)\n", e[3], 100 * (e[3] / e[1] - 1));
+  fmt::print("  diagnostics every 1 tau      {:8.1f} ns/collision ({:+.1f} %)\n", e[4], 100 * (e[4] / e[1] - 1));
+  // Observers (TC on, blocks of 20 mean free times, stripes of width 1): none, the paper's set (flight
+  // moments and collisional parts: n, T, q_kin, q_int, zeta, p_xx), and all (plus velocity histograms in
+  // three stripes).
+  std::vector<Case> observers;
+  observers.emplace_back(on, 20.0, Observe::None);
+  observers.emplace_back(on, 20.0, Observe::Paper);
+  observers.emplace_back(on, 20.0, Observe::All);
+  const std::vector<double> o = medians(observers, kRounds, n);
   fmt::print("\nobservers, N = {} sawtooth, blocks of 20 tau:\n", N);
-  fmt::print("  none                         {:8.1f} ns/collision ({:.3g} collisions/s)\n", o_none.ns_per_collision,
-             o_none.rate);
-  fmt::print("  paper set                    {:8.1f} ns/collision ({:+.1f} %)\n", o_paper.ns_per_collision,
-             100 * (o_paper.ns_per_collision / o_none.ns_per_collision - 1));
-  fmt::print("  all, with histograms         {:8.1f} ns/collision ({:+.1f} %)\n", o_all.ns_per_collision,
-             100 * (o_all.ns_per_collision / o_none.ns_per_collision - 1));
+  fmt::print("  none                         {:8.1f} ns/collision ({:.3g} collisions/s)\n", o[0], 1e9 / o[0]);
+  fmt::print("  paper set                    {:8.1f} ns/collision ({:+.1f} %)\n", o[1], 100 * (o[1] / o[0] - 1));
+  fmt::print("  all, with histograms         {:8.1f} ns/collision ({:+.1f} %)\n", o[2], 100 * (o[2] / o[0] - 1));
   return 0;
 }
