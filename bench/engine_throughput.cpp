@@ -1,20 +1,21 @@
 // Collisions per second of the event-driven engine on one core (no measurement attached): N = 256,
-// 4096, 65536 at phi0 = 0.4, alpha = 0.9, between sawtooth walls (v_drive = eps), and in an elastic periodic box;
-// then what each optional effect costs (TC, a thermal wall, a short diagnostics interval).
-// The box keeps the Fig. 2 width Lx = 20 and grows in y, so that every N simulates the same state (a
-// box grown in both directions changes the physics: long boxes cluster) and the scaling is the engine's.
+// 4096, 65536 at phi0 = 0.4, alpha = 0.9, between sawtooth walls (v_drive = eps), and in an elastic
+// periodic box; then what each optional effect costs (TC, a thermal wall, a short diagnostics
+// interval). The box keeps the Fig. 2 width Lx = 20 and grows in y, so that every N simulates the
+// same state (a box grown in both directions changes the physics: long boxes cluster) and the
+// scaling is the engine's.
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <limits>
 #include <memory>
-#include <vector>
-#include <algorithm>
-#include <chrono>
 #include <numeric>
 #include <random>
+#include <vector>
 
 #include "particles/engine.hpp"
 #include "particles/measurement.hpp"
@@ -37,14 +38,15 @@ EngineConfig scene(long N, bool periodic) {
   return c;
 }
 enum class Observe { None, Paper, All };
-// One configuration, warmed up, timed chunk by chunk: `interval` > 0 runs in pieces of that many mean
-// free times (a diagnostics sample, or a measurement block when observing).
+// One configuration, warmed up, timed chunk by chunk: `interval` > 0 runs in pieces of that many
+// mean free times (a diagnostics sample, or a measurement block when observing).
 struct Case {
   std::unique_ptr<Engine> e;
   std::unique_ptr<Measurement> m;
   double interval = 0.0;
   std::vector<double> ns;
-  Case(const EngineConfig& c, double interval_, Observe obs) : e(std::make_unique<Engine>(c)), interval(interval_) {
+  Case(const EngineConfig& c, double interval_, Observe obs)
+      : e(std::make_unique<Engine>(c)), interval(interval_) {
     e->run(std::numeric_limits<double>::infinity(), 100 * c.N);
     if (obs == Observe::None) return;
     MeasurementConfig mc;
@@ -67,7 +69,8 @@ struct Case {
     } else {
       e->run(std::numeric_limits<double>::infinity(), stop);
     }
-    ns.push_back(1e9 * static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC / static_cast<double>(collisions));
+    ns.push_back(1e9 * static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC /
+                 static_cast<double>(collisions));
   }
   double median() {
     std::sort(ns.begin(), ns.end());
@@ -85,7 +88,8 @@ std::vector<double> medians(std::vector<Case>& cases, int rounds, long collision
 }  // namespace
 
 // Random-access latency over a buffer of `bytes` (a pointer chase through a random cycle of cache
-// lines): on a shared host the last-level cache left to this process varies, and large N follows it.
+// lines): on a shared host the last-level cache left to this process varies, and large N follows
+// it.
 double chase_ns(size_t bytes) {
   const size_t lines = bytes / 64;
   std::vector<size_t> order(lines), next(lines * 8);
@@ -96,7 +100,9 @@ double chase_ns(size_t bytes) {
   const long steps = 4000000;
   const auto t0 = std::chrono::steady_clock::now();
   for (long s = 0; s < steps; ++s) p = next[p];
-  const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / steps;
+  const double ns =
+      std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() /
+      steps;
   return p == size_t(-1) ? 0.0 : ns;  // p is used, so the chase is not optimised away
 }
 
@@ -115,7 +121,8 @@ void scaling(bool periodic) {
   for (int round = 0; round < kRounds; ++round)
     for (size_t k = 0; k < engines.size(); ++k) {
       Engine& e = *engines[k];
-      const long start = e.totals().collisions, ev0 = e.totals().events, st0 = e.totals().stale_events;
+      const long start = e.totals().collisions, ev0 = e.totals().events,
+                 st0 = e.totals().stale_events;
       const long collisions = std::max(1000000L, 20 * sizes[k]);
       const std::clock_t t0 = std::clock();
       e.run(std::numeric_limits<double>::infinity(), start + collisions);
@@ -130,24 +137,29 @@ void scaling(bool periodic) {
     std::sort(ns[k].begin(), ns[k].end());
     const double best = ns[k].front(), median = ns[k][kRounds / 2];
     if (k == 0) base_best = best, base_median = median;
-    fmt::print("{:<10} {:>6} {:>10.3e} {:>10.3e} {:>9.1f} {:>9.1f} {:>7.2f}x {:>7.2f}x {:>8.2f} {:>6.3f} {:>6.0f}\n",
-               periodic ? "periodic" : "sawtooth", sizes[k], 1e9 / best, 1e9 / median, best, best / events[k],
-               best / base_best, median / base_median, events[k], stale[k],
-               static_cast<double>(engines[k]->memory_bytes()) / sizes[k]);
+    fmt::print(
+        "{:<10} {:>6} {:>10.3e} {:>10.3e} {:>9.1f} {:>9.1f} {:>7.2f}x {:>7.2f}x {:>8.2f} {:>6.3f} "
+        "{:>6.0f}\n",
+        periodic ? "periodic" : "sawtooth", sizes[k], 1e9 / best, 1e9 / median, best,
+        best / events[k], best / base_best, median / base_median, events[k], stale[k],
+        static_cast<double>(engines[k]->memory_bytes()) / sizes[k]);
     std::fflush(stdout);
   }
 }
 
 int main() {
-  fmt::print("{:<10} {:>6} {:>10} {:>10} {:>9} {:>9} {:>8} {:>8} {:>8} {:>6} {:>6}\n", "boundary", "N", "coll/s",
-             "coll/s", "ns/coll", "ns/event", "cost", "cost", "events", "stale", "bytes");
-  fmt::print("{:<10} {:>6} {:>10} {:>10} {:>9} {:>9} {:>8} {:>8} {:>8} {:>6} {:>6}\n", "", "", "best", "median",
-             "best", "best", "best", "median", "/coll", "/coll", "/disk");
+  fmt::print("{:<10} {:>6} {:>10} {:>10} {:>9} {:>9} {:>8} {:>8} {:>8} {:>6} {:>6}\n", "boundary",
+             "N", "coll/s", "coll/s", "ns/coll", "ns/event", "cost", "cost", "events", "stale",
+             "bytes");
+  fmt::print("{:<10} {:>6} {:>10} {:>10} {:>9} {:>9} {:>8} {:>8} {:>8} {:>6} {:>6}\n", "", "",
+             "best", "median", "best", "best", "best", "median", "/coll", "/coll", "/disk");
   scaling(false);
   scaling(true);
-  fmt::print("random-access latency now: {:.1f} ns over 1 MB, {:.1f} ns over 4 MB, {:.1f} ns over 16 MB\n",
-             chase_ns(1 << 20), chase_ns(4 << 20), chase_ns(16 << 20));
-  // Optional effects and observers at N = 4096 between sawtooth walls, same seed, interleaved rounds.
+  fmt::print(
+      "random-access latency now: {:.1f} ns over 1 MB, {:.1f} ns over 4 MB, {:.1f} ns over 16 MB\n",
+      chase_ns(1 << 20), chase_ns(4 << 20), chase_ns(16 << 20));
+  // Optional effects and observers at N = 4096 between sawtooth walls, same seed, interleaved
+  // rounds.
   const long N = 4096, n = 1000000;
   constexpr int kRounds = 7;
   EngineConfig off = scene(N, false);
@@ -162,24 +174,31 @@ int main() {
   effects.emplace_back(on, 100.0, Observe::None);
   effects.emplace_back(on, 1.0, Observe::None);
   const std::vector<double> e = medians(effects, kRounds, n);
-  fmt::print("\nN = {} sawtooth, median of {} interleaved rounds of {} collisions:\n", N, kRounds, n);
+  fmt::print("\nN = {} sawtooth, median of {} interleaved rounds of {} collisions:\n", N, kRounds,
+             n);
   fmt::print("  TC off                       {:8.1f} ns/collision\n", e[0]);
-  fmt::print("  TC on                        {:8.1f} ns/collision ({:+.1f} %)\n", e[1], 100 * (e[1] / e[0] - 1));
+  fmt::print("  TC on                        {:8.1f} ns/collision ({:+.1f} %)\n", e[1],
+             100 * (e[1] / e[0] - 1));
   fmt::print("  thermal right wall (TC on)   {:8.1f} ns/collision ({:+.1f} % vs sawtooth)\n", e[2],
              100 * (e[2] / e[1] - 1));
-  fmt::print("  diagnostics every 100 tau    {:8.1f} ns/collision ({:+.1f} %)\n", e[3], 100 * (e[3] / e[1] - 1));
-  fmt::print("  diagnostics every 1 tau      {:8.1f} ns/collision ({:+.1f} %)\n", e[4], 100 * (e[4] / e[1] - 1));
-  // Observers (TC on, blocks of 20 mean free times, stripes of width 1): none, the paper's set (flight
-  // moments and collisional parts: n, T, q_kin, q_int, zeta, p_xx), and all (plus velocity histograms in
-  // three stripes).
+  fmt::print("  diagnostics every 100 tau    {:8.1f} ns/collision ({:+.1f} %)\n", e[3],
+             100 * (e[3] / e[1] - 1));
+  fmt::print("  diagnostics every 1 tau      {:8.1f} ns/collision ({:+.1f} %)\n", e[4],
+             100 * (e[4] / e[1] - 1));
+  // Observers (TC on, blocks of 20 mean free times, stripes of width 1): none, the paper's set
+  // (flight moments and collisional parts: n, T, q_kin, q_int, zeta, p_xx), and all (plus velocity
+  // histograms in three stripes).
   std::vector<Case> observers;
   observers.emplace_back(on, 20.0, Observe::None);
   observers.emplace_back(on, 20.0, Observe::Paper);
   observers.emplace_back(on, 20.0, Observe::All);
   const std::vector<double> o = medians(observers, kRounds, n);
   fmt::print("\nobservers, N = {} sawtooth, blocks of 20 tau:\n", N);
-  fmt::print("  none                         {:8.1f} ns/collision ({:.3g} collisions/s)\n", o[0], 1e9 / o[0]);
-  fmt::print("  paper set                    {:8.1f} ns/collision ({:+.1f} %)\n", o[1], 100 * (o[1] / o[0] - 1));
-  fmt::print("  all, with histograms         {:8.1f} ns/collision ({:+.1f} %)\n", o[2], 100 * (o[2] / o[0] - 1));
+  fmt::print("  none                         {:8.1f} ns/collision ({:.3g} collisions/s)\n", o[0],
+             1e9 / o[0]);
+  fmt::print("  paper set                    {:8.1f} ns/collision ({:+.1f} %)\n", o[1],
+             100 * (o[1] / o[0] - 1));
+  fmt::print("  all, with histograms         {:8.1f} ns/collision ({:+.1f} %)\n", o[2],
+             100 * (o[2] / o[0] - 1));
   return 0;
 }

@@ -1,6 +1,6 @@
 // Event loop, event prediction and the three collision rules of the engine (see engine.hpp).
-// Collision time: with r = r_i - r_j, v = v_i - v_j, b = r.v < 0, c = r^2 - a^2, the contact time is
-// c / (-b + sqrt(b^2 - v^2 c)) (the cancellation-free root); c <= 0 with b < 0 collides at once.
+// Collision time: with r = r_i - r_j, v = v_i - v_j, b = r.v < 0, c = r^2 - a^2, the contact time
+// is c / (-b + sqrt(b^2 - v^2 c)) (the cancellation-free root); c <= 0 with b < 0 collides at once.
 #include "particles/engine.hpp"
 
 #include <fmt/format.h>
@@ -26,25 +26,28 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 Engine::Engine(const EngineConfig& cfg) : cfg_(cfg), rng_(cfg.seed) {
   if (cfg.N < 1) throw InputError(fmt::format("simulation: N = {} must be >= 1", cfg.N));
   if (cfg.Ly < 2.0)
-    throw InputError(fmt::format("simulation: system.Ly = {} must be >= 2 diameters for the periodic images", cfg.Ly));
+    throw InputError(fmt::format(
+        "simulation: system.Ly = {} must be >= 2 diameters for the periodic images", cfg.Ly));
   if (cfg.periodic_x && cfg.Lx < 2.0)
-    throw InputError(fmt::format("simulation: system.Lx = {} must be >= 2 diameters when x is periodic", cfg.Lx));
+    throw InputError(fmt::format(
+        "simulation: system.Lx = {} must be >= 2 diameters when x is periodic", cfg.Lx));
   if (cfg.N > 100000000) throw InputError(fmt::format("simulation: N = {} exceeds 1e8", cfg.N));
   x_lo_ = cfg.periodic_x ? -cfg.Lx / 2 : -(cfg.Lx - kDiameter) / 2;
   x_hi_ = cfg.periodic_x ? cfg.Lx / 2 : (cfg.Lx - kDiameter) / 2;
-  // Cells of one diameter in dense gases; in dilute ones (n < 0.1) about one disk per cell, up to 6.4
-  // diameters, so that a flight between collisions does not cross hundreds of cells.
+  // Cells of one diameter in dense gases; in dilute ones (n < 0.1) about one disk per cell, up
+  // to 6.4 diameters, so that a flight between collisions does not cross hundreds of cells.
   const double n_mean = cfg.N / (cfg.Lx * cfg.Ly);
-  const double side = n_mean >= 0.1 ? kDiameter : std::clamp(std::sqrt(1.0 / n_mean), kDiameter, 6.4);
+  const double side =
+      n_mean >= 0.1 ? kDiameter : std::clamp(std::sqrt(1.0 / n_mean), kDiameter, 6.4);
   ncx_ = std::max(1, static_cast<int>(std::floor(cfg.Lx / side)));
   ncy_ = std::max(1, static_cast<int>(std::floor(cfg.Ly / side)));
   cell_w_ = cfg.Lx / ncx_;
   cell_h_ = cfg.Ly / ncy_;
   const size_t n = static_cast<size_t>(cfg.N);
   d_.assign(n, Disk{}), p_.assign(n, Place{});
-  // Cell members in fixed slots. At most 4 centres at distance >= 1 fit in a square of side < sqrt(2)
-  // (5 need side sqrt(2)), so dense grids take 4 slots; larger cells at most 1.155 (w + 1)(h + 1)
-  // (hexagonal packing of the disks in the cell grown by a radius).
+  // Cell members in fixed slots. At most 4 centres at distance >= 1 fit in a square of side <
+  // sqrt(2) (5 need side sqrt(2)), so dense grids take 4 slots; larger cells at most 1.155 (w +
+  // 1)(h + 1) (hexagonal packing of the disks in the cell grown by a radius).
   const bool small_cells = cell_w_ < std::sqrt(2.0) && cell_h_ < std::sqrt(2.0);
   const double most = 1.155 * (cell_w_ + 1) * (cell_h_ + 1);
   stride_ = small_cells ? 4 : 4 * (static_cast<int>(most) / 4 + 1);
@@ -69,10 +72,12 @@ Engine::Engine(const EngineConfig& cfg) : cfg_(cfg), rng_(cfg.seed) {
   kinetic0_ = kinetic_ = recomputed_kinetic_energy();
   for (long i = 0; i < cfg.N; ++i) vxx_ += d_[i].vx * d_[i].vx;
   const double density = cfg.N / (cfg.Lx * cfg.Ly);
-  mean_free_time_ = 1.0 / (2.0 * density * kDiameter * std::sqrt(kPi * std::max(cfg.temperature, 1e-300)));
-  // About kPerBucket events per bucket: a particle has some three events (collisions, crossings) per free
-  // time.
-  calendar_.reset(static_cast<int>(cfg.N), 0.0, EventCalendar::kPerBucket * mean_free_time_ / (3.0 * cfg.N));
+  mean_free_time_ =
+      1.0 / (2.0 * density * kDiameter * std::sqrt(kPi * std::max(cfg.temperature, 1e-300)));
+  // About kPerBucket events per bucket: a particle has some three events (collisions, crossings)
+  // per free time.
+  calendar_.reset(static_cast<int>(cfg.N), 0.0,
+                  EventCalendar::kPerBucket * mean_free_time_ / (3.0 * cfg.N));
   if (cfg.periodic_x) {
     for (int i = 0; i < cfg.N; ++i) schedule<false>(i);
   } else {
@@ -97,8 +102,9 @@ void Engine::link(int i) {
   Place& p = p_[i];
   const int c = cell_index(p.cx, p.cy), count = cell_count(c);
   if (count == stride_)
-    throw ComputeError(fmt::format("cell ({}, {}) holds more than {} disks: overlapping disks at t = {:.9g}", p.cx,
-                                   p.cy, stride_, now_));
+    throw ComputeError(
+        fmt::format("cell ({}, {}) holds more than {} disks: overlapping disks at t = {:.9g}", p.cx,
+                    p.cy, stride_, now_));
   p.slot = count;
   cell(c)[count] = i;
 }
@@ -115,17 +121,21 @@ void Engine::remove_from_cell(int i) {
 }
 
 void Engine::wrap_y(double& dy) const {
-  if (dy > 0.5 * cfg_.Ly) dy -= cfg_.Ly;
-  else if (dy < -0.5 * cfg_.Ly) dy += cfg_.Ly;
+  if (dy > 0.5 * cfg_.Ly)
+    dy -= cfg_.Ly;
+  else if (dy < -0.5 * cfg_.Ly)
+    dy += cfg_.Ly;
 }
 void Engine::wrap_x(double& dx) const {
   if (!cfg_.periodic_x) return;
-  if (dx > 0.5 * cfg_.Lx) dx -= cfg_.Lx;
-  else if (dx < -0.5 * cfg_.Lx) dx += cfg_.Lx;
+  if (dx > 0.5 * cfg_.Lx)
+    dx -= cfg_.Lx;
+  else if (dx < -0.5 * cfg_.Lx)
+    dx += cfg_.Lx;
 }
 
-// Written with selects rather than branches: the signs of v_x and v_y are random from event to event.
-// In the outermost cells the wall comes before the cell edge; ties go to x, as do walls.
+// Written with selects rather than branches: the signs of v_x and v_y are random from event to
+// event. In the outermost cells the wall comes before the cell edge; ties go to x, as do walls.
 template <bool kWalls>
 double Engine::boundary_event(int i, uint8_t& type) const {
   constexpr double inf = std::numeric_limits<double>::infinity();
@@ -150,8 +160,8 @@ double Engine::boundary_event(int i, uint8_t& type) const {
 }
 
 // A dense cell is copied as one block and its count read from the sign bits of its slots (members
-// first, so the count is the position of the first empty slot); larger cells block by block until one
-// is not full.
+// first, so the count is the position of the first empty slot); larger cells block by block until
+// one is not full.
 [[gnu::always_inline]] inline int append_block(const int* m, int* out, int pos) {
 #ifdef __SSE2__
   const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(m));
@@ -220,7 +230,8 @@ void Engine::scan(int i, const int* cand, int count, double& best, int& partner)
   }
 }
 
-void Engine::commit_event(int i, double t_boundary, uint8_t boundary_type, double t_coll, int partner) {
+void Engine::commit_event(int i, double t_boundary, uint8_t boundary_type, double t_coll,
+                          int partner) {
   Disk& d = d_[i];
   Place& p = p_[i];
   p.coll_t = t_coll;
@@ -245,7 +256,8 @@ void Engine::schedule(int i) {
 }
 
 // After a cell crossing the trajectory is unchanged: the collision found before still holds if its
-// partner has not changed course, and only the three cells that came into the neighbourhood are new.
+// partner has not changed course, and only the three cells that came into the neighbourhood are
+// new.
 template <bool kWalls>
 void Engine::schedule_after_crossing(int i, uint8_t type, int step) {
   const int partner0 = d_[i].partner;
@@ -254,7 +266,8 @@ void Engine::schedule_after_crossing(int i, uint8_t type, int step) {
   const double tb = boundary_event<kWalls>(i, btype);
   double tc = p_[i].coll_t;
   int partner = partner0;
-  // The leading column (x crossing) or row (y crossing) of the new neighbourhood; none beyond a wall.
+  // The leading column (x crossing) or row (y crossing) of the new neighbourhood; none beyond a
+  // wall.
   int* cand = candidates_.data();
   int count = 0;
   const Place& p = p_[i];
@@ -377,16 +390,18 @@ void Engine::run_impl(double t_stop, long max_collisions) {
     // resolution) or the gas frozen by cooling without energy input.
     if (te == now_) {
       if (++same_time_events_ > 100 * cfg_.N + 1000)
-        throw ComputeError(fmt::format("time resolution lost at t = {:.6g}: {} events without the clock advancing "
-                                       "(T per particle {:.3g})",
-                                       now_, same_time_events_, kinetic_ / cfg_.N));
+        throw ComputeError(
+            fmt::format("time resolution lost at t = {:.6g}: {} events without the clock advancing "
+                        "(T per particle {:.3g})",
+                        now_, same_time_events_, kinetic_ / cfg_.N));
     } else {
       same_time_events_ = 0;
     }
     if (kinetic_ < 1e-14 * kinetic0_)
-      throw ComputeError(fmt::format("the gas has cooled to T = {:.3g} per particle (1e-14 of the initial) at t = "
-                                     "{:.6g}: nothing injects energy; the run cannot continue meaningfully",
-                                     kinetic_ / cfg_.N, now_));
+      throw ComputeError(
+          fmt::format("the gas has cooled to T = {:.3g} per particle (1e-14 of the initial) at t = "
+                      "{:.6g}: nothing injects energy; the run cannot continue meaningfully",
+                      kinetic_ / cfg_.N, now_));
     totals_.kinetic_time_integral += kinetic_ * (te - now_);
     totals_.vxx_time_integral += vxx_ * (te - now_);
     now_ = te;
@@ -410,10 +425,13 @@ void Engine::run_impl(double t_stop, long max_collisions) {
         if constexpr (!kTC) {
           if (totals_.collisions - watch_collisions_ >= 20 * cfg_.N) {
             if (now_ - watch_time_ < 1e-6 * mean_free_time_)
-              throw ComputeError(fmt::format(
-                  "inelastic collapse at t = {:.6g}: {} collisions in dt = {:.3g} (mean free time {:.3g}); the "
-                  "collision rate diverges without the TC model (set simulation.tc > 0 or leave it automatic)",
-                  now_, totals_.collisions - watch_collisions_, now_ - watch_time_, mean_free_time_));
+              throw ComputeError(
+                  fmt::format("inelastic collapse at t = {:.6g}: {} collisions in dt = {:.3g} "
+                              "(mean free time {:.3g}); the "
+                              "collision rate diverges without the TC model (set simulation.tc > 0 "
+                              "or leave it automatic)",
+                              now_, totals_.collisions - watch_collisions_, now_ - watch_time_,
+                              mean_free_time_));
             watch_time_ = now_;
             watch_collisions_ = totals_.collisions;
           }
@@ -437,7 +455,8 @@ void Engine::run_impl(double t_stop, long max_collisions) {
         schedule_after_crossing<kWalls>(i, type, step);
         break;
       }
-      default: break;
+      default:
+        break;
     }
   }
   if (totals_.collisions < max_collisions && std::isfinite(t_stop) && t_stop > now_) {
@@ -459,8 +478,9 @@ void Engine::momentum(double& px, double& py) const {
   for (long i = 0; i < cfg_.N; ++i) px += d_[i].vx, py += d_[i].vy;
 }
 
-// --check: no overlap of i with the disks of its neighbour cells (O(1)), and every 1024 collisions the
-// energy bookkeeping E - E0 = wall input - loss against a recomputation from the velocities (O(N)).
+// --check: no overlap of i with the disks of its neighbour cells (O(1)), and every 1024 collisions
+// the energy bookkeeping E - E0 = wall input - loss against a recomputation from the velocities
+// (O(N)).
 void Engine::check_invariants(int i) const {
   std::vector<int> near(9 * static_cast<size_t>(stride_) + 4);
   const int count = gather_around(p_[i].cx, p_[i].cy, near.data());
@@ -472,23 +492,27 @@ void Engine::check_invariants(int i) const {
     wrap_x(rx);
     wrap_y(ry);
     if (rx * rx + ry * ry < 1.0 - 1e-9)
-      throw ComputeError(fmt::format("--check: disks {} and {} overlap at t = {:.9g} (distance {:.12f})", i, j, now_,
-                                     std::sqrt(rx * rx + ry * ry)));
+      throw ComputeError(
+          fmt::format("--check: disks {} and {} overlap at t = {:.9g} (distance {:.12f})", i, j,
+                      now_, std::sqrt(rx * rx + ry * ry)));
   }
   if (totals_.collisions % 1024 == 0) {
     const double e = recomputed_kinetic_energy();
-    const double books = kinetic0_ + totals_.wall_energy[0] + totals_.wall_energy[1] - totals_.collision_loss;
-    const double scale = kinetic0_ + std::abs(totals_.wall_energy[0]) + std::abs(totals_.wall_energy[1]) +
-                         totals_.collision_loss;
+    const double books =
+        kinetic0_ + totals_.wall_energy[0] + totals_.wall_energy[1] - totals_.collision_loss;
+    const double scale = kinetic0_ + std::abs(totals_.wall_energy[0]) +
+                         std::abs(totals_.wall_energy[1]) + totals_.collision_loss;
     if (std::abs(e - books) > 1e-9 * scale)
-      throw ComputeError(fmt::format("--check: energy bookkeeping off by {:.3e} (relative) at t = {:.9g}",
-                                     (e - books) / scale, now_));
+      throw ComputeError(
+          fmt::format("--check: energy bookkeeping off by {:.3e} (relative) at t = {:.9g}",
+                      (e - books) / scale, now_));
   }
 }
 
 size_t Engine::memory_bytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  return bytes(d_) + bytes(p_) + bytes(members_) + bytes(candidates_) + bytes(cols_) + bytes(rows_) + calendar_.memory_bytes();
+  return bytes(d_) + bytes(p_) + bytes(members_) + bytes(candidates_) + bytes(cols_) +
+         bytes(rows_) + calendar_.memory_bytes();
 }
 
 double Engine::min_distance() const {

@@ -1,7 +1,8 @@
 // Event-driven engine for smooth inelastic hard disks (DESIGN.md §2): exact collision times, local
 // clocks (a particle's position is stored at its own time), one scheduled event per particle with
-// invalidation counters, a cell grid, and a bucket event calendar (Paul 2007). Walls and the TC model are
-// compile-time choices of the event loop, so a periodic box or a run without TC pays nothing for them.
+// invalidation counters, a cell grid, and a bucket event calendar (Paul 2007). Walls and the TC
+// model are compile-time choices of the event loop, so a periodic box or a run without TC pays
+// nothing for them.
 #pragma once
 #include <cstdint>
 #include <limits>
@@ -66,8 +67,9 @@ class Engine {
   double vy(long i) const { return d_[i].vy; }
   // Smallest centre distance among all pairs (O(N) with the grid); for tests and --check.
   double min_distance() const;
-  // The complete dynamic state as numbers (integers are exact in a double below 2^53), for checkpoints:
-  // restoring it into an engine built from the same configuration continues the run bit for bit.
+  // The complete dynamic state as numbers (integers are exact in a double below 2^53), for
+  // checkpoints: restoring it into an engine built from the same configuration continues the run
+  // bit for bit.
   std::vector<double> state() const;
   void restore(const std::vector<double>& state);
   // Bytes held by the engine's arrays, cell grid and event queue.
@@ -110,8 +112,8 @@ class Engine {
     d.t = now_;
   }
   int cell_index(int cx, int cy) const { return cy * ncx_ + cx; }
-  // A cell's disks fill the first of its stride_ fixed slots; the rest hold -1, so that the count is
-  // read from the slots themselves and a dense cell is one 16-byte block.
+  // A cell's disks fill the first of its stride_ fixed slots; the rest hold -1, so that the count
+  // is read from the slots themselves and a dense cell is one 16-byte block.
   int* cell(int c) { return &members_[static_cast<size_t>(c) * stride_]; }
   const int* cell(int c) const { return &members_[static_cast<size_t>(c) * stride_]; }
   int cell_count(int c) const;
@@ -131,13 +133,14 @@ class Engine {
   double cell_w_, cell_h_;  // cell sizes >= one diameter
   int ncx_, ncy_;
   // What an event reads of a disk, in one cache line: position at its own time t, velocity, the TC
-  // clock, the counters that invalidate predictions and calendar entries, and its predicted partner.
+  // clock, the counters that invalidate predictions and calendar entries, and its predicted
+  // partner.
   struct alignas(64) Disk {
     double x = 0, y = 0, vx = 0, vy = 0, t = 0;
     double t_last = -std::numeric_limits<double>::infinity();  // last collision (TC model)
-    uint32_t ctr = 0;    // velocity changes so far
-    uint32_t stamp = 0;  // of its calendar entry
-    int32_t partner = -1;  // of the earliest predicted collision (kept across cell crossings)
+    uint32_t ctr = 0;                                          // velocity changes so far
+    uint32_t stamp = 0;                                        // of its calendar entry
+    int32_t partner = -1;      // of the earliest predicted collision (kept across cell crossings)
     uint32_t partner_ctr = 0;  // the partner's ctr at prediction
   };
   // Where a disk is and what it waits for: read only by its own events.

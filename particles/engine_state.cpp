@@ -1,5 +1,5 @@
-// The engine's dynamic state as an exact vector of numbers (checkpoints): one serialize() defines the
-// field order for saving and loading, so a restored engine continues bit for bit.
+// The engine's dynamic state as an exact vector of numbers (checkpoints): one serialize() defines
+// the field order for saving and loading, so a restored engine continues bit for bit.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -19,13 +19,18 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 namespace {
 // One field order for saving and loading: serialize() walks it with either archive.
-// Infinite times ("no event", "never collided") are stored as +-1e308 so that the state stays finite.
+// Infinite times ("no event", "never collided") are stored as +-1e308 so that the state stays
+// finite.
 constexpr double kStoredInfinity = 1e308;
 struct SaveArchive {
   std::vector<double> out;
-  void operator()(double& v) { out.push_back(std::isinf(v) ? std::copysign(kStoredInfinity, v) : v); }
+  void operator()(double& v) {
+    out.push_back(std::isinf(v) ? std::copysign(kStoredInfinity, v) : v);
+  }
   template <class T>
-  void operator()(T& v) requires std::is_integral_v<T> { out.push_back(static_cast<double>(v)); }
+  void operator()(T& v) requires std::is_integral_v<T> {
+    out.push_back(static_cast<double>(v));
+  }
   void operator()(uint64_t& v) {
     out.push_back(static_cast<double>(v >> 32));
     out.push_back(static_cast<double>(v & 0xffffffffULL));
@@ -40,7 +45,8 @@ struct LoadArchive {
   const std::vector<double>& in;
   size_t pos = 0;
   double next() {
-    if (pos >= in.size()) throw InputError("checkpoint: state vector is shorter than this engine's state");
+    if (pos >= in.size())
+      throw InputError("checkpoint: state vector is shorter than this engine's state");
     return in[pos++];
   }
   void operator()(double& v) {
@@ -48,7 +54,9 @@ struct LoadArchive {
     if (std::abs(v) >= kStoredInfinity) v = std::copysign(kInfinity, v);
   }
   template <class T>
-  void operator()(T& v) requires std::is_integral_v<T> { v = static_cast<T>(next()); }
+  void operator()(T& v) requires std::is_integral_v<T> {
+    v = static_cast<T>(next());
+  }
   void operator()(uint64_t& v) {
     const uint64_t hi = static_cast<uint64_t>(next()), lo = static_cast<uint64_t>(next());
     v = (hi << 32) | lo;
@@ -56,7 +64,8 @@ struct LoadArchive {
   template <class T>
   void operator()(std::vector<T>& v) {
     const size_t n = static_cast<size_t>(next());
-    if (n != v.size()) throw InputError("checkpoint: array sizes do not match the scene (N or box changed?)");
+    if (n != v.size())
+      throw InputError("checkpoint: array sizes do not match the scene (N or box changed?)");
     for (auto& x : v) (*this)(x);
   }
 };
@@ -66,12 +75,17 @@ template <class Archive>
 void Engine::serialize(Archive& a) {
   double version = 3.0;
   a(version);
-  if (version != 3.0) throw InputError(fmt::format("checkpoint: state version {} is not supported (3)", version));
-  a(now_), a(kinetic_), a(kinetic0_), a(vxx_), a(mean_free_time_), a(watch_time_), a(watch_collisions_);
+  if (version != 3.0)
+    throw InputError(fmt::format("checkpoint: state version {} is not supported (3)", version));
+  a(now_), a(kinetic_), a(kinetic0_), a(vxx_), a(mean_free_time_), a(watch_time_),
+      a(watch_collisions_);
   a(same_time_events_);
-  a(totals_.collisions), a(totals_.elastic_tc_collisions), a(totals_.events), a(totals_.stale_events);
-  for (int s = 0; s < 2; ++s) a(totals_.wall_hits[s]), a(totals_.wall_energy[s]), a(totals_.wall_momentum[s]);
-  a(totals_.collision_loss), a(totals_.virial), a(totals_.virial_xx), a(totals_.kinetic_time_integral);
+  a(totals_.collisions), a(totals_.elastic_tc_collisions), a(totals_.events),
+      a(totals_.stale_events);
+  for (int s = 0; s < 2; ++s)
+    a(totals_.wall_hits[s]), a(totals_.wall_energy[s]), a(totals_.wall_momentum[s]);
+  a(totals_.collision_loss), a(totals_.virial), a(totals_.virial_xx),
+      a(totals_.kinetic_time_integral);
   a(totals_.vxx_time_integral);
   uint64_t rs[4];
   for (int k = 0; k < 4; ++k) rs[k] = rng_.state()[k];
@@ -89,7 +103,8 @@ void Engine::serialize(Archive& a) {
     r[0] = d.x, r[1] = d.y, r[2] = d.vx, r[3] = d.vy, r[4] = d.t, r[5] = d.t_last;
     times[2 * i] = p.ev_t, times[2 * i + 1] = p.coll_t;
     counters[2 * i] = d.ctr, counters[2 * i + 1] = d.partner_ctr;
-    place[4 * i] = p.cx, place[4 * i + 1] = p.cy, place[4 * i + 2] = p.slot, place[4 * i + 3] = p.type;
+    place[4 * i] = p.cx, place[4 * i + 1] = p.cy, place[4 * i + 2] = p.slot,
+              place[4 * i + 3] = p.type;
     partners[i] = d.partner;
   }
   a(disks), a(times), a(counters), a(place), a(partners), a(members_);
@@ -115,9 +130,11 @@ std::vector<double> Engine::state() const {
 void Engine::restore(const std::vector<double>& state) {
   LoadArchive a{state};
   serialize(a);
-  if (a.pos != state.size()) throw InputError("checkpoint: state vector is longer than this engine's state");
+  if (a.pos != state.size())
+    throw InputError("checkpoint: state vector is longer than this engine's state");
   // The calendar holds no information beyond the pending event times: rebuild it.
-  calendar_.reset(static_cast<int>(cfg_.N), now_, EventCalendar::kPerBucket * mean_free_time_ / (3.0 * cfg_.N));
+  calendar_.reset(static_cast<int>(cfg_.N), now_,
+                  EventCalendar::kPerBucket * mean_free_time_ / (3.0 * cfg_.N));
   for (int i = 0; i < cfg_.N; ++i)
     if (p_[i].type != kNone) calendar_.insert(i, p_[i].ev_t, ++d_[i].stamp);
 }

@@ -1,9 +1,9 @@
 // Event calendar after Paul (2007): a ring of time buckets over absolute bucket numbers
 // b = floor((t - T0) / width), an unsorted current bucket (the "front", a few events searched with
 // selects; ties go to the lower particle index) and an overflow list beyond the ring. Entries are
-// self-contained (time, particle, stamp) in list nodes, and a replaced event is not unlinked: its entry
-// goes stale (the particle's stamp moved on) and is dropped when it is reached. So an insertion writes
-// one recently freed node, and no event touches another particle's calendar data.
+// self-contained (time, particle, stamp) in list nodes, and a replaced event is not unlinked: its
+// entry goes stale (the particle's stamp moved on) and is dropped when it is reached. So an
+// insertion writes one recently freed node, and no event touches another particle's calendar data.
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -37,14 +37,18 @@ class EventCalendar {
     popped_ = 0;
   }
 
-  // Schedules particle i at time t; the caller's stamp for i has moved on, so any earlier entry is stale.
+  // Schedules particle i at time t; the caller's stamp for i has moved on, so any earlier entry is
+  // stale.
   void insert(int i, double t, uint32_t stamp) {
     const Entry e{t, i, stamp};
     ++entries_;
     const long b = bucket_of(t);
-    if (b <= current_) front_.push_back(e);
-    else if (b < current_ + nb_) push(static_cast<size_t>(b & (nb_ - 1)), e);
-    else overflow_.push_back(e);
+    if (b <= current_)
+      front_.push_back(e);
+    else if (b < current_ + nb_)
+      push(static_cast<size_t>(b & (nb_ - 1)), e);
+    else
+      overflow_.push_back(e);
   }
 
   // The earliest valid entry (valid(entry) says whether it is still the particle's event): its
@@ -118,8 +122,10 @@ class EventCalendar {
   void take_bucket(size_t b, const Valid& valid, std::vector<Entry>& out) {
     for (int32_t k = heads_[b]; k >= 0;) {
       Node& n = nodes_[k];
-      if (valid(n.e)) out.push_back(n.e);
-      else --entries_;
+      if (valid(n.e))
+        out.push_back(n.e);
+      else
+        --entries_;
       const int32_t next = n.next;
       n.next = free_;
       free_ = k;
@@ -127,9 +133,9 @@ class EventCalendar {
     }
     heads_[b] = -1;
   }
-  // Moves to the next bucket and makes it the front. Once per ring the overflow is brought in, and the
-  // width is re-fitted (a full rebuild) when the ring saw under half or over twice kPerBucket events per
-  // bucket.
+  // Moves to the next bucket and makes it the front. Once per ring the overflow is brought in, and
+  // the width is re-fitted (a full rebuild) when the ring saw under half or over twice kPerBucket
+  // events per bucket.
   template <class Valid>
   void advance_bucket(const Valid& valid) {
     ++current_;
@@ -147,7 +153,8 @@ class EventCalendar {
     }
     take_bucket(static_cast<size_t>(current_ & (nb_ - 1)), valid, front_);
   }
-  // All valid entries re-inserted with a width of about kPerBucket events per bucket, from the front.
+  // All valid entries re-inserted with a width of about kPerBucket events per bucket, from the
+  // front.
   template <class Valid>
   void rebuild(const Valid& valid, double per_bucket) {
     std::vector<Entry> all;
@@ -167,10 +174,10 @@ class EventCalendar {
   int32_t free_ = -1;
   std::vector<Entry> front_, overflow_;
   double t0_ = 0.0, width_ = 1.0;
-  long current_ = 0;      // absolute number of the front bucket
-  long entries_ = 0;      // stored entries, stale ones included
-  long popped_ = 0;       // events taken since the last ring boundary
-  size_t top_ = 0;        // position in the front of the last top()
+  long current_ = 0;  // absolute number of the front bucket
+  long entries_ = 0;  // stored entries, stale ones included
+  long popped_ = 0;   // events taken since the last ring boundary
+  size_t top_ = 0;    // position in the front of the last top()
 };
 
 }  // namespace granflux

@@ -1,6 +1,6 @@
-// Initial state: random sequential insertion of non-overlapping disks (checked on the cell grid), or a
-// square lattice where insertion would not finish (it melts); Maxwellian velocities with zero total
-// momentum, rescaled to exactly N T.
+// Initial state: random sequential insertion of non-overlapping disks (checked on the cell grid),
+// or a square lattice where insertion would not finish (it melts); Maxwellian velocities with zero
+// total momentum, rescaled to exactly N T.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -14,7 +14,8 @@ namespace granflux {
 
 void Engine::place_initial(Rng& rng) {
   const long N = cfg_.N;
-  const double xlo = cfg_.periodic_x ? -cfg_.Lx / 2 : x_lo_, width = cfg_.periodic_x ? cfg_.Lx : x_hi_ - x_lo_;
+  const double xlo = cfg_.periodic_x ? -cfg_.Lx / 2 : x_lo_,
+               width = cfg_.periodic_x ? cfg_.Lx : x_hi_ - x_lo_;
   auto put = [&](int i, double x, double y) {
     d_[i].x = x;
     d_[i].y = y;
@@ -49,10 +50,12 @@ void Engine::place_initial(Rng& rng) {
     const int ny = static_cast<int>((N + nx - 1) / nx);
     const double sx = width / nx, sy = cfg_.Ly / ny;
     if (sx < kDiameter * (1 + 1e-9) || sy < kDiameter * (1 + 1e-9))
-      throw InputError(fmt::format("simulation: cannot place N = {} disks in {} x {} (lattice spacing {:.3f} x {:.3f} < 1)",
-                                   N, width, cfg_.Ly, sx, sy));
+      throw InputError(fmt::format(
+          "simulation: cannot place N = {} disks in {} x {} (lattice spacing {:.3f} x {:.3f} < 1)",
+          N, width, cfg_.Ly, sx, sy));
     for (long i = 0; i < N; ++i)
-      put(static_cast<int>(i), xlo + sx * (static_cast<double>(i % nx) + 0.5), sy * (static_cast<double>(i / nx) + 0.5));
+      put(static_cast<int>(i), xlo + sx * (static_cast<double>(i % nx) + 0.5),
+          sy * (static_cast<double>(i / nx) + 0.5));
   }
   // Maxwellian velocities, zero total momentum, rescaled to exactly N T.
   double px = 0, py = 0;

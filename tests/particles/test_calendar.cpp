@@ -1,6 +1,6 @@
-// The event calendar against a second method: an ordered set of (time, particle) with eager removal.
-// Random insertions, replacements (stale entries), far-future events (overflow) and rate changes
-// (width rebuilds) must come out in exactly the same order.
+// The event calendar against a second method: an ordered set of (time, particle) with eager
+// removal. Random insertions, replacements (stale entries), far-future events (overflow) and rate
+// changes (width rebuilds) must come out in exactly the same order.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -64,20 +64,24 @@ void agree(int n, long events, int touch, double width, Delay delay, uint64_t se
 
 TEST(EventCalendar, MatchesAnOrderedSetWithReplacements) {
   std::exponential_distribution<double> d(1.0);
-  agree(1000, 200000, 1, 2e-3, [&](auto& r) { return d(r); }, 1);
+  agree(
+      1000, 200000, 1, 2e-3, [&](auto& r) { return d(r); }, 1);
 }
 
 TEST(EventCalendar, TiesGoToTheLowerParticle) {
   // Times on a coarse lattice: many exact ties, within and across buckets.
   std::uniform_int_distribution<int> d(0, 20);
-  agree(300, 50000, 2, 0.01, [&](auto& r) { return 0.05 * d(r); }, 2);
+  agree(
+      300, 50000, 2, 0.01, [&](auto& r) { return 0.05 * d(r); }, 2);
 }
 
 TEST(EventCalendar, FarEventsAndRateChangesRebuild) {
   // A heavy tail (overflow beyond the ring) and a width far off the event rate (rebuilds).
   std::lognormal_distribution<double> d(0.0, 3.0);
-  agree(500, 100000, 1, 1e-6, [&](auto& r) { return d(r); }, 3);
-  agree(500, 100000, 1, 1e3, [&](auto& r) { return d(r); }, 4);
+  agree(
+      500, 100000, 1, 1e-6, [&](auto& r) { return d(r); }, 3);
+  agree(
+      500, 100000, 1, 1e3, [&](auto& r) { return d(r); }, 4);
 }
 
 TEST(EventCalendar, EmptyAfterAllRemoved) {
