@@ -39,8 +39,16 @@ Engine::Engine(const EngineConfig& cfg) : cfg_(cfg), rng_(cfg.seed) {
   const double n_mean = cfg.N / (cfg.Lx * cfg.Ly);
   const double side =
       n_mean >= 0.1 ? kDiameter : std::clamp(std::sqrt(1.0 / n_mean), kDiameter, 6.4);
-  ncx_ = std::max(1, static_cast<int>(std::floor(cfg.Lx / side)));
-  ncy_ = std::max(1, static_cast<int>(std::floor(cfg.Ly / side)));
+  // A periodic direction keeps at least 4 cells where the box allows: then the pair separation through
+  // adjacent cells (< 2 cells) is below half the box, so the nearest image is the one the cells imply.
+  auto cells_along = [&](double length, bool periodic) {
+    const int n = std::max(1, static_cast<int>(std::floor(length / side)));
+    return periodic && n < 4 ? std::max(n, std::min(4, static_cast<int>(std::floor(length)))) : n;
+  };
+  ncx_ = cells_along(cfg.Lx, cfg.periodic_x);
+  ncy_ = cells_along(cfg.Ly, true);
+  // Narrower boxes (fewer than 4 cells of one diameter) test every pair at all three images.
+  few_images_ = ncy_ < 4 || (cfg.periodic_x && ncx_ < 4);
   cell_w_ = cfg.Lx / ncx_;
   cell_h_ = cfg.Ly / ncy_;
   const size_t n = static_cast<size_t>(cfg.N);
@@ -205,6 +213,7 @@ int Engine::gather_around(int cx, int cy, int* __restrict out) const {
 // random from pair to pair), then the few meeting pairs get their contact times.
 template <bool kWalls>
 void Engine::scan(int i, const int* cand, int count, double& best, int& partner) const {
+  if (few_images_) return scan_images(i, cand, count, best, partner);
   const double x = d_[i].x, y = d_[i].y, vx = d_[i].vx, vy = d_[i].vy;
   Meeting* meet = meetings_.data();
   int hits = 0;
@@ -227,6 +236,31 @@ void Engine::scan(int i, const int* cand, int count, double& best, int& partner)
     const bool earlier = t < best;
     best = earlier ? t : best;
     partner = earlier ? m.j : partner;
+  }
+}
+
+// Boxes of fewer than 4 cells across: a pair can meet through an image other than the nearest one
+// at prediction time (or through two), so each candidate is tried at the shifts -L, 0, +L of every
+// periodic direction. At contact the meeting image is the nearest (L > 2), as collide() assumes.
+void Engine::scan_images(int i, const int* cand, int count, double& best, int& partner) const {
+  const double x = d_[i].x, y = d_[i].y, vx = d_[i].vx, vy = d_[i].vy;
+  const int nsx = cfg_.periodic_x ? 3 : 1;
+  for (int s = 0; s < count; ++s) {
+    const int j = cand[s];
+    if (j == i) continue;
+    const double dtj = now_ - d_[j].t;
+    const double rx0 = x - (d_[j].x + d_[j].vx * dtj), ry0 = y - (d_[j].y + d_[j].vy * dtj);
+    const double ux = vx - d_[j].vx, uy = vy - d_[j].vy, u2 = ux * ux + uy * uy;
+    for (int kx = 0; kx < nsx; ++kx)
+      for (int ky = 0; ky < 3; ++ky) {
+        const double rx = rx0 + (nsx == 3 ? (kx - 1) * cfg_.Lx : 0.0), ry = ry0 + (ky - 1) * cfg_.Ly;
+        const double b = rx * ux + ry * uy, c = rx * rx + ry * ry - kDiameter * kDiameter;
+        const double disc = b * b - u2 * c;
+        if (b < 0 && disc >= 0) {
+          const double t = now_ + (c <= 0 ? 0.0 : c / (-b + std::sqrt(disc)));
+          if (t < best) best = t, partner = j;
+        }
+      }
   }
 }
 
@@ -260,6 +294,8 @@ void Engine::schedule(int i) {
 // new.
 template <bool kWalls>
 void Engine::schedule_after_crossing(int i, uint8_t type, int step) {
+  // On narrow grids the leading cells may already be neighbours: predict afresh.
+  if (few_images_) return schedule<kWalls>(i);
   const int partner0 = d_[i].partner;
   if (partner0 >= 0 && d_[partner0].ctr != d_[i].partner_ctr) return schedule<kWalls>(i);
   uint8_t btype;
@@ -491,10 +527,15 @@ void Engine::check_invariants(int i) const {
     double ry = d_[i].y + d_[i].vy * (now_ - d_[i].t) - (d_[j].y + d_[j].vy * (now_ - d_[j].t));
     wrap_x(rx);
     wrap_y(ry);
-    if (rx * rx + ry * ry < 1.0 - 1e-9)
-      throw ComputeError(
-          fmt::format("--check: disks {} and {} overlap at t = {:.9g} (distance {:.12f})", i, j,
-                      now_, std::sqrt(rx * rx + ry * ry)));
+    // Contact times carry the resolution of the absolute clock, eps |t|: the tolerated overlap is
+    // that times a generous speed (four thermal speeds), 1e-9 while t is small.
+    const double speed = 4 * std::sqrt(2 * kinetic_ / cfg_.N);
+    const double tolerance =
+        1e-9 + 16 * std::numeric_limits<double>::epsilon() * std::abs(now_) * speed;
+    if (rx * rx + ry * ry < (1.0 - tolerance) * (1.0 - tolerance))
+      throw ComputeError(fmt::format(
+          "--check: disks {} and {} overlap at t = {:.9g} (distance {:.12f}, tolerance {:.1e})", i,
+          j, now_, std::sqrt(rx * rx + ry * ry), tolerance));
   }
   if (totals_.collisions % 1024 == 0) {
     const double e = recomputed_kinetic_energy();

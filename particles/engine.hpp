@@ -88,6 +88,7 @@ class Engine {
   int gather_around(int cx, int cy, int* __restrict out) const;
   template <bool kWalls>
   void scan(int i, const int* cand, int count, double& best, int& partner) const;
+  void scan_images(int i, const int* cand, int count, double& best, int& partner) const;
   void commit_event(int i, double t_boundary, uint8_t boundary_type, double t_coll, int partner);
   template <bool kWalls>
   void schedule(int i);
@@ -132,6 +133,7 @@ class Engine {
   double x_lo_, x_hi_;      // reachable centre range (walls) or box [-Lx/2, Lx/2) (periodic)
   double cell_w_, cell_h_;  // cell sizes >= one diameter
   int ncx_, ncy_;
+  bool few_images_ = false;  // a periodic direction of fewer than 4 cells
   // What an event reads of a disk, in one cache line: position at its own time t, velocity, the TC
   // clock, the counters that invalidate predictions and calendar entries, and its predicted
   // partner.

@@ -75,6 +75,39 @@ TEST(Engine, CheckModeFindsNoOverlap) {
   EXPECT_GE(e.min_distance(), 1.0 - 1e-9);
 }
 
+// Boxes of fewer than four cells across a periodic direction (narrow channels, tiny boxes, and dilute
+// gases whose wide cells leave three rows, as in Fig. 4 at Lx = 1000): a pair can meet through an
+// image other than the nearest at prediction time. No overlap may ever appear, and an elastic box
+// keeps its energy.
+struct NarrowBox {
+  long N;
+  double Lx, Ly, alpha;
+  bool periodic;
+  long collisions;
+};
+class NarrowBoxes : public ::testing::TestWithParam<NarrowBox> {};
+TEST_P(NarrowBoxes, NeverOverlap) {
+  const NarrowBox b = GetParam();
+  EngineConfig c = box(b.N, b.Lx, b.Ly, b.alpha, b.periodic);
+  c.left = c.right = {WallLawKind::Sawtooth, 0.19, 0.0};
+  c.temperature = 0.01;
+  c.tc = 1e-6;
+  c.check = true;
+  Engine e(c);
+  ASSERT_NO_THROW(e.run(std::numeric_limits<double>::infinity(), b.collisions));
+  EXPECT_EQ(e.totals().collisions, b.collisions);
+  EXPECT_GE(e.min_distance(), 1.0 - 1e-9);
+  if (b.periodic && b.alpha == 1.0) {
+    EXPECT_NEAR(e.recomputed_kinetic_energy() / e.initial_kinetic_energy(), 1.0, 1e-10);
+  }
+}
+INSTANTIATE_TEST_SUITE_P(Engine, NarrowBoxes,
+                         ::testing::Values(NarrowBox{4, 2.9, 2.9, 1.0, true, 200000},
+                                           NarrowBox{6, 3.5, 2.5, 1.0, true, 200000},
+                                           NarrowBox{40, 60, 2.2, 0.95, false, 200000},
+                                           NarrowBox{30, 200, 20, 1.0, true, 200000},
+                                           NarrowBox{256, 1000, 25, 0.99, false, 1000000}));
+
 // Energy bookkeeping with driving and dissipation: E(t) - E(0) = wall input - collisional loss.
 TEST(Engine, EnergyBookkeepingClosesToRoundOff) {
   EngineConfig c = box(256, 20, 25, 0.9, false);
