@@ -39,8 +39,9 @@ Engine::Engine(const EngineConfig& cfg) : cfg_(cfg), rng_(cfg.seed) {
   const double n_mean = cfg.N / (cfg.Lx * cfg.Ly);
   const double side =
       n_mean >= 0.1 ? kDiameter : std::clamp(std::sqrt(1.0 / n_mean), kDiameter, 6.4);
-  // A periodic direction keeps at least 4 cells where the box allows: then the pair separation through
-  // adjacent cells (< 2 cells) is below half the box, so the nearest image is the one the cells imply.
+  // A periodic direction keeps at least 4 cells where the box allows: then the pair separation
+  // through adjacent cells (< 2 cells) is below half the box, so the nearest image is the one the
+  // cells imply.
   auto cells_along = [&](double length, bool periodic) {
     const int n = std::max(1, static_cast<int>(std::floor(length / side)));
     return periodic && n < 4 ? std::max(n, std::min(4, static_cast<int>(std::floor(length)))) : n;
@@ -253,7 +254,8 @@ void Engine::scan_images(int i, const int* cand, int count, double& best, int& p
     const double ux = vx - d_[j].vx, uy = vy - d_[j].vy, u2 = ux * ux + uy * uy;
     for (int kx = 0; kx < nsx; ++kx)
       for (int ky = 0; ky < 3; ++ky) {
-        const double rx = rx0 + (nsx == 3 ? (kx - 1) * cfg_.Lx : 0.0), ry = ry0 + (ky - 1) * cfg_.Ly;
+        const double rx = rx0 + (nsx == 3 ? (kx - 1) * cfg_.Lx : 0.0),
+                     ry = ry0 + (ky - 1) * cfg_.Ly;
         const double b = rx * ux + ry * uy, c = rx * rx + ry * ry - kDiameter * kDiameter;
         const double disc = b * b - u2 * c;
         if (b < 0 && disc >= 0) {
