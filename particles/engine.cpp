@@ -520,8 +520,8 @@ void Engine::momentum(double& px, double& py) const {
 // the energy bookkeeping E - E0 = wall input - loss against a recomputation from the velocities
 // (O(N)).
 void Engine::check_invariants(int i) const {
-  std::vector<int> near(9 * static_cast<size_t>(stride_) + 4);
-  const int count = gather_around(p_[i].cx, p_[i].cy, near.data());
+  int* near = candidates_.data();  // free between a collision and the next prediction
+  const int count = gather_around(p_[i].cx, p_[i].cy, near);
   for (int s = 0; s < count; ++s) {
     const int j = near[s];
     if (j == i) continue;

@@ -32,8 +32,8 @@ void Engine::place_initial(Rng& rng) {
     const double x = xlo + width * rng.uniform(), y = cfg_.Ly * rng.uniform();
     const int cx = std::clamp(static_cast<int>((x + cfg_.Lx / 2) / cell_w_), 0, ncx_ - 1);
     const int cy = std::clamp(static_cast<int>(y / cell_h_), 0, ncy_ - 1);
-    std::vector<int> near(9 * static_cast<size_t>(stride_) + 4);
-    const int count = gather_around(cx, cy, near.data());
+    int* near = candidates_.data();
+    const int count = gather_around(cx, cy, near);
     bool free = true;
     for (int s = 0; s < count && free; ++s) {
       const int j = near[s];
