@@ -7,10 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
-#ifdef __SSE2__
-#include <immintrin.h>
-#endif
 #include <limits>
 #include <type_traits>
 
@@ -94,41 +90,6 @@ Engine::Engine(const EngineConfig& cfg) : cfg_(cfg), rng_(cfg.seed) {
   }
 }
 
-void Engine::insert_in_cell(int i) {
-  p_[i].cx = std::clamp(static_cast<int>((d_[i].x + cfg_.Lx / 2) / cell_w_), 0, ncx_ - 1);
-  p_[i].cy = std::clamp(static_cast<int>(d_[i].y / cell_h_), 0, ncy_ - 1);
-  link(i);
-}
-
-int Engine::cell_count(int c) const {
-  const int* m = cell(c);
-  int n = 0;
-  while (n < stride_ && m[n] >= 0) ++n;
-  return n;
-}
-
-void Engine::link(int i) {
-  Place& p = p_[i];
-  const int c = cell_index(p.cx, p.cy), count = cell_count(c);
-  if (count == stride_)
-    throw ComputeError(
-        fmt::format("cell ({}, {}) holds more than {} disks: overlapping disks at t = {:.9g}", p.cx,
-                    p.cy, stride_, now_));
-  p.slot = count;
-  cell(c)[count] = i;
-}
-
-void Engine::remove_from_cell(int i) {
-  Place& p = p_[i];
-  const int c = cell_index(p.cx, p.cy), last_slot = cell_count(c) - 1;
-  int* m = cell(c);
-  const int last = m[last_slot];
-  m[p.slot] = last;
-  p_[last].slot = p.slot;
-  m[last_slot] = -1;
-  p.slot = -1;
-}
-
 void Engine::wrap_y(double& dy) const {
   if (dy > 0.5 * cfg_.Ly)
     dy -= cfg_.Ly;
@@ -166,48 +127,6 @@ double Engine::boundary_event(int i, uint8_t& type) const {
   const double t = xfirst ? tx : ty;
   type = t == inf ? static_cast<uint8_t>(kNone) : (xfirst ? xtype : static_cast<uint8_t>(kCellY));
   return now_ + t;
-}
-
-// A dense cell is copied as one block and its count read from the sign bits of its slots (members
-// first, so the count is the position of the first empty slot); larger cells block by block until
-// one is not full.
-[[gnu::always_inline]] inline int append_block(const int* m, int* out, int pos) {
-#ifdef __SSE2__
-  const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(m));
-  _mm_storeu_si128(reinterpret_cast<__m128i*>(out + pos), v);
-  return pos + __builtin_ctz(static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(v))) | 16u);
-#else
-  std::memcpy(out + pos, m, 4 * sizeof(int));
-  return pos + (m[0] >= 0) + (m[1] >= 0) + (m[2] >= 0) + (m[3] >= 0);
-#endif
-}
-int Engine::gather_cell(int c, int* out, int pos) const {
-  const int* m = cell(c);
-  if (stride_ == 4) return append_block(m, out, pos);
-  for (int s = 0; s < stride_; s += 4) {
-    const int end = append_block(m + s, out, pos);
-    if (end - pos < 4) return end;
-    pos = end;
-  }
-  return pos;
-}
-
-// Row by row (rows y outer, columns x inner), so that each row's cells are adjacent in memory.
-int Engine::gather_around(int cx, int cy, int* __restrict out) const {
-  const Around cols = cols_[cx], rows = rows_[cy];
-  if (stride_ != 4) {
-    int pos = 0;
-    for (int r = 0; r < rows.n; ++r)
-      for (int k = 0; k < cols.n; ++k) pos = gather_cell(rows.v[r] + cols.v[k], out, pos);
-    return pos;
-  }
-  const int* const base = members_.data();
-  int pos = 0;
-  for (int r = 0; r < rows.n; ++r) {
-    const int* row = base + 4 * static_cast<ptrdiff_t>(rows.v[r]);
-    for (int k = 0; k < cols.n; ++k) pos = append_block(row + 4 * cols.v[k], out, pos);
-  }
-  return pos;
 }
 
 // Two passes: the pair test for every candidate stores its result without a branch (the outcome is
@@ -503,71 +422,6 @@ void Engine::run_impl(double t_stop, long max_collisions) {
     now_ = t_stop;
   }
   for (int i = 0; i < cfg_.N; ++i) advance<kObs>(i);
-}
-
-double Engine::recomputed_kinetic_energy() const {
-  double e = 0;
-  for (long i = 0; i < cfg_.N; ++i) e += 0.5 * (d_[i].vx * d_[i].vx + d_[i].vy * d_[i].vy);
-  return e;
-}
-
-void Engine::momentum(double& px, double& py) const {
-  px = py = 0;
-  for (long i = 0; i < cfg_.N; ++i) px += d_[i].vx, py += d_[i].vy;
-}
-
-// --check: no overlap of i with the disks of its neighbour cells (O(1)), and every 1024 collisions
-// the energy bookkeeping E - E0 = wall input - loss against a recomputation from the velocities
-// (O(N)).
-void Engine::check_invariants(int i) const {
-  int* near = candidates_.data();  // free between a collision and the next prediction
-  const int count = gather_around(p_[i].cx, p_[i].cy, near);
-  for (int s = 0; s < count; ++s) {
-    const int j = near[s];
-    if (j == i) continue;
-    double rx = d_[i].x + d_[i].vx * (now_ - d_[i].t) - (d_[j].x + d_[j].vx * (now_ - d_[j].t));
-    double ry = d_[i].y + d_[i].vy * (now_ - d_[i].t) - (d_[j].y + d_[j].vy * (now_ - d_[j].t));
-    wrap_x(rx);
-    wrap_y(ry);
-    // Contact times carry the resolution of the absolute clock, eps |t|: the tolerated overlap is
-    // that times a generous speed (four thermal speeds), 1e-9 while t is small.
-    const double speed = 4 * std::sqrt(2 * kinetic_ / cfg_.N);
-    const double tolerance =
-        1e-9 + 16 * std::numeric_limits<double>::epsilon() * std::abs(now_) * speed;
-    if (rx * rx + ry * ry < (1.0 - tolerance) * (1.0 - tolerance))
-      throw ComputeError(fmt::format(
-          "--check: disks {} and {} overlap at t = {:.9g} (distance {:.12f}, tolerance {:.1e})", i,
-          j, now_, std::sqrt(rx * rx + ry * ry), tolerance));
-  }
-  if (totals_.collisions % 1024 == 0) {
-    const double e = recomputed_kinetic_energy();
-    const double books =
-        kinetic0_ + totals_.wall_energy[0] + totals_.wall_energy[1] - totals_.collision_loss;
-    const double scale = kinetic0_ + std::abs(totals_.wall_energy[0]) +
-                         std::abs(totals_.wall_energy[1]) + totals_.collision_loss;
-    if (std::abs(e - books) > 1e-9 * scale)
-      throw ComputeError(
-          fmt::format("--check: energy bookkeeping off by {:.3e} (relative) at t = {:.9g}",
-                      (e - books) / scale, now_));
-  }
-}
-
-size_t Engine::memory_bytes() const {
-  auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  return bytes(d_) + bytes(p_) + bytes(members_) + bytes(candidates_) + bytes(cols_) +
-         bytes(rows_) + calendar_.memory_bytes();
-}
-
-double Engine::min_distance() const {
-  double best = kInf;
-  for (int i = 0; i < cfg_.N; ++i)
-    for (int j = i + 1; j < cfg_.N; ++j) {
-      double rx = d_[i].x - d_[j].x, ry = d_[i].y - d_[j].y;
-      wrap_x(rx);
-      wrap_y(ry);
-      best = std::min(best, std::sqrt(rx * rx + ry * ry));
-    }
-  return best;
 }
 
 }  // namespace granflux

@@ -1,0 +1,94 @@
+// Cell membership: each cell's disks fill the first of its fixed slots (-1 after them), so a dense
+// cell of 4 slots is one 16-byte block whose count is read from the sign bits; the 3 x 3 cells
+// around a disk are gathered row by row into one candidate list for the pair test.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstring>
+#ifdef __SSE2__
+#include <immintrin.h>
+#endif
+
+#include "core/error.hpp"
+#include "particles/engine.hpp"
+
+namespace granflux {
+
+void Engine::insert_in_cell(int i) {
+  p_[i].cx = std::clamp(static_cast<int>((d_[i].x + cfg_.Lx / 2) / cell_w_), 0, ncx_ - 1);
+  p_[i].cy = std::clamp(static_cast<int>(d_[i].y / cell_h_), 0, ncy_ - 1);
+  link(i);
+}
+
+int Engine::cell_count(int c) const {
+  const int* m = cell(c);
+  int n = 0;
+  while (n < stride_ && m[n] >= 0) ++n;
+  return n;
+}
+
+void Engine::link(int i) {
+  Place& p = p_[i];
+  const int c = cell_index(p.cx, p.cy), count = cell_count(c);
+  if (count == stride_)
+    throw ComputeError(
+        fmt::format("cell ({}, {}) holds more than {} disks: overlapping disks at t = {:.9g}", p.cx,
+                    p.cy, stride_, now_));
+  p.slot = count;
+  cell(c)[count] = i;
+}
+
+void Engine::remove_from_cell(int i) {
+  Place& p = p_[i];
+  const int c = cell_index(p.cx, p.cy), last_slot = cell_count(c) - 1;
+  int* m = cell(c);
+  const int last = m[last_slot];
+  m[p.slot] = last;
+  p_[last].slot = p.slot;
+  m[last_slot] = -1;
+  p.slot = -1;
+}
+
+// A dense cell is copied as one block and its count read from the sign bits of its slots (members
+// first, so the count is the position of the first empty slot); larger cells block by block until
+// one is not full.
+[[gnu::always_inline]] inline int append_block(const int* m, int* out, int pos) {
+#ifdef __SSE2__
+  const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(m));
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(out + pos), v);
+  return pos + __builtin_ctz(static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(v))) | 16u);
+#else
+  std::memcpy(out + pos, m, 4 * sizeof(int));
+  return pos + (m[0] >= 0) + (m[1] >= 0) + (m[2] >= 0) + (m[3] >= 0);
+#endif
+}
+int Engine::gather_cell(int c, int* out, int pos) const {
+  const int* m = cell(c);
+  if (stride_ == 4) return append_block(m, out, pos);
+  for (int s = 0; s < stride_; s += 4) {
+    const int end = append_block(m + s, out, pos);
+    if (end - pos < 4) return end;
+    pos = end;
+  }
+  return pos;
+}
+
+// Row by row (rows y outer, columns x inner), so that each row's cells are adjacent in memory.
+int Engine::gather_around(int cx, int cy, int* __restrict out) const {
+  const Around cols = cols_[cx], rows = rows_[cy];
+  if (stride_ != 4) {
+    int pos = 0;
+    for (int r = 0; r < rows.n; ++r)
+      for (int k = 0; k < cols.n; ++k) pos = gather_cell(rows.v[r] + cols.v[k], out, pos);
+    return pos;
+  }
+  const int* const base = members_.data();
+  int pos = 0;
+  for (int r = 0; r < rows.n; ++r) {
+    const int* row = base + 4 * static_cast<ptrdiff_t>(rows.v[r]);
+    for (int k = 0; k < cols.n; ++k) pos = append_block(row + 4 * cols.v[k], out, pos);
+  }
+  return pos;
+}
+
+}  // namespace granflux

@@ -1,0 +1,83 @@
+// Diagnostics of the engine: kinetic energy and momentum recomputed from the velocities, the
+// --check invariants (no overlap up to the clock's resolution; E - E0 = wall input - collisional
+// loss), the smallest pair distance and the memory held.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+
+#include "core/error.hpp"
+#include "particles/engine.hpp"
+
+namespace granflux {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}
+
+double Engine::recomputed_kinetic_energy() const {
+  double e = 0;
+  for (long i = 0; i < cfg_.N; ++i) e += 0.5 * (d_[i].vx * d_[i].vx + d_[i].vy * d_[i].vy);
+  return e;
+}
+
+void Engine::momentum(double& px, double& py) const {
+  px = py = 0;
+  for (long i = 0; i < cfg_.N; ++i) px += d_[i].vx, py += d_[i].vy;
+}
+
+// --check: no overlap of i with the disks of its neighbour cells (O(1)), and every 1024 collisions
+// the energy bookkeeping E - E0 = wall input - loss against a recomputation from the velocities
+// (O(N)).
+void Engine::check_invariants(int i) const {
+  int* near = candidates_.data();  // free between a collision and the next prediction
+  const int count = gather_around(p_[i].cx, p_[i].cy, near);
+  for (int s = 0; s < count; ++s) {
+    const int j = near[s];
+    if (j == i) continue;
+    double rx = d_[i].x + d_[i].vx * (now_ - d_[i].t) - (d_[j].x + d_[j].vx * (now_ - d_[j].t));
+    double ry = d_[i].y + d_[i].vy * (now_ - d_[i].t) - (d_[j].y + d_[j].vy * (now_ - d_[j].t));
+    wrap_x(rx);
+    wrap_y(ry);
+    // Contact times carry the resolution of the absolute clock, eps |t|: the tolerated overlap is
+    // that times a generous speed (four thermal speeds), 1e-9 while t is small.
+    const double speed = 4 * std::sqrt(2 * kinetic_ / cfg_.N);
+    const double tolerance =
+        1e-9 + 16 * std::numeric_limits<double>::epsilon() * std::abs(now_) * speed;
+    if (rx * rx + ry * ry < (1.0 - tolerance) * (1.0 - tolerance))
+      throw ComputeError(fmt::format(
+          "--check: disks {} and {} overlap at t = {:.9g} (distance {:.12f}, tolerance {:.1e})", i,
+          j, now_, std::sqrt(rx * rx + ry * ry), tolerance));
+  }
+  if (totals_.collisions % 1024 == 0) {
+    const double e = recomputed_kinetic_energy();
+    const double books =
+        kinetic0_ + totals_.wall_energy[0] + totals_.wall_energy[1] - totals_.collision_loss;
+    const double scale = kinetic0_ + std::abs(totals_.wall_energy[0]) +
+                         std::abs(totals_.wall_energy[1]) + totals_.collision_loss;
+    if (std::abs(e - books) > 1e-9 * scale)
+      throw ComputeError(
+          fmt::format("--check: energy bookkeeping off by {:.3e} (relative) at t = {:.9g}",
+                      (e - books) / scale, now_));
+  }
+}
+
+size_t Engine::memory_bytes() const {
+  auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  return bytes(d_) + bytes(p_) + bytes(members_) + bytes(candidates_) + bytes(meetings_) +
+         bytes(cols_) + bytes(rows_) + calendar_.memory_bytes();
+}
+
+double Engine::min_distance() const {
+  double best = kInf;
+  for (int i = 0; i < cfg_.N; ++i)
+    for (int j = i + 1; j < cfg_.N; ++j) {
+      double rx = d_[i].x - d_[j].x, ry = d_[i].y - d_[j].y;
+      wrap_x(rx);
+      wrap_y(ry);
+      best = std::min(best, std::sqrt(rx * rx + ry * ry));
+    }
+  return best;
+}
+
+}  // namespace granflux
