@@ -129,6 +129,14 @@ double Engine::boundary_event(int i, uint8_t& type) const {
   return now_ + t;
 }
 
+// Time to contact of an approaching, meeting pair (b < 0, disc >= 0), in the cancellation-free
+// form.
+namespace {
+inline double contact_delay(double b, double c, double disc) {
+  return c <= 0 ? 0.0 : c / (-b + std::sqrt(disc));
+}
+}  // namespace
+
 // Two passes: the pair test for every candidate stores its result without a branch (the outcome is
 // random from pair to pair), then the few meeting pairs get their contact times.
 template <bool kWalls>
@@ -152,7 +160,7 @@ void Engine::scan(int i, const int* cand, int count, double& best, int& partner)
   }
   for (int k = 0; k < hits; ++k) {
     const Meeting& m = meet[k];
-    const double t = now_ + (m.c <= 0 ? 0.0 : m.c / (-m.b + std::sqrt(m.disc)));
+    const double t = now_ + contact_delay(m.b, m.c, m.disc);
     const bool earlier = t < best;
     best = earlier ? t : best;
     partner = earlier ? m.j : partner;
@@ -178,7 +186,7 @@ void Engine::scan_images(int i, const int* cand, int count, double& best, int& p
         const double b = rx * ux + ry * uy, c = rx * rx + ry * ry - kDiameter * kDiameter;
         const double disc = b * b - u2 * c;
         if (b < 0 && disc >= 0) {
-          const double t = now_ + (c <= 0 ? 0.0 : c / (-b + std::sqrt(disc)));
+          const double t = now_ + contact_delay(b, c, disc);
           if (t < best) best = t, partner = j;
         }
       }
