@@ -34,7 +34,7 @@ void Engine::link(int i) {
     throw ComputeError(
         fmt::format("cell ({}, {}) holds more than {} disks: overlapping disks at t = {:.9g}", p.cx,
                     p.cy, stride_, now_));
-  p.slot = count;
+  p.slot = static_cast<int16_t>(count);
   cell(c)[count] = i;
 }
 

@@ -88,6 +88,7 @@ Engine::Engine(const EngineConfig& cfg) : cfg_(cfg), rng_(cfg.seed) {
   } else {
     for (int i = 0; i < cfg.N; ++i) schedule<true>(i);
   }
+  look_ahead_ = memory_bytes() > (size_t{4} << 20);
 }
 
 void Engine::wrap_y(double& dy) const {
@@ -202,9 +203,9 @@ void Engine::commit_event(int i, double t_boundary, uint8_t boundary_type, doubl
   if (partner >= 0) d.partner_ctr = d_[partner].ctr;
   const bool collision = partner >= 0 && t_coll < t_boundary;
   p.type = collision ? static_cast<uint8_t>(kCollision) : boundary_type;
-  p.ev_t = collision ? t_coll : t_boundary;
+  d.ev_t = collision ? t_coll : t_boundary;
   ++d.stamp;  // any earlier calendar entry of i is stale from here on
-  if (p.type != kNone) calendar_.insert(i, p.ev_t, d.stamp);
+  if (p.type != kNone) calendar_.insert(i, d.ev_t, d.stamp);
 }
 
 template <bool kWalls>
@@ -259,11 +260,11 @@ void Engine::collide(int i, int j) {
   const double gn = (d_[i].vx - d_[j].vx) * nx + (d_[i].vy - d_[j].vy) * ny;
   double alpha = cfg_.alpha;
   if constexpr (kTC) {
-    if (now_ - d_[i].t_last < cfg_.tc || now_ - d_[j].t_last < cfg_.tc) {
+    if (now_ - p_[i].t_last < cfg_.tc || now_ - p_[j].t_last < cfg_.tc) {
       alpha = 1.0;
       ++totals_.elastic_tc_collisions;
     }
-    d_[i].t_last = d_[j].t_last = now_;
+    p_[i].t_last = p_[j].t_last = now_;
   }
   const double dv = 0.5 * (1.0 + alpha) * gn;
   const double loss = 0.25 * (1.0 - alpha * alpha) * gn * gn;
@@ -327,6 +328,40 @@ void Engine::cross(int i, EventType type) {
   link(i);
 }
 
+// A software pipeline over the buckets, one stage per bucket, so that an event finds its data in
+// cache when the engine outgrows the caches: three buckets ahead the bucket's ticket line, two
+// ahead the disks named on it, one ahead their partners and the cells around them, and for the
+// front the disks in those cells. It costs some 15 % more instructions, so smaller engines (whose
+// data stay in cache) skip it.
+void Engine::look_ahead() const {
+  calendar_.prefetch_ahead(3);
+  calendar_.for_each_ahead(2, [this](const EventCalendar::Ticket& e) {
+    __builtin_prefetch(&d_[e.i]);
+    __builtin_prefetch(&p_[e.i]);
+  });
+  calendar_.for_each_ahead(1, [this](const EventCalendar::Ticket& e) {
+    const Disk& d = d_[e.i];
+    if (d.stamp != e.stamp) return;
+    const Place& p = p_[e.i];
+    const Around cols = cols_[p.cx], rows = rows_[p.cy];
+    for (int r = 0; r < rows.n; ++r) {
+      const int* row = members_.data() + static_cast<ptrdiff_t>(stride_) * rows.v[r];
+      __builtin_prefetch(row + stride_ * cols.v[0]);
+      __builtin_prefetch(row + stride_ * cols.v[cols.n - 1] + stride_ - 1);
+    }
+    if (p.type == kCollision) {
+      __builtin_prefetch(&d_[d.partner]);
+      __builtin_prefetch(&p_[d.partner]);
+    }
+  });
+  calendar_.for_each_front([this](const EventCalendar::Entry& e) {
+    const Place& p = p_[e.i];
+    int* cand = candidates_.data();
+    const int n = gather_around(p.cx, p.cy, cand);
+    for (int k = 0; k < n; ++k) __builtin_prefetch(&d_[cand[k]]);
+  });
+}
+
 void Engine::run(double t_stop, long max_collisions) {
   const bool walls = !cfg_.periodic_x, tc = cfg_.tc > 0;
   if (observer_) {
@@ -344,10 +379,18 @@ void Engine::run(double t_stop, long max_collisions) {
 
 template <bool kWalls, bool kTC, bool kObs>
 void Engine::run_impl(double t_stop, long max_collisions) {
-  const auto valid = [this](const EventCalendar::Entry& e) { return d_[e.i].stamp == e.stamp; };
+  const auto probe = [this](int i, uint32_t stamp, double& t) {
+    t = d_[i].ev_t;
+    return d_[i].stamp == stamp;
+  };
+  long looked = -1;
   while (totals_.collisions < max_collisions) {
     double te;
-    const int i = calendar_.top(te, valid);
+    const int i = calendar_.top(te, probe);
+    if (look_ahead_ && calendar_.current_bucket() != looked) {
+      looked = calendar_.current_bucket();
+      look_ahead();
+    }
     if (i < 0 || te > t_stop) break;
     calendar_.pop();
     ++totals_.events;

@@ -80,6 +80,8 @@ class Engine {
 
   template <bool kWalls, bool kTC, bool kObs>
   void run_impl(double t_stop, long max_collisions);
+  // Prefetches what the events of the next buckets will read (see run_impl).
+  void look_ahead() const;
   template <bool kWalls>
   double boundary_event(int i, uint8_t& type) const;
   // Appends the members of cell c to out[pos...]; returns the new end.
@@ -134,22 +136,24 @@ class Engine {
   double cell_w_, cell_h_;  // cell sizes >= one diameter
   int ncx_, ncy_;
   bool few_images_ = false;  // a periodic direction of fewer than 4 cells
-  // What an event reads of a disk, in one cache line: position at its own time t, velocity, the TC
-  // clock, the counters that invalidate predictions and calendar entries, and its predicted
-  // partner.
+  bool look_ahead_ = false;  // prefetching pays only for engines beyond the caches (4 MiB)
+  // What an event reads of a disk, in one cache line: position at its own time t, velocity, its
+  // scheduled event time, the counters that invalidate predictions and calendar entries, and its
+  // predicted partner.
   struct alignas(64) Disk {
     double x = 0, y = 0, vx = 0, vy = 0, t = 0;
-    double t_last = -std::numeric_limits<double>::infinity();  // last collision (TC model)
-    uint32_t ctr = 0;                                          // velocity changes so far
-    uint32_t stamp = 0;                                        // of its calendar entry
+    double ev_t = std::numeric_limits<double>::infinity();  // scheduled event
+    uint32_t ctr = 0;                                       // velocity changes so far
+    uint32_t stamp = 0;                                     // of its calendar entry
     int32_t partner = -1;      // of the earliest predicted collision (kept across cell crossings)
     uint32_t partner_ctr = 0;  // the partner's ctr at prediction
   };
-  // Where a disk is and what it waits for: read only by its own events.
-  struct Place {
-    double ev_t = std::numeric_limits<double>::infinity();    // scheduled event
-    double coll_t = std::numeric_limits<double>::infinity();  // earliest predicted collision
-    int32_t cx = 0, cy = 0, slot = -1;
+  // Where a disk is and what it waits for: read only by its own events and its collisions.
+  struct alignas(32) Place {
+    double coll_t = std::numeric_limits<double>::infinity();   // earliest predicted collision
+    double t_last = -std::numeric_limits<double>::infinity();  // last collision (TC model)
+    int32_t cx = 0, cy = 0;
+    int16_t slot = -1;
     uint8_t type = kNone;
   };
   std::vector<Disk> d_;

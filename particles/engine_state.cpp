@@ -100,8 +100,8 @@ void Engine::serialize(Archive& a) {
     const Disk& d = d_[i];
     const Place& p = p_[i];
     double* r = &disks[6 * i];
-    r[0] = d.x, r[1] = d.y, r[2] = d.vx, r[3] = d.vy, r[4] = d.t, r[5] = d.t_last;
-    times[2 * i] = p.ev_t, times[2 * i + 1] = p.coll_t;
+    r[0] = d.x, r[1] = d.y, r[2] = d.vx, r[3] = d.vy, r[4] = d.t, r[5] = p.t_last;
+    times[2 * i] = d.ev_t, times[2 * i + 1] = p.coll_t;
     counters[2 * i] = d.ctr, counters[2 * i + 1] = d.partner_ctr;
     place[4 * i] = p.cx, place[4 * i + 1] = p.cy, place[4 * i + 2] = p.slot,
               place[4 * i + 3] = p.type;
@@ -112,10 +112,10 @@ void Engine::serialize(Archive& a) {
     Disk& d = d_[i];
     Place& p = p_[i];
     const double* r = &disks[6 * i];
-    d.x = r[0], d.y = r[1], d.vx = r[2], d.vy = r[3], d.t = r[4], d.t_last = r[5];
-    p.ev_t = times[2 * i], p.coll_t = times[2 * i + 1];
+    d.x = r[0], d.y = r[1], d.vx = r[2], d.vy = r[3], d.t = r[4], p.t_last = r[5];
+    d.ev_t = times[2 * i], p.coll_t = times[2 * i + 1];
     d.ctr = counters[2 * i], d.partner_ctr = counters[2 * i + 1];
-    p.cx = place[4 * i], p.cy = place[4 * i + 1], p.slot = place[4 * i + 2];
+    p.cx = place[4 * i], p.cy = place[4 * i + 1], p.slot = static_cast<int16_t>(place[4 * i + 2]);
     p.type = static_cast<uint8_t>(place[4 * i + 3]);
     d.partner = partners[i];
   }
@@ -136,7 +136,7 @@ void Engine::restore(const std::vector<double>& state) {
   calendar_.reset(static_cast<int>(cfg_.N), now_,
                   EventCalendar::kPerBucket * mean_free_time_ / (3.0 * cfg_.N));
   for (int i = 0; i < cfg_.N; ++i)
-    if (p_[i].type != kNone) calendar_.insert(i, p_[i].ev_t, ++d_[i].stamp);
+    if (p_[i].type != kNone) calendar_.insert(i, d_[i].ev_t, ++d_[i].stamp);
 }
 
 }  // namespace granflux

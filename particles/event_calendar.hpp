@@ -1,9 +1,11 @@
 // Event calendar after Paul (2007): a ring of time buckets over absolute bucket numbers
 // b = floor((t - T0) / width), an unsorted current bucket (the "front", a few events searched with
-// selects; ties go to the lower particle index) and an overflow list beyond the ring. Entries are
-// self-contained (time, particle, stamp) in list nodes, and a replaced event is not unlinked: its
-// entry goes stale (the particle's stamp moved on) and is dropped when it is reached. So an
-// insertion writes one recently freed node, and no event touches another particle's calendar data.
+// selects; ties go to the lower particle index) and an overflow list beyond the ring. A ring bucket
+// owns one cache line of (particle, stamp) tickets, with spill lines linked when it fills, so that
+// an insertion appends to a fixed line and taking a bucket reads one line whose address is known in
+// advance; the event times stay with the particles, and the caller's
+// probe(i, stamp, t) says whether a ticket is still particle i's event and gives its time. A
+// replaced event is not removed: its stamp goes stale and the ticket is dropped when reached.
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -17,7 +19,11 @@ class EventCalendar {
   // Events per bucket the width aims at: the ring then spans most pending events (fewer go to the
   // overflow), and the front stays a handful of entries.
   static constexpr double kPerBucket = 4.0;
-  struct Entry {
+  struct Ticket {
+    int32_t i;
+    uint32_t stamp;
+  };
+  struct Entry {  // in the front and the overflow, with its time
     double t;
     int32_t i;
     uint32_t stamp;
@@ -27,8 +33,8 @@ class EventCalendar {
   void reset(int n, double t0, double width) {
     nb_ = 1;
     while (nb_ < n) nb_ <<= 1;
-    heads_.assign(static_cast<size_t>(nb_), -1);
-    nodes_.clear(), front_.clear(), overflow_.clear();
+    chunks_.assign(static_cast<size_t>(nb_), Chunk{});
+    front_.clear(), overflow_.clear();
     free_ = -1;
     t0_ = t0;
     width_ = std::max(width, 1e-300);
@@ -40,28 +46,28 @@ class EventCalendar {
   // Schedules particle i at time t; the caller's stamp for i has moved on, so any earlier entry is
   // stale.
   void insert(int i, double t, uint32_t stamp) {
-    const Entry e{t, i, stamp};
     ++entries_;
     const long b = bucket_of(t);
     if (b <= current_)
-      front_.push_back(e);
+      front_.push_back({t, i, stamp});
     else if (b < current_ + nb_)
-      push(static_cast<size_t>(b & (nb_ - 1)), e);
+      push(static_cast<size_t>(b & (nb_ - 1)), {i, stamp});
     else
-      overflow_.push_back(e);
+      overflow_.push_back({t, i, stamp});
   }
 
-  // The earliest valid entry (valid(entry) says whether it is still the particle's event): its
-  // particle, or -1 when nothing is pending; t receives its time. pop() then removes it.
-  template <class Valid>
-  int top(double& t, const Valid& valid) {
+  // The earliest valid entry: its particle, or -1 when nothing is pending; t receives its time.
+  // pop() then removes it.
+  template <class Probe>
+  int top(double& t, const Probe& probe) {
     for (;;) {
       int best = -1;
       double tb = 0;
       size_t at = 0;
       for (size_t k = 0; k < front_.size();) {
         const Entry& e = front_[k];
-        if (!valid(e)) {
+        double te;
+        if (!probe(e.i, e.stamp, te)) {
           front_[k] = front_.back();
           front_.pop_back();
           --entries_;
@@ -79,7 +85,7 @@ class EventCalendar {
         return best;
       }
       if (entries_ == 0) return -1;
-      advance_bucket(valid);
+      advance_bucket(probe);
     }
   }
   void pop() {
@@ -89,88 +95,124 @@ class EventCalendar {
     ++popped_;
   }
 
+  // For looking ahead (prefetching): the absolute number of the front bucket, which changes when
+  // the front is refilled; the front's entries; and the tickets of the bucket `ahead` (< ring size)
+  // after the front, stale ones included.
+  long current_bucket() const { return current_; }
+  template <class F>
+  void for_each_front(const F& f) const {
+    for (const Entry& e : front_) f(e);
+  }
+  template <class F>
+  void for_each_ahead(int ahead, const F& f) const {
+    for (int32_t k = static_cast<int32_t>(slot_ahead(ahead)); k >= 0; k = chunks_[k].next)
+      for (int s = 0; s < chunks_[k].count; ++s) f(chunks_[k].tickets[s]);
+  }
+  void prefetch_ahead(int ahead) const { __builtin_prefetch(&chunks_[slot_ahead(ahead)]); }
+
   size_t memory_bytes() const {
-    return heads_.capacity() * sizeof(int32_t) + nodes_.capacity() * sizeof(Node) +
+    return chunks_.capacity() * sizeof(Chunk) +
            (front_.capacity() + overflow_.capacity()) * sizeof(Entry);
   }
 
  private:
-  // An entry in a bucket's singly linked list; freed nodes are reused last-in first-out, so that an
-  // insertion writes a node that is still in cache.
-  struct Node {
-    Entry e;
-    int32_t next;
+  // One cache line of tickets. Chunk b < nb_ is bucket b's own; its next is the newest spill chunk
+  // (beyond nb_), whose next is the one before. Freed spill chunks are reused last-in first-out.
+  static constexpr int kTickets = 7;
+  struct alignas(64) Chunk {
+    int32_t next = -1;
+    int32_t count = 0;
+    Ticket tickets[kTickets];
   };
 
+  size_t slot_ahead(int ahead) const { return static_cast<size_t>((current_ + ahead) & (nb_ - 1)); }
   // Monotone in t, so that a later bucket never holds an earlier event.
   long bucket_of(double t) const {
     const double rel = (t - t0_) / width_;
     return rel < 0 ? -1 : static_cast<long>(std::min(rel, 4e18));
   }
-  void push(size_t b, const Entry& e) {
-    int32_t k = free_;
-    if (k >= 0) {
-      free_ = nodes_[k].next;
-    } else {
-      k = static_cast<int32_t>(nodes_.size());
-      nodes_.emplace_back();
+  void push(size_t b, Ticket e) {
+    Chunk* c = &chunks_[b];
+    if (c->count == kTickets) {  // rare: the bucket's own line is full
+      int32_t k = c->next;
+      if (k < 0 || chunks_[k].count == kTickets) {
+        int32_t fresh = free_;
+        if (fresh >= 0) {
+          free_ = chunks_[fresh].next;
+        } else {
+          fresh = static_cast<int32_t>(chunks_.size());
+          chunks_.emplace_back();
+        }
+        chunks_[fresh].next = k;
+        chunks_[fresh].count = 0;
+        chunks_[b].next = k = fresh;
+      }
+      c = &chunks_[k];
     }
-    nodes_[k] = {e, heads_[b]};
-    heads_[b] = k;
+    c->tickets[c->count++] = e;
   }
-  template <class Valid>
-  void take_bucket(size_t b, const Valid& valid, std::vector<Entry>& out) {
-    for (int32_t k = heads_[b]; k >= 0;) {
-      Node& n = nodes_[k];
-      if (valid(n.e))
-        out.push_back(n.e);
-      else
-        --entries_;
-      const int32_t next = n.next;
-      n.next = free_;
-      free_ = k;
+  // Appends bucket b's valid tickets, with their times, to out and frees its spill chunks.
+  template <class Probe>
+  void take_bucket(size_t b, const Probe& probe, std::vector<Entry>& out) {
+    for (int32_t k = static_cast<int32_t>(b); k >= 0;) {
+      Chunk& c = chunks_[k];
+      for (int s = 0; s < c.count; ++s) {
+        double t;
+        if (probe(c.tickets[s].i, c.tickets[s].stamp, t))
+          out.push_back({t, c.tickets[s].i, c.tickets[s].stamp});
+        else
+          --entries_;
+      }
+      const int32_t next = c.next;
+      c.count = 0;
+      c.next = -1;
+      if (k != static_cast<int32_t>(b)) {
+        c.next = free_;
+        free_ = k;
+      }
       k = next;
     }
-    heads_[b] = -1;
   }
   // Moves to the next bucket and makes it the front. Once per ring the overflow is brought in, and
   // the width is re-fitted (a full rebuild) when the ring saw under half or over twice kPerBucket
   // events per bucket.
-  template <class Valid>
-  void advance_bucket(const Valid& valid) {
+  template <class Probe>
+  void advance_bucket(const Probe& probe) {
     ++current_;
     if ((current_ & (nb_ - 1)) == 0) {
       const double per_bucket = static_cast<double>(popped_) / nb_;
       popped_ = 0;
       if (per_bucket < 0.5 * kPerBucket || per_bucket > 2.0 * kPerBucket)
-        return rebuild(valid, std::clamp(per_bucket, 1e-6, 1e6));
+        return rebuild(probe, std::clamp(per_bucket, 1e-6, 1e6));
       std::vector<Entry> far;
       far.swap(overflow_);
       for (const Entry& e : far) {
         --entries_;
-        if (valid(e)) insert(e.i, e.t, e.stamp);
+        double t;
+        if (probe(e.i, e.stamp, t)) insert(e.i, e.t, e.stamp);
       }
     }
-    take_bucket(static_cast<size_t>(current_ & (nb_ - 1)), valid, front_);
+    take_bucket(static_cast<size_t>(current_ & (nb_ - 1)), probe, front_);
   }
   // All valid entries re-inserted with a width of about kPerBucket events per bucket, from the
   // front.
-  template <class Valid>
-  void rebuild(const Valid& valid, double per_bucket) {
+  template <class Probe>
+  void rebuild(const Probe& probe, double per_bucket) {
     std::vector<Entry> all;
     all.swap(overflow_);
-    for (size_t b = 0; b < heads_.size(); ++b) take_bucket(b, valid, all);
+    for (size_t b = 0; b < static_cast<size_t>(nb_); ++b) take_bucket(b, probe, all);
     const double origin = t0_ + static_cast<double>(current_) * width_;
     const double width = width_ * kPerBucket / per_bucket;
     const int n = nb_;
     reset(n, origin, width);
-    for (const Entry& e : all)
-      if (valid(e)) insert(e.i, e.t, e.stamp);  // bucket 0 and earlier go straight to the front
+    for (const Entry& e : all) {
+      double t;
+      if (probe(e.i, e.stamp, t)) insert(e.i, e.t, e.stamp);  // bucket 0 and earlier: the front
+    }
   }
 
   int nb_ = 1;
-  std::vector<int32_t> heads_;  // per bucket its newest node, or -1
-  std::vector<Node> nodes_;
+  std::vector<Chunk> chunks_;  // the nb_ buckets' own, then spill chunks
   int32_t free_ = -1;
   std::vector<Entry> front_, overflow_;
   double t0_ = 0.0, width_ = 1.0;

@@ -37,9 +37,14 @@ void agree(int n, long events, int touch, double width, Delay delay, uint64_t se
   EventCalendar cal;
   cal.reset(n, 0.0, width);
   std::vector<uint32_t> stamp(n, 0);
+  std::vector<double> when(n, 0.0);  // the calendar keeps no times of its own
   Reference ref(n);
-  auto valid = [&](const EventCalendar::Entry& e) { return stamp[e.i] == e.stamp; };
+  auto probe = [&](int i, uint32_t s, double& t) {
+    t = when[i];
+    return stamp[i] == s;
+  };
   auto schedule = [&](int i, double t) {
+    when[i] = t;
     cal.insert(i, t, ++stamp[i]);
     ref.set(i, t);
   };
@@ -48,7 +53,7 @@ void agree(int n, long events, int touch, double width, Delay delay, uint64_t se
   double now = 0.0;
   for (long k = 0; k < events; ++k) {
     double t;
-    const int i = cal.top(t, valid);
+    const int i = cal.top(t, probe);
     ASSERT_FALSE(ref.order.empty());
     const auto [t_ref, i_ref] = *ref.order.begin();
     ASSERT_EQ(i, i_ref) << "event " << k;
@@ -91,7 +96,12 @@ TEST(EventCalendar, EmptyAfterAllRemoved) {
   for (int i = 0; i < 4; ++i) cal.insert(i, 1.0 + i, ++stamp[i]);
   for (int i = 0; i < 4; ++i) ++stamp[i];  // every entry stale
   double t;
-  EXPECT_EQ(cal.top(t, [&](const EventCalendar::Entry& e) { return stamp[e.i] == e.stamp; }), -1);
+  EXPECT_EQ(cal.top(t,
+                    [&](int i, uint32_t s, double& when) {
+                      when = 1.0 + i;
+                      return stamp[i] == s;
+                    }),
+            -1);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
-// Event-driven engine: conservation laws, the exact sawtooth identity, the hard-disk equation of state,
-// reproducibility, and the inelastic-collapse guard.
+// Event-driven engine: conservation laws, the exact sawtooth identity, the hard-disk equation of
+// state, reproducibility, and the inelastic-collapse guard.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -22,7 +22,9 @@ EngineConfig box(long N, double Lx, double Ly, double alpha, bool periodic) {
   return c;
 }
 // Henderson's equation of state for elastic disks, written here independently of the code base.
-double henderson_Z(double phi) { return 1.0 + 2.0 * phi * (1.0 - 7.0 * phi / 16.0) / ((1.0 - phi) * (1.0 - phi)); }
+double henderson_Z(double phi) {
+  return 1.0 + 2.0 * phi * (1.0 - 7.0 * phi / 16.0) / ((1.0 - phi) * (1.0 - phi));
+}
 }  // namespace
 
 TEST(SawtoothWall, EnergyGainIsHalfDriveTimesMomentum) {
@@ -53,6 +55,24 @@ TEST(Engine, ElasticWallsConserveEnergyOverAMillionCollisions) {
   EXPECT_GE(e.min_distance(), 1.0 - 1e-9);
 }
 
+// 40000 disks take more than 4 MiB, so the event loop prefetches buckets ahead; the dynamics must
+// stay exact (energy, no overlap under --check) and a restored run must continue bit for bit.
+TEST(Engine, LargeEngineWithLookAheadStaysExact) {
+  EngineConfig c = box(40000, 200, 400, 1.0, true);  // phi = 0.39
+  c.check = true;
+  Engine a(c);
+  ASSERT_GT(a.memory_bytes(), size_t{4} << 20);
+  a.run(std::numeric_limits<double>::infinity(), 100000);
+  const std::vector<double> saved = a.state();
+  a.run(std::numeric_limits<double>::infinity(), 200000);
+  const double E0 = a.initial_kinetic_energy();
+  EXPECT_NEAR(a.recomputed_kinetic_energy(), E0, 1e-10 * E0);
+  Engine b(c);
+  b.restore(saved);
+  b.run(std::numeric_limits<double>::infinity(), 200000);
+  EXPECT_EQ(a.state(), b.state());
+}
+
 TEST(Engine, PeriodicBoxConservesMomentum) {
   EngineConfig c = box(300, 30, 30, 1.0, true);
   Engine e(c);
@@ -75,10 +95,10 @@ TEST(Engine, CheckModeFindsNoOverlap) {
   EXPECT_GE(e.min_distance(), 1.0 - 1e-9);
 }
 
-// Boxes of fewer than four cells across a periodic direction (narrow channels, tiny boxes, and dilute
-// gases whose wide cells leave three rows, as in Fig. 4 at Lx = 1000): a pair can meet through an
-// image other than the nearest at prediction time. No overlap may ever appear, and an elastic box
-// keeps its energy.
+// Boxes of fewer than four cells across a periodic direction (narrow channels, tiny boxes, and
+// dilute gases whose wide cells leave three rows, as in Fig. 4 at Lx = 1000): a pair can meet
+// through an image other than the nearest at prediction time. No overlap may ever appear, and an
+// elastic box keeps its energy.
 struct NarrowBox {
   long N;
   double Lx, Ly, alpha;
@@ -117,8 +137,10 @@ TEST(Engine, EnergyBookkeepingClosesToRoundOff) {
   Engine e(c);
   e.run(std::numeric_limits<double>::infinity(), 300000);
   const auto& t = e.totals();
-  const double balance = e.initial_kinetic_energy() + t.wall_energy[0] + t.wall_energy[1] - t.collision_loss;
-  EXPECT_NEAR(e.recomputed_kinetic_energy(), balance, 1e-11 * (t.collision_loss + e.initial_kinetic_energy()));
+  const double balance =
+      e.initial_kinetic_energy() + t.wall_energy[0] + t.wall_energy[1] - t.collision_loss;
+  EXPECT_NEAR(e.recomputed_kinetic_energy(), balance,
+              1e-11 * (t.collision_loss + e.initial_kinetic_energy()));
   // The exact sawtooth identity summed over the run: energy in = (v_drive/2) momentum transferred.
   EXPECT_NEAR(t.wall_energy[0], 0.5 * 0.19 * t.wall_momentum[0], 1e-10 * t.wall_energy[0]);
 }
@@ -176,14 +198,16 @@ TEST_P(EquationOfState, VirialPressureMatchesHenderson) {
     e.run(std::numeric_limits<double>::infinity(), t0.collisions + 100 * N);
     const auto& t1 = e.totals();
     const double dt = e.time() - time0;
-    const double NT = (t1.kinetic_time_integral - t0.kinetic_time_integral) / dt;  // N T, time-averaged
+    const double NT =
+        (t1.kinetic_time_integral - t0.kinetic_time_integral) / dt;  // N T, time-averaged
     Z.push_back(1.0 + (t1.virial - t0.virial) / (2.0 * dt * NT));
   }
   double mean = 0, var = 0;
   for (double z : Z) mean += z / blocks;
   for (double z : Z) var += (z - mean) * (z - mean) / (blocks - 1);
   const double err = std::sqrt(var / blocks), expect = henderson_Z(phi);
-  std::printf("phi = %.2f: Z = %.5f +- %.5f, Henderson %.5f (z = %.2f)\n", phi, mean, err, expect, (mean - expect) / err);
+  std::printf("phi = %.2f: Z = %.5f +- %.5f, Henderson %.5f (z = %.2f)\n", phi, mean, err, expect,
+              (mean - expect) / err);
   // Henderson itself is accurate to 0.2 % in Z up to phi = 0.4 and 0.5 % at 0.5 (DESIGN.md §6).
   const double model_error = (phi <= 0.4 ? 0.002 : 0.005) * expect;
   EXPECT_LT(std::abs(mean - expect), 4 * err + model_error);
@@ -202,7 +226,9 @@ TEST(Engine, CoolingWithoutInputStopsWithAMessage) {
     FAIL() << "ran 1e8 collisions";
   } catch (const ComputeError& err) {
     const std::string m = err.what();
-    EXPECT_TRUE(m.find("cooled") != std::string::npos || m.find("time resolution") != std::string::npos) << m;
+    EXPECT_TRUE(m.find("cooled") != std::string::npos ||
+                m.find("time resolution") != std::string::npos)
+        << m;
   }
 }
 
