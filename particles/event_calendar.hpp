@@ -33,8 +33,8 @@ class EventCalendar {
   void reset(int n, double t0, double width) {
     nb_ = 1;
     while (nb_ < n) nb_ <<= 1;
-    chunks_.assign(static_cast<size_t>(nb_), Chunk{});
-    front_.clear(), overflow_.clear();
+    own_.assign(static_cast<size_t>(nb_), Chunk{});
+    spill_.clear(), front_.clear(), overflow_.clear();
     free_ = -1;
     t0_ = t0;
     width_ = std::max(width, 1e-300);
@@ -105,19 +105,23 @@ class EventCalendar {
   }
   template <class F>
   void for_each_ahead(int ahead, const F& f) const {
-    for (int32_t k = static_cast<int32_t>(slot_ahead(ahead)); k >= 0; k = chunks_[k].next)
-      for (int s = 0; s < chunks_[k].count; ++s) f(chunks_[k].tickets[s]);
+    const Chunk* c = &own_[slot_ahead(ahead)];
+    for (;;) {
+      for (int s = 0; s < c->count; ++s) f(c->tickets[s]);
+      if (c->next < 0) return;
+      c = &spill_[static_cast<size_t>(c->next)];
+    }
   }
-  void prefetch_ahead(int ahead) const { __builtin_prefetch(&chunks_[slot_ahead(ahead)]); }
+  void prefetch_ahead(int ahead) const { __builtin_prefetch(&own_[slot_ahead(ahead)]); }
 
   size_t memory_bytes() const {
-    return chunks_.capacity() * sizeof(Chunk) +
+    return (own_.capacity() + spill_.capacity()) * sizeof(Chunk) +
            (front_.capacity() + overflow_.capacity()) * sizeof(Entry);
   }
 
  private:
-  // One cache line of tickets. Chunk b < nb_ is bucket b's own; its next is the newest spill chunk
-  // (beyond nb_), whose next is the one before. Freed spill chunks are reused last-in first-out.
+  // One cache line of tickets. Bucket b owns own_[b]; its next is the newest spill chunk (in
+  // spill_), whose next is the one before. Freed spill chunks are reused last-in first-out.
   static constexpr int kTickets = 7;
   struct alignas(64) Chunk {
     int32_t next = -1;
@@ -132,45 +136,42 @@ class EventCalendar {
     return rel < 0 ? -1 : static_cast<long>(std::min(rel, 4e18));
   }
   void push(size_t b, Ticket e) {
-    Chunk* c = &chunks_[b];
+    Chunk* c = &own_[b];
     if (c->count == kTickets) {  // rare: the bucket's own line is full
       int32_t k = c->next;
-      if (k < 0 || chunks_[k].count == kTickets) {
+      if (k < 0 || spill_[static_cast<size_t>(k)].count == kTickets) {
         int32_t fresh = free_;
         if (fresh >= 0) {
-          free_ = chunks_[fresh].next;
+          free_ = spill_[static_cast<size_t>(fresh)].next;
         } else {
-          fresh = static_cast<int32_t>(chunks_.size());
-          chunks_.emplace_back();
+          fresh = static_cast<int32_t>(spill_.size());
+          spill_.emplace_back();
         }
-        chunks_[fresh].next = k;
-        chunks_[fresh].count = 0;
-        chunks_[b].next = k = fresh;
+        spill_[static_cast<size_t>(fresh)] = Chunk{k, 0, {}};
+        own_[b].next = k = fresh;
       }
-      c = &chunks_[k];
+      c = &spill_[static_cast<size_t>(k)];
     }
     c->tickets[c->count++] = e;
   }
   // Appends bucket b's valid tickets, with their times, to out and frees its spill chunks.
   template <class Probe>
   void take_bucket(size_t b, const Probe& probe, std::vector<Entry>& out) {
-    for (int32_t k = static_cast<int32_t>(b); k >= 0;) {
-      Chunk& c = chunks_[k];
-      for (int s = 0; s < c.count; ++s) {
+    Chunk* c = &own_[b];
+    for (;;) {
+      for (int s = 0; s < c->count; ++s) {
         double t;
-        if (probe(c.tickets[s].i, c.tickets[s].stamp, t))
-          out.push_back({t, c.tickets[s].i, c.tickets[s].stamp});
+        if (probe(c->tickets[s].i, c->tickets[s].stamp, t))
+          out.push_back({t, c->tickets[s].i, c->tickets[s].stamp});
         else
           --entries_;
       }
-      const int32_t next = c.next;
-      c.count = 0;
-      c.next = -1;
-      if (k != static_cast<int32_t>(b)) {
-        c.next = free_;
-        free_ = k;
-      }
-      k = next;
+      const int32_t next = c->next;
+      c->count = 0;
+      c->next = c == &own_[b] ? -1 : free_;
+      if (c != &own_[b]) free_ = static_cast<int32_t>(c - spill_.data());
+      if (next < 0) return;
+      c = &spill_[static_cast<size_t>(next)];
     }
   }
   // Moves to the next bucket and makes it the front. Once per ring the overflow is brought in, and
@@ -212,7 +213,7 @@ class EventCalendar {
   }
 
   int nb_ = 1;
-  std::vector<Chunk> chunks_;  // the nb_ buckets' own, then spill chunks
+  std::vector<Chunk> own_, spill_;
   int32_t free_ = -1;
   std::vector<Entry> front_, overflow_;
   double t0_ = 0.0, width_ = 1.0;
