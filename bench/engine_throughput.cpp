@@ -3,13 +3,15 @@
 // periodic box; then what each optional effect costs (TC, a thermal wall, a short diagnostics
 // interval). The box keeps the Fig. 2 width Lx = 20 and grows in y, so that every N simulates the
 // same state (a box grown in both directions changes the physics: long boxes cluster) and the
-// scaling is the engine's.
+// scaling is the engine's. Last, the look-ahead prefetch against none at N = 65536, and with
+// --large also at N = 524288 (100 MB, memory-bound; the warm-up takes about a minute).
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <limits>
 #include <memory>
@@ -147,7 +149,27 @@ void scaling(bool periodic) {
   }
 }
 
-int main() {
+// The same engine with and without the look-ahead prefetch, interleaved rounds, medians.
+void look_ahead_cost(long N, int rounds) {
+  std::vector<Case> cases;
+  for (bool on : {false, true}) {
+    cases.emplace_back(scene(N, false), 0.0, Observe::None);
+    cases.back().e->set_look_ahead(on);
+  }
+  const std::vector<double> t = medians(cases, rounds, std::max(1000000L, 4 * N));
+  fmt::print("  N = {:<7} ({:4.0f} MB)  none {:7.1f}  look-ahead {:7.1f} ns/collision ({:+.1f} %)\n",
+             N, static_cast<double>(cases[0].e->memory_bytes()) / 1e6, t[0], t[1],
+             100 * (t[1] / t[0] - 1));
+  std::fflush(stdout);
+}
+
+int main(int argc, char** argv) {
+  const bool large = argc > 1 && std::strcmp(argv[1], "--large") == 0;
+  if (argc > 1 && !large) {
+    std::fprintf(stderr, "bench_engine_throughput: unknown argument '%s' (allowed: --large)\n",
+                 argv[1]);
+    return 2;
+  }
   fmt::print("{:<10} {:>6} {:>10} {:>10} {:>9} {:>9} {:>8} {:>8} {:>8} {:>6} {:>6}\n", "boundary",
              "N", "coll/s", "coll/s", "ns/coll", "ns/event", "cost", "cost", "events", "stale",
              "bytes");
@@ -158,6 +180,9 @@ int main() {
   fmt::print(
       "random-access latency now: {:.1f} ns over 1 MB, {:.1f} ns over 4 MB, {:.1f} ns over 16 MB\n",
       chase_ns(1 << 20), chase_ns(4 << 20), chase_ns(16 << 20));
+  fmt::print("\nlook-ahead prefetch, sawtooth, median of interleaved rounds:\n");
+  look_ahead_cost(65536, 7);
+  if (large) look_ahead_cost(524288, 3);
   // Optional effects and observers at N = 4096 between sawtooth walls, same seed, interleaved
   // rounds.
   const long N = 4096, n = 1000000;

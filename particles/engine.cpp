@@ -333,7 +333,7 @@ void Engine::cross(int i, EventType type) {
 // ahead the disks named on it, one ahead their partners and the cells around them, and for the
 // front the disks in those cells. It costs some 15 % more instructions, so smaller engines (whose
 // data stay in cache) skip it.
-void Engine::look_ahead() const {
+void Engine::prefetch_ahead() const {
   calendar_.prefetch_ahead(3);
   calendar_.for_each_ahead(2, [this](const EventCalendar::Ticket& e) {
     __builtin_prefetch(&d_[e.i]);
@@ -389,7 +389,7 @@ void Engine::run_impl(double t_stop, long max_collisions) {
     const int i = calendar_.top(te, probe);
     if (look_ahead_ && calendar_.current_bucket() != looked) {
       looked = calendar_.current_bucket();
-      look_ahead();
+      prefetch_ahead();
     }
     if (i < 0 || te > t_stop) break;
     calendar_.pop();

@@ -50,6 +50,10 @@ class Engine {
   // Attaches an observer (or detaches with nullptr) between runs; without one the event loop has no
   // observer code at all. Observing never changes the dynamics.
   void set_observer(Observer* o) { observer_ = o; }
+  // Prefetching buckets ahead (see look_ahead()) is on by itself for engines beyond 4 MiB; this
+  // overrides the choice, for benchmarks and tests. It never changes the dynamics.
+  void set_look_ahead(bool on) { look_ahead_ = on; }
+  bool look_ahead() const { return look_ahead_; }
 
   double time() const { return now_; }
   long size() const { return cfg_.N; }
@@ -81,7 +85,7 @@ class Engine {
   template <bool kWalls, bool kTC, bool kObs>
   void run_impl(double t_stop, long max_collisions);
   // Prefetches what the events of the next buckets will read (see run_impl).
-  void look_ahead() const;
+  void prefetch_ahead() const;
   template <bool kWalls>
   double boundary_event(int i, uint8_t& type) const;
   // Appends the members of cell c to out[pos...]; returns the new end.

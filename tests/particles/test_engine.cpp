@@ -62,6 +62,7 @@ TEST(Engine, LargeEngineWithLookAheadStaysExact) {
   c.check = true;
   Engine a(c);
   ASSERT_GT(a.memory_bytes(), size_t{4} << 20);
+  ASSERT_TRUE(a.look_ahead());
   a.run(std::numeric_limits<double>::infinity(), 100000);
   const std::vector<double> saved = a.state();
   a.run(std::numeric_limits<double>::infinity(), 200000);
@@ -71,6 +72,20 @@ TEST(Engine, LargeEngineWithLookAheadStaysExact) {
   b.restore(saved);
   b.run(std::numeric_limits<double>::infinity(), 200000);
   EXPECT_EQ(a.state(), b.state());
+}
+
+TEST(Engine, LookAheadChangesNoBit) {
+  for (bool periodic : {false, true}) {
+    EngineConfig c = box(256, 20, 25, periodic ? 1.0 : 0.9, periodic);
+    c.left = c.right = {WallLawKind::Sawtooth, 0.19, 0.0};
+    c.tc = 1e-5;
+    Engine a(c), b(c);
+    ASSERT_FALSE(a.look_ahead());  // 256 disks stay in cache
+    b.set_look_ahead(true);
+    a.run(std::numeric_limits<double>::infinity(), 300000);
+    b.run(std::numeric_limits<double>::infinity(), 300000);
+    EXPECT_EQ(a.state(), b.state());
+  }
 }
 
 TEST(Engine, PeriodicBoxConservesMomentum) {
