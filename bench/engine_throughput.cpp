@@ -157,9 +157,9 @@ void look_ahead_cost(long N, int rounds) {
     cases.back().e->set_look_ahead(on);
   }
   const std::vector<double> t = medians(cases, rounds, std::max(1000000L, 4 * N));
-  fmt::print("  N = {:<7} ({:4.0f} MB)  none {:7.1f}  look-ahead {:7.1f} ns/collision ({:+.1f} %)\n",
-             N, static_cast<double>(cases[0].e->memory_bytes()) / 1e6, t[0], t[1],
-             100 * (t[1] / t[0] - 1));
+  fmt::print(
+      "  N = {:<7} ({:4.0f} MB)  none {:7.1f}  look-ahead {:7.1f} ns/collision ({:+.1f} %)\n", N,
+      static_cast<double>(cases[0].e->memory_bytes()) / 1e6, t[0], t[1], 100 * (t[1] / t[0] - 1));
   std::fflush(stdout);
 }
 
@@ -170,6 +170,14 @@ int main(int argc, char** argv) {
                  argv[1]);
     return 2;
   }
+  // The probe before and after the table brackets what the host left this process meanwhile.
+  const auto probe = [](const char* when) {
+    fmt::print(
+        "random-access latency {}: {:.1f} ns over 1 MB, {:.1f} ns over 4 MB, {:.1f} ns over "
+        "16 MB\n",
+        when, chase_ns(1 << 20), chase_ns(4 << 20), chase_ns(16 << 20));
+  };
+  probe("before");
   fmt::print("{:<10} {:>6} {:>10} {:>10} {:>9} {:>9} {:>8} {:>8} {:>8} {:>6} {:>6}\n", "boundary",
              "N", "coll/s", "coll/s", "ns/coll", "ns/event", "cost", "cost", "events", "stale",
              "bytes");
@@ -177,9 +185,7 @@ int main(int argc, char** argv) {
              "best", "median", "best", "best", "best", "median", "/coll", "/coll", "/disk");
   scaling(false);
   scaling(true);
-  fmt::print(
-      "random-access latency now: {:.1f} ns over 1 MB, {:.1f} ns over 4 MB, {:.1f} ns over 16 MB\n",
-      chase_ns(1 << 20), chase_ns(4 << 20), chase_ns(16 << 20));
+  probe("after");
   fmt::print("\nlook-ahead prefetch, sawtooth, median of interleaved rounds:\n");
   look_ahead_cost(65536, 7);
   if (large) look_ahead_cost(524288, 3);
