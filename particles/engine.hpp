@@ -50,7 +50,7 @@ class Engine {
   // Attaches an observer (or detaches with nullptr) between runs; without one the event loop has no
   // observer code at all. Observing never changes the dynamics.
   void set_observer(Observer* o) { observer_ = o; }
-  // Prefetching buckets ahead (see look_ahead()) is on by itself for engines beyond 4 MiB; this
+  // Prefetching buckets ahead (see prefetch_ahead()) is on by itself for engines beyond 4 MiB; this
   // overrides the choice, for benchmarks and tests. It never changes the dynamics.
   void set_look_ahead(bool on) { look_ahead_ = on; }
   bool look_ahead() const { return look_ahead_; }
