@@ -44,18 +44,28 @@ Engine::Engine(const EngineConfig& cfg) : cfg_(cfg), rng_(cfg.seed) {
   };
   ncx_ = cells_along(cfg.Lx, cfg.periodic_x);
   ncy_ = cells_along(cfg.Ly, true);
+  if (ncy_ > 32767)
+    throw InputError(fmt::format("simulation: system.Ly = {} gives {} cell rows; at most 32767 are "
+                                 "supported (shorten Ly or lower the density less)",
+                                 cfg.Ly, ncy_));
   // Narrower boxes (fewer than 4 cells of one diameter) test every pair at all three images.
   few_images_ = ncy_ < 4 || (cfg.periodic_x && ncx_ < 4);
   cell_w_ = cfg.Lx / ncx_;
   cell_h_ = cfg.Ly / ncy_;
   const size_t n = static_cast<size_t>(cfg.N);
-  d_.assign(n, Disk{}), p_.assign(n, Place{});
+  d_.assign(n, Disk{});
+  if (cfg.tc > 0) t_last_.assign(n, -std::numeric_limits<double>::infinity());
+  t_seen_.assign(n, 0.0);
   // Cell members in fixed slots. At most 4 centres at distance >= 1 fit in a square of side <
   // sqrt(2) (5 need side sqrt(2)), so dense grids take 4 slots; larger cells at most 1.155 (w +
   // 1)(h + 1) (hexagonal packing of the disks in the cell grown by a radius).
   const bool small_cells = cell_w_ < std::sqrt(2.0) && cell_h_ < std::sqrt(2.0);
   const double most = 1.155 * (cell_w_ + 1) * (cell_h_ + 1);
   stride_ = small_cells ? 4 : 4 * (static_cast<int>(most) / 4 + 1);
+  if (stride_ >= kNoSlot)
+    throw InputError(fmt::format("simulation: cells of {:.3g} x {:.3g} diameters would hold up to {} "
+                                 "disks (at most 252); use a box with more cells",
+                                 cell_w_, cell_h_, stride_));
   candidates_.assign(9 * static_cast<size_t>(stride_) + 4, -1);
   meetings_.resize(candidates_.size());
   members_.assign(static_cast<size_t>(ncx_) * ncy_ * stride_, -1);
@@ -110,10 +120,11 @@ void Engine::wrap_x(double& dx) const {
 template <bool kWalls>
 double Engine::boundary_event(int i, uint8_t& type) const {
   constexpr double inf = std::numeric_limits<double>::infinity();
-  const double x = d_[i].x, y = d_[i].y, vx = d_[i].vx, vy = d_[i].vy;
+  const Disk& d = d_[i];
+  const double s = since_epoch(), vx = d.vx, vy = d.vy, x = d.x + vx * s, y = d.y + vy * s;
   const bool right = vx > 0, up = vy > 0;
-  const int cx = p_[i].cx;
-  const double left_edge = -cfg_.Lx / 2 + cx * cell_w_, bottom = p_[i].cy * cell_h_;
+  const int cx = d.cx;
+  const double left_edge = -cfg_.Lx / 2 + cx * cell_w_, bottom = d.cy * cell_h_;
   double ex = right ? left_edge + cell_w_ : left_edge;
   uint8_t xtype = kCellX;
   if constexpr (kWalls) {
@@ -143,13 +154,13 @@ inline double contact_delay(double b, double c, double disc) {
 template <bool kWalls>
 void Engine::scan(int i, const int* cand, int count, double& best, int& partner) const {
   if (few_images_) return scan_images(i, cand, count, best, partner);
-  const double x = d_[i].x, y = d_[i].y, vx = d_[i].vx, vy = d_[i].vy;
+  const double s = since_epoch(), vx = d_[i].vx, vy = d_[i].vy;
+  const double x = d_[i].x + vx * s, y = d_[i].y + vy * s;
   Meeting* meet = meetings_.data();
   int hits = 0;
-  for (int s = 0; s < count; ++s) {
-    const int j = cand[s];
-    const double dtj = now_ - d_[j].t;
-    double rx = x - (d_[j].x + d_[j].vx * dtj), ry = y - (d_[j].y + d_[j].vy * dtj);
+  for (int k = 0; k < count; ++k) {
+    const int j = cand[k];
+    double rx = x - (d_[j].x + d_[j].vx * s), ry = y - (d_[j].y + d_[j].vy * s);
     if constexpr (!kWalls) wrap_x(rx);
     wrap_y(ry);
     const double ux = vx - d_[j].vx, uy = vy - d_[j].vy;
@@ -172,13 +183,13 @@ void Engine::scan(int i, const int* cand, int count, double& best, int& partner)
 // at prediction time (or through two), so each candidate is tried at the shifts -L, 0, +L of every
 // periodic direction. At contact the meeting image is the nearest (L > 2), as collide() assumes.
 void Engine::scan_images(int i, const int* cand, int count, double& best, int& partner) const {
-  const double x = d_[i].x, y = d_[i].y, vx = d_[i].vx, vy = d_[i].vy;
+  const double s = since_epoch(), vx = d_[i].vx, vy = d_[i].vy;
+  const double x = d_[i].x + vx * s, y = d_[i].y + vy * s;
   const int nsx = cfg_.periodic_x ? 3 : 1;
-  for (int s = 0; s < count; ++s) {
-    const int j = cand[s];
+  for (int k = 0; k < count; ++k) {
+    const int j = cand[k];
     if (j == i) continue;
-    const double dtj = now_ - d_[j].t;
-    const double rx0 = x - (d_[j].x + d_[j].vx * dtj), ry0 = y - (d_[j].y + d_[j].vy * dtj);
+    const double rx0 = x - (d_[j].x + d_[j].vx * s), ry0 = y - (d_[j].y + d_[j].vy * s);
     const double ux = vx - d_[j].vx, uy = vy - d_[j].vy, u2 = ux * ux + uy * uy;
     for (int kx = 0; kx < nsx; ++kx)
       for (int ky = 0; ky < 3; ++ky) {
@@ -197,15 +208,13 @@ void Engine::scan_images(int i, const int* cand, int count, double& best, int& p
 void Engine::commit_event(int i, double t_boundary, uint8_t boundary_type, double t_coll,
                           int partner) {
   Disk& d = d_[i];
-  Place& p = p_[i];
-  p.coll_t = t_coll;
   d.partner = partner;
   if (partner >= 0) d.partner_ctr = d_[partner].ctr;
   const bool collision = partner >= 0 && t_coll < t_boundary;
-  p.type = collision ? static_cast<uint8_t>(kCollision) : boundary_type;
+  d.type = collision ? static_cast<uint8_t>(kCollision) : boundary_type;
   d.ev_t = collision ? t_coll : t_boundary;
   ++d.stamp;  // any earlier calendar entry of i is stale from here on
-  if (p.type != kNone) calendar_.insert(i, d.ev_t, d.stamp);
+  if (d.type != kNone) calendar_.insert(i, d.ev_t, d.stamp);
 }
 
 template <bool kWalls>
@@ -215,13 +224,13 @@ void Engine::schedule(int i) {
   double tc = kInf;
   int partner = -1;
   int* cand = candidates_.data();
-  scan<kWalls>(i, cand, gather_around(p_[i].cx, p_[i].cy, cand), tc, partner);
+  scan<kWalls>(i, cand, gather_around(d_[i].cx, d_[i].cy, cand), tc, partner);
   commit_event(i, tb, type, tc, partner);
 }
 
 // After a cell crossing the trajectory is unchanged: the collision found before still holds if its
-// partner has not changed course, and only the three cells that came into the neighbourhood are
-// new.
+// partner has not changed course (its time is found again from that one pair), and only the three
+// cells that came into the neighbourhood are new.
 template <bool kWalls>
 void Engine::schedule_after_crossing(int i, uint8_t type, int step) {
   // On narrow grids the leading cells may already be neighbours: predict afresh.
@@ -230,13 +239,14 @@ void Engine::schedule_after_crossing(int i, uint8_t type, int step) {
   if (partner0 >= 0 && d_[partner0].ctr != d_[i].partner_ctr) return schedule<kWalls>(i);
   uint8_t btype;
   const double tb = boundary_event<kWalls>(i, btype);
-  double tc = p_[i].coll_t;
-  int partner = partner0;
+  double tc = kInf;
+  int partner = -1;
+  if (partner0 >= 0) scan<kWalls>(i, &partner0, 1, tc, partner);
   // The leading column (x crossing) or row (y crossing) of the new neighbourhood; none beyond a
   // wall.
   int* cand = candidates_.data();
   int count = 0;
-  const Place& p = p_[i];
+  const Disk& p = d_[i];
   if (type == kCellX) {
     int ux = p.cx + step;
     if (ux < 0 || ux >= ncx_) ux = kWalls ? -1 : (ux + ncx_) % ncx_;
@@ -253,38 +263,41 @@ void Engine::schedule_after_crossing(int i, uint8_t type, int step) {
 
 template <bool kWalls, bool kTC, bool kObs>
 void Engine::collide(int i, int j) {
-  double rx = d_[i].x - d_[j].x, ry = d_[i].y - d_[j].y;
+  const double s = since_epoch();
+  Disk &a = d_[i], &b = d_[j];
+  const double xi = a.x + a.vx * s;
+  double rx = xi - (b.x + b.vx * s), ry = (a.y + a.vy * s) - (b.y + b.vy * s);
   if constexpr (!kWalls) wrap_x(rx);
   wrap_y(ry);
   const double d = std::sqrt(rx * rx + ry * ry), nx = rx / d, ny = ry / d;
-  const double gn = (d_[i].vx - d_[j].vx) * nx + (d_[i].vy - d_[j].vy) * ny;
+  const double gn = (a.vx - b.vx) * nx + (a.vy - b.vy) * ny;
   double alpha = cfg_.alpha;
   if constexpr (kTC) {
-    if (now_ - p_[i].t_last < cfg_.tc || now_ - p_[j].t_last < cfg_.tc) {
+    if (now_ - t_last_[i] < cfg_.tc || now_ - t_last_[j] < cfg_.tc) {
       alpha = 1.0;
       ++totals_.elastic_tc_collisions;
     }
-    p_[i].t_last = p_[j].t_last = now_;
+    t_last_[i] = t_last_[j] = now_;
   }
   const double dv = 0.5 * (1.0 + alpha) * gn;
   const double loss = 0.25 * (1.0 - alpha * alpha) * gn * gn;
   if constexpr (kObs) {
     CollisionRecord c;
-    c.xi = d_[i].x;
+    c.xi = xi;
     c.rx = rx;
-    c.xj = d_[i].x - rx;
+    c.xj = xi - rx;
     // dE_i - dE_j = -dv n.(v_i + v_j), from the pre-collision velocities.
-    c.half_dE_difference = -0.5 * dv * ((d_[i].vx + d_[j].vx) * nx + (d_[i].vy + d_[j].vy) * ny);
+    c.half_dE_difference = -0.5 * dv * ((a.vx + b.vx) * nx + (a.vy + b.vy) * ny);
     c.half_dE_sum = -0.5 * loss;
     c.dpx_i = -dv * nx;
     observer_->collision(c);
   }
-  vxx_ -= d_[i].vx * d_[i].vx + d_[j].vx * d_[j].vx;
-  d_[i].vx -= dv * nx;
-  d_[i].vy -= dv * ny;
-  d_[j].vx += dv * nx;
-  d_[j].vy += dv * ny;
-  vxx_ += d_[i].vx * d_[i].vx + d_[j].vx * d_[j].vx;
+  // A velocity change at time now moves the stored epoch position by -dv s, the flight undone.
+  const double dvx = dv * nx, dvy = dv * ny;
+  vxx_ -= a.vx * a.vx + b.vx * b.vx;
+  a.vx -= dvx, a.vy -= dvy, a.x += dvx * s, a.y += dvy * s;
+  b.vx += dvx, b.vy += dvy, b.x -= dvx * s, b.y -= dvy * s;
+  vxx_ += a.vx * a.vx + b.vx * b.vx;
   kinetic_ -= loss;
   totals_.collision_loss += loss;
   totals_.virial += -dv * d;
@@ -293,36 +306,41 @@ void Engine::collide(int i, int j) {
 }
 
 void Engine::wall(int i, int side) {
-  d_[i].x = side == 0 ? x_lo_ : x_hi_;
-  const double vx0 = d_[i].vx, e0 = 0.5 * (d_[i].vx * d_[i].vx + d_[i].vy * d_[i].vy);
-  (side == 0 ? cfg_.left : cfg_.right).apply(side == 0 ? 1.0 : -1.0, d_[i].vx, d_[i].vy, rng_);
-  const double de = 0.5 * (d_[i].vx * d_[i].vx + d_[i].vy * d_[i].vy) - e0;
-  vxx_ += d_[i].vx * d_[i].vx - vx0 * vx0;
+  Disk& d = d_[i];
+  const double s = since_epoch();
+  const double vx0 = d.vx, vy0 = d.vy, e0 = 0.5 * (d.vx * d.vx + d.vy * d.vy);
+  (side == 0 ? cfg_.left : cfg_.right).apply(side == 0 ? 1.0 : -1.0, d.vx, d.vy, rng_);
+  d.x = (side == 0 ? x_lo_ : x_hi_) - d.vx * s;  // at the wall now
+  d.y += (vy0 - d.vy) * s;
+  const double de = 0.5 * (d.vx * d.vx + d.vy * d.vy) - e0;
+  vxx_ += d.vx * d.vx - vx0 * vx0;
   kinetic_ += de;
   totals_.wall_energy[side] += de;
-  totals_.wall_momentum[side] += std::abs(d_[i].vx - vx0);
+  totals_.wall_momentum[side] += std::abs(d.vx - vx0);
   ++totals_.wall_hits[side];
 }
 
 template <bool kWalls>
 void Engine::cross(int i, EventType type) {
   remove_from_cell(i);
-  Place& p = p_[i];
+  Disk& p = d_[i];
+  const double s = since_epoch();
+  // On the edge now, in the coordinates of the new cell (wrapped on periodic sides).
   if (type == kCellX) {
-    if (d_[i].vx > 0) {
+    if (p.vx > 0) {
       if (++p.cx == ncx_) p.cx = 0;  // only reachable when x is periodic
-      d_[i].x = -cfg_.Lx / 2 + p.cx * cell_w_;
+      p.x = -cfg_.Lx / 2 + p.cx * cell_w_ - p.vx * s;
     } else {
       if (--p.cx < 0) p.cx = ncx_ - 1;
-      d_[i].x = -cfg_.Lx / 2 + (p.cx + 1) * cell_w_;
+      p.x = -cfg_.Lx / 2 + (p.cx + 1) * cell_w_ - p.vx * s;
     }
   } else {
-    if (d_[i].vy > 0) {
+    if (p.vy > 0) {
       if (++p.cy == ncy_) p.cy = 0;
-      d_[i].y = p.cy * cell_h_;
+      p.y = p.cy * cell_h_ - p.vy * s;
     } else {
-      if (--p.cy < 0) p.cy = ncy_ - 1;
-      d_[i].y = (p.cy + 1) * cell_h_;
+      if (--p.cy < 0) p.cy = static_cast<int16_t>(ncy_ - 1);
+      p.y = (p.cy + 1) * cell_h_ - p.vy * s;
     }
   }
   link(i);
@@ -335,27 +353,20 @@ void Engine::cross(int i, EventType type) {
 // data stay in cache) skip it.
 void Engine::prefetch_ahead() const {
   calendar_.prefetch_ahead(3);
-  calendar_.for_each_ahead(2, [this](const EventCalendar::Ticket& e) {
-    __builtin_prefetch(&d_[e.i]);
-    __builtin_prefetch(&p_[e.i]);
-  });
+  calendar_.for_each_ahead(2, [this](const EventCalendar::Ticket& e) { __builtin_prefetch(&d_[e.i]); });
   calendar_.for_each_ahead(1, [this](const EventCalendar::Ticket& e) {
     const Disk& d = d_[e.i];
     if (d.stamp != e.stamp) return;
-    const Place& p = p_[e.i];
-    const Around cols = cols_[p.cx], rows = rows_[p.cy];
+    const Around cols = cols_[d.cx], rows = rows_[d.cy];
     for (int r = 0; r < rows.n; ++r) {
       const int* row = members_.data() + static_cast<ptrdiff_t>(stride_) * rows.v[r];
       __builtin_prefetch(row + stride_ * cols.v[0]);
       __builtin_prefetch(row + stride_ * cols.v[cols.n - 1] + stride_ - 1);
     }
-    if (p.type == kCollision) {
-      __builtin_prefetch(&d_[d.partner]);
-      __builtin_prefetch(&p_[d.partner]);
-    }
+    if (d.type == kCollision) __builtin_prefetch(&d_[d.partner]);
   });
   calendar_.for_each_front([this](const EventCalendar::Entry& e) {
-    const Place& p = p_[e.i];
+    const Disk& p = d_[e.i];
     int* cand = candidates_.data();
     const int n = gather_around(p.cx, p.cy, cand);
     for (int k = 0; k < n; ++k) __builtin_prefetch(&d_[cand[k]]);
@@ -413,17 +424,17 @@ void Engine::run_impl(double t_stop, long max_collisions) {
     totals_.kinetic_time_integral += kinetic_ * (te - now_);
     totals_.vxx_time_integral += vxx_ * (te - now_);
     now_ = te;
-    const uint8_t type = p_[i].type;
+    const uint8_t type = d_[i].type;
     switch (type) {
       case kCollision: {
         const int j = d_[i].partner;
-        advance<kObs>(i);
+        observe_flight<kObs>(i);
         if (d_[j].ctr != d_[i].partner_ctr) {  // the partner changed course: predict again
           ++totals_.stale_events;
           schedule<kWalls>(i);
           break;
         }
-        advance<kObs>(j);
+        observe_flight<kObs>(j);
         collide<kWalls, kTC, kObs>(i, j);
         ++d_[i].ctr;
         ++d_[j].ctr;
@@ -449,7 +460,7 @@ void Engine::run_impl(double t_stop, long max_collisions) {
       case kWallLeft:
       case kWallRight:
         if constexpr (kWalls) {
-          advance<kObs>(i);
+          observe_flight<kObs>(i);
           wall(i, type == kWallLeft ? 0 : 1);
           ++d_[i].ctr;
           schedule<kWalls>(i);
@@ -457,7 +468,7 @@ void Engine::run_impl(double t_stop, long max_collisions) {
         break;
       case kCellX:
       case kCellY: {
-        advance<kObs>(i);
+        observe_flight<kObs>(i);
         const int step = (type == kCellX ? d_[i].vx : d_[i].vy) > 0 ? 1 : -1;
         cross<kWalls>(i, static_cast<EventType>(type));
         schedule_after_crossing<kWalls>(i, type, step);
@@ -466,13 +477,23 @@ void Engine::run_impl(double t_stop, long max_collisions) {
       default:
         break;
     }
+    if (++epoch_events_ >= 4 * cfg_.N) move_epoch();
   }
   if (totals_.collisions < max_collisions && std::isfinite(t_stop) && t_stop > now_) {
     totals_.kinetic_time_integral += kinetic_ * (t_stop - now_);
     totals_.vxx_time_integral += vxx_ * (t_stop - now_);
     now_ = t_stop;
   }
-  for (int i = 0; i < cfg_.N; ++i) advance<kObs>(i);
+  for (int i = 0; i < cfg_.N; ++i) observe_flight<kObs>(i);
+  std::fill(t_seen_.begin(), t_seen_.end(), now_);
+  move_epoch();
+}
+
+void Engine::move_epoch() {
+  const double s = since_epoch();
+  for (Disk& d : d_) d.x += d.vx * s, d.y += d.vy * s;
+  epoch_ = now_;
+  epoch_events_ = 0;
 }
 
 }  // namespace granflux

@@ -1,8 +1,8 @@
-// Event-driven engine for smooth inelastic hard disks (DESIGN.md §2): exact collision times, local
-// clocks (a particle's position is stored at its own time), one scheduled event per particle with
-// invalidation counters, a cell grid, and a bucket event calendar (Paul 2007). Walls and the TC
-// model are compile-time choices of the event loop, so a periodic box or a run without TC pays
-// nothing for them.
+// Event-driven engine for smooth inelastic hard disks (DESIGN.md §2): exact collision times, straight
+// flights stored as x(t) = x_e + v (t - epoch) (no per-disk clock to advance), one scheduled event
+// per particle with invalidation counters, a cell grid, and a bucket event calendar (Paul 2007).
+// Walls and the TC model are compile-time choices of the event loop, so a periodic box or a run
+// without TC pays nothing for them.
 #pragma once
 #include <cstdint>
 #include <limits>
@@ -64,9 +64,9 @@ class Engine {
   const EngineTotals& totals() const { return totals_; }
   const EngineConfig& config() const { return cfg_; }
   double mean_free_time() const { return mean_free_time_; }
-  // Disk i at the engine time (after run()).
-  double x(long i) const { return d_[i].x; }
-  double y(long i) const { return d_[i].y; }
+  // Disk i at the engine time.
+  double x(long i) const { return d_[i].x + d_[i].vx * (now_ - epoch_); }
+  double y(long i) const { return d_[i].y + d_[i].vy * (now_ - epoch_); }
   double vx(long i) const { return d_[i].vx; }
   double vy(long i) const { return d_[i].vy; }
   // Smallest centre distance among all pairs (O(N) with the grid); for tests and --check.
@@ -107,16 +107,20 @@ class Engine {
   void cross(int i, EventType type);
 
   void place_initial(Rng& rng);
-  template <bool kObs = false>
-  void advance(int i) {
-    Disk& d = d_[i];
-    const double dt = now_ - d.t;
+  // Time since the epoch, the flight time of every stored position.
+  double since_epoch() const { return now_ - epoch_; }
+  // Moves the epoch to now: every stored position becomes the position now. Done every few events
+  // per disk, so that x_e stays within a flight or so of the true position (its rounding with it).
+  void move_epoch();
+  // The free flight of i since its last event, for an attached observer; nothing without one.
+  template <bool kObs>
+  void observe_flight(int i) {
     if constexpr (kObs) {
-      if (dt > 0) observer_->flight(d.x, d.vx, d.vy, dt);
+      const double t0 = t_seen_[i], dt = now_ - t0;
+      const Disk& d = d_[i];
+      if (dt > 0) observer_->flight(d.x + d.vx * (t0 - epoch_), d.vx, d.vy, dt);
+      t_seen_[i] = now_;
     }
-    d.x += d.vx * dt;
-    d.y += d.vy * dt;
-    d.t = now_;
   }
   int cell_index(int cx, int cy) const { return cy * ncx_ + cx; }
   // A cell's disks fill the first of its stride_ fixed slots; the rest hold -1, so that the count
@@ -141,27 +145,28 @@ class Engine {
   int ncx_, ncy_;
   bool few_images_ = false;  // a periodic direction of fewer than 4 cells
   bool look_ahead_ = false;  // prefetching pays only for engines beyond the caches (4 MiB)
-  // What an event reads of a disk, in one cache line: position at its own time t, velocity, its
-  // scheduled event time, the counters that invalidate predictions and calendar entries, and its
-  // predicted partner.
+  // Everything an event reads of a disk, in one cache line: position at the epoch and velocity, its
+  // scheduled event (time and type), the counters that invalidate predictions and calendar entries,
+  // its predicted partner, and its cell and slot there.
   struct alignas(64) Disk {
-    double x = 0, y = 0, vx = 0, vy = 0, t = 0;
+    double x = 0, y = 0, vx = 0, vy = 0;                    // x(t) = x + vx (t - epoch_)
     double ev_t = std::numeric_limits<double>::infinity();  // scheduled event
     uint32_t ctr = 0;                                       // velocity changes so far
     uint32_t stamp = 0;                                     // of its calendar entry
     int32_t partner = -1;      // of the earliest predicted collision (kept across cell crossings)
     uint32_t partner_ctr = 0;  // the partner's ctr at prediction
-  };
-  // Where a disk is and what it waits for: read only by its own events and its collisions.
-  struct alignas(32) Place {
-    double coll_t = std::numeric_limits<double>::infinity();   // earliest predicted collision
-    double t_last = -std::numeric_limits<double>::infinity();  // last collision (TC model)
-    int32_t cx = 0, cy = 0;
-    int16_t slot = -1;
+    int32_t cx = 0;
+    int16_t cy = 0;
+    uint8_t slot = kNoSlot;
     uint8_t type = kNone;
   };
+  static constexpr uint8_t kNoSlot = 255;
   std::vector<Disk> d_;
-  std::vector<Place> p_;
+  double epoch_ = 0.0;
+  long epoch_events_ = 0;  // events since the epoch moved
+  // Read only where the scene calls for it: the last collision of each disk (TC model) and the
+  // time up to which an observer has seen its flight.
+  std::vector<double> t_last_, t_seen_;
   int stride_ = 8;
   std::vector<int> members_;
   mutable std::vector<int> candidates_;  // scratch of one scan: up to nine cells' slots

@@ -31,12 +31,11 @@ void Engine::momentum(double& px, double& py) const {
 // (O(N)).
 void Engine::check_invariants(int i) const {
   int* near = candidates_.data();  // free between a collision and the next prediction
-  const int count = gather_around(p_[i].cx, p_[i].cy, near);
-  for (int s = 0; s < count; ++s) {
-    const int j = near[s];
+  const int count = gather_around(d_[i].cx, d_[i].cy, near);
+  for (int k = 0; k < count; ++k) {
+    const int j = near[k];
     if (j == i) continue;
-    double rx = d_[i].x + d_[i].vx * (now_ - d_[i].t) - (d_[j].x + d_[j].vx * (now_ - d_[j].t));
-    double ry = d_[i].y + d_[i].vy * (now_ - d_[i].t) - (d_[j].y + d_[j].vy * (now_ - d_[j].t));
+    double rx = x(i) - x(j), ry = y(i) - y(j);
     wrap_x(rx);
     wrap_y(ry);
     // Contact times carry the resolution of the absolute clock, eps |t|: the tolerated overlap is
@@ -64,7 +63,7 @@ void Engine::check_invariants(int i) const {
 
 size_t Engine::memory_bytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  return bytes(d_) + bytes(p_) + bytes(members_) + bytes(candidates_) + bytes(meetings_) +
+  return bytes(d_) + bytes(t_last_) + bytes(t_seen_) + bytes(members_) + bytes(candidates_) + bytes(meetings_) +
          bytes(cols_) + bytes(rows_) + calendar_.memory_bytes();
 }
 
@@ -72,7 +71,7 @@ double Engine::min_distance() const {
   double best = kInf;
   for (int i = 0; i < cfg_.N; ++i)
     for (int j = i + 1; j < cfg_.N; ++j) {
-      double rx = d_[i].x - d_[j].x, ry = d_[i].y - d_[j].y;
+      double rx = x(i) - x(j), ry = y(i) - y(j);
       wrap_x(rx);
       wrap_y(ry);
       best = std::min(best, std::sqrt(rx * rx + ry * ry));

@@ -73,13 +73,13 @@ struct LoadArchive {
 
 template <class Archive>
 void Engine::serialize(Archive& a) {
-  double version = 3.0;
+  double version = 4.0;
   a(version);
-  if (version != 3.0)
-    throw InputError(fmt::format("checkpoint: state version {} is not supported (3)", version));
+  if (version != 4.0)
+    throw InputError(fmt::format("checkpoint: state version {} is not supported (4)", version));
   a(now_), a(kinetic_), a(kinetic0_), a(vxx_), a(mean_free_time_), a(watch_time_),
       a(watch_collisions_);
-  a(same_time_events_);
+  a(same_time_events_), a(epoch_), a(epoch_events_);
   a(totals_.collisions), a(totals_.elastic_tc_collisions), a(totals_.events),
       a(totals_.stale_events);
   for (int s = 0; s < 2; ++s)
@@ -93,30 +93,30 @@ void Engine::serialize(Archive& a) {
   rng_.set_state(rs);
   // Per-disk fields as columns; the calendar stamps are not state (the calendar is rebuilt).
   const size_t n = d_.size();
-  std::vector<double> disks(6 * n), times(2 * n);
+  const bool tc = !t_last_.empty();
+  std::vector<double> disks(5 * n), times(n);
   std::vector<uint32_t> counters(2 * n);
   std::vector<int> place(4 * n), partners(n);
   for (size_t i = 0; i < n; ++i) {
     const Disk& d = d_[i];
-    const Place& p = p_[i];
-    double* r = &disks[6 * i];
-    r[0] = d.x, r[1] = d.y, r[2] = d.vx, r[3] = d.vy, r[4] = d.t, r[5] = p.t_last;
-    times[2 * i] = d.ev_t, times[2 * i + 1] = p.coll_t;
+    double* r = &disks[5 * i];
+    r[0] = d.x, r[1] = d.y, r[2] = d.vx, r[3] = d.vy, r[4] = tc ? t_last_[i] : -kInfinity;
+    times[i] = d.ev_t;
     counters[2 * i] = d.ctr, counters[2 * i + 1] = d.partner_ctr;
-    place[4 * i] = p.cx, place[4 * i + 1] = p.cy, place[4 * i + 2] = p.slot,
-              place[4 * i + 3] = p.type;
+    place[4 * i] = d.cx, place[4 * i + 1] = d.cy, place[4 * i + 2] = d.slot,
+              place[4 * i + 3] = d.type;
     partners[i] = d.partner;
   }
   a(disks), a(times), a(counters), a(place), a(partners), a(members_);
   for (size_t i = 0; i < n; ++i) {
     Disk& d = d_[i];
-    Place& p = p_[i];
-    const double* r = &disks[6 * i];
-    d.x = r[0], d.y = r[1], d.vx = r[2], d.vy = r[3], d.t = r[4], p.t_last = r[5];
-    d.ev_t = times[2 * i], p.coll_t = times[2 * i + 1];
+    const double* r = &disks[5 * i];
+    d.x = r[0], d.y = r[1], d.vx = r[2], d.vy = r[3];
+    if (tc) t_last_[i] = r[4];
+    d.ev_t = times[i];
     d.ctr = counters[2 * i], d.partner_ctr = counters[2 * i + 1];
-    p.cx = place[4 * i], p.cy = place[4 * i + 1], p.slot = static_cast<int16_t>(place[4 * i + 2]);
-    p.type = static_cast<uint8_t>(place[4 * i + 3]);
+    d.cx = place[4 * i], d.cy = static_cast<int16_t>(place[4 * i + 1]),
+    d.slot = static_cast<uint8_t>(place[4 * i + 2]), d.type = static_cast<uint8_t>(place[4 * i + 3]);
     d.partner = partners[i];
   }
 }
@@ -136,7 +136,8 @@ void Engine::restore(const std::vector<double>& state) {
   calendar_.reset(static_cast<int>(cfg_.N), now_,
                   EventCalendar::kPerBucket * mean_free_time_ / (3.0 * cfg_.N));
   for (int i = 0; i < cfg_.N; ++i)
-    if (p_[i].type != kNone) calendar_.insert(i, d_[i].ev_t, ++d_[i].stamp);
+    if (d_[i].type != kNone) calendar_.insert(i, d_[i].ev_t, ++d_[i].stamp);
+  std::fill(t_seen_.begin(), t_seen_.end(), now_);
 }
 
 }  // namespace granflux
