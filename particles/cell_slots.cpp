@@ -18,7 +18,8 @@ void Engine::insert_in_cell(int i) {
   Disk& d = d_[i];
   const double s = since_epoch();
   d.cx = std::clamp(static_cast<int>((d.x + d.vx * s + cfg_.Lx / 2) / cell_w_), 0, ncx_ - 1);
-  d.cy = static_cast<int16_t>(std::clamp(static_cast<int>((d.y + d.vy * s) / cell_h_), 0, ncy_ - 1));
+  d.cy =
+      static_cast<int16_t>(std::clamp(static_cast<int>((d.y + d.vy * s) / cell_h_), 0, ncy_ - 1));
   link(i);
 }
 

@@ -45,9 +45,10 @@ Engine::Engine(const EngineConfig& cfg) : cfg_(cfg), rng_(cfg.seed) {
   ncx_ = cells_along(cfg.Lx, cfg.periodic_x);
   ncy_ = cells_along(cfg.Ly, true);
   if (ncy_ > 32767)
-    throw InputError(fmt::format("simulation: system.Ly = {} gives {} cell rows; at most 32767 are "
-                                 "supported (shorten Ly or lower the density less)",
-                                 cfg.Ly, ncy_));
+    throw InputError(
+        fmt::format("simulation: system.Ly = {} gives {} cell rows; at most 32767 are "
+                    "supported (shorten Ly or lower the density less)",
+                    cfg.Ly, ncy_));
   // Narrower boxes (fewer than 4 cells of one diameter) test every pair at all three images.
   few_images_ = ncy_ < 4 || (cfg.periodic_x && ncx_ < 4);
   cell_w_ = cfg.Lx / ncx_;
@@ -63,9 +64,10 @@ Engine::Engine(const EngineConfig& cfg) : cfg_(cfg), rng_(cfg.seed) {
   const double most = 1.155 * (cell_w_ + 1) * (cell_h_ + 1);
   stride_ = small_cells ? 4 : 4 * (static_cast<int>(most) / 4 + 1);
   if (stride_ >= kNoSlot)
-    throw InputError(fmt::format("simulation: cells of {:.3g} x {:.3g} diameters would hold up to {} "
-                                 "disks (at most 252); use a box with more cells",
-                                 cell_w_, cell_h_, stride_));
+    throw InputError(
+        fmt::format("simulation: cells of {:.3g} x {:.3g} diameters would hold up to {} "
+                    "disks (at most 252); use a box with more cells",
+                    cell_w_, cell_h_, stride_));
   candidates_.assign(9 * static_cast<size_t>(stride_) + 4, -1);
   meetings_.resize(candidates_.size());
   members_.assign(static_cast<size_t>(ncx_) * ncy_ * stride_, -1);
@@ -353,7 +355,8 @@ void Engine::cross(int i, EventType type) {
 // data stay in cache) skip it.
 void Engine::prefetch_ahead() const {
   calendar_.prefetch_ahead(3);
-  calendar_.for_each_ahead(2, [this](const EventCalendar::Ticket& e) { __builtin_prefetch(&d_[e.i]); });
+  calendar_.for_each_ahead(
+      2, [this](const EventCalendar::Ticket& e) { __builtin_prefetch(&d_[e.i]); });
   calendar_.for_each_ahead(1, [this](const EventCalendar::Ticket& e) {
     const Disk& d = d_[e.i];
     if (d.stamp != e.stamp) return;

@@ -63,8 +63,8 @@ void Engine::check_invariants(int i) const {
 
 size_t Engine::memory_bytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  return bytes(d_) + bytes(t_last_) + bytes(t_seen_) + bytes(members_) + bytes(candidates_) + bytes(meetings_) +
-         bytes(cols_) + bytes(rows_) + calendar_.memory_bytes();
+  return bytes(d_) + bytes(t_last_) + bytes(t_seen_) + bytes(members_) + bytes(candidates_) +
+         bytes(meetings_) + bytes(cols_) + bytes(rows_) + calendar_.memory_bytes();
 }
 
 double Engine::min_distance() const {

@@ -116,7 +116,8 @@ void Engine::serialize(Archive& a) {
     d.ev_t = times[i];
     d.ctr = counters[2 * i], d.partner_ctr = counters[2 * i + 1];
     d.cx = place[4 * i], d.cy = static_cast<int16_t>(place[4 * i + 1]),
-    d.slot = static_cast<uint8_t>(place[4 * i + 2]), d.type = static_cast<uint8_t>(place[4 * i + 3]);
+    d.slot = static_cast<uint8_t>(place[4 * i + 2]),
+    d.type = static_cast<uint8_t>(place[4 * i + 3]);
     d.partner = partners[i];
   }
 }

@@ -247,23 +247,40 @@ TEST(Engine, CoolingWithoutInputStopsWithAMessage) {
   }
 }
 
-// A restored state continues bit for bit like the run it was taken from.
+// A restored state continues bit for bit like the run it was taken from, with and without the TC
+// clocks (which are state only when TC is on).
 TEST(Engine, RestoredStateContinuesBitForBit) {
   EngineConfig c = box(256, 20, 25, 0.9, false);
   c.left = {WallLawKind::Sawtooth, 0.19, 0.0};
   c.right = {WallLawKind::Thermal, 0.0, 0.02};  // exercises the random stream too
-  c.tc = 1e-5;
+  for (double tc : {1e-5, 0.0}) {
+    c.tc = tc;
+    Engine a(c);
+    a.run(40.0, 1L << 40);
+    const std::vector<double> saved = a.state();
+    a.run(80.0, 1L << 40);
+    Engine b(c);
+    b.restore(saved);
+    b.run(80.0, 1L << 40);
+    EXPECT_EQ(a.state(), b.state()) << "tc = " << tc;
+    EXPECT_GT(b.totals().collisions, 0);
+  }
   Engine a(c);
-  a.run(40.0, 1L << 40);
-  const std::vector<double> saved = a.state();
-  a.run(80.0, 1L << 40);
-  Engine b(c);
-  b.restore(saved);
-  b.run(80.0, 1L << 40);
-  EXPECT_EQ(a.state(), b.state());
-  EXPECT_GT(b.totals().collisions, 0);
+  a.run(10.0, 1L << 40);
   EngineConfig other = c;
   other.N = 200;
   Engine wrong(other);
-  EXPECT_THROW(wrong.restore(saved), InputError);
+  EXPECT_THROW(wrong.restore(a.state()), InputError);
+}
+
+// The disk record keeps the cell row in 16 bits: a box with more rows is refused by name.
+TEST(Engine, TooManyCellRowsIsAClearError) {
+  try {
+    Engine e(box(7000, 2, 33000, 1.0, false));
+    FAIL() << "built an engine of 33000 cell rows";
+  } catch (const InputError& err) {
+    const std::string m = err.what();
+    EXPECT_NE(m.find("system.Ly = 33000"), std::string::npos) << m;
+    EXPECT_NE(m.find("32767"), std::string::npos) << m;
+  }
 }
