@@ -1,8 +1,9 @@
 // Collisional parts per stripe (paper Eqs. 4-5, DESIGN.md §3): (dE_i - dE_j)(x_i - x_j)/2 and
-// dp_x,i (x_i - x_j) are spread along the segment between the centres (q_int,x and the collisional p_xx);
-// the dissipation (dE_i + dE_j)/2 is put once in the stripe of x_i and once in that of x_j. The same
-// dissipation is also shared between the two nearest stripe edges (linear weights): the hat-weighted zeta
-// that makes the stripe balance exact, qbar[k] - qbar[k-1] = dx zeta_edge[k] in a steady state.
+// dp_x,i (x_i - x_j) are spread along the segment between the centres (q_int,x and the collisional
+// p_xx); the dissipation (dE_i + dE_j)/2 is put once in the stripe of x_i and once in that of x_j.
+// The same dissipation is also shared between the two nearest stripe edges (linear weights): the
+// hat-weighted zeta that makes the stripe balance exact, qbar[k] - qbar[k-1] = dx zeta_edge[k] in a
+// steady state.
 #pragma once
 #include <algorithm>
 #include <vector>
@@ -14,10 +15,17 @@ namespace granflux {
 
 class CollisionalTransfer {
  public:
-  enum Part { kHeatFlux, kDissipation, kStress, kEdgeDissipation, kParts };  // edge k: left edge of stripe k
+  enum Part {
+    kHeatFlux,
+    kDissipation,
+    kStress,
+    kEdgeDissipation,
+    kParts
+  };  // edge k: left edge of stripe k
   explicit CollisionalTransfer(const StripeGrid& g)
       : grid_(g), acc_(kParts * static_cast<size_t>(g.size()) + 1, 0.0) {}
-  // The right edge of the last stripe, after the per-stripe parts (it is edge 0 again when periodic).
+  // The right edge of the last stripe, after the per-stripe parts (it is edge 0 again when
+  // periodic).
   size_t last_edge() const { return acc_.size() - 1; }
 
   void collision(const CollisionRecord& c) {
@@ -35,7 +43,8 @@ class CollisionalTransfer {
     const double s = grid_.offset_in_stripe(x);
     acc_[kParts * static_cast<size_t>(k) + kDissipation] += e;
     acc_[kParts * static_cast<size_t>(k) + kEdgeDissipation] += (1.0 - s) * e;
-    acc_[k + 1 < grid_.size() ? kParts * static_cast<size_t>(k + 1) + kEdgeDissipation : last_edge()] += s * e;
+    acc_[k + 1 < grid_.size() ? kParts * static_cast<size_t>(k + 1) + kEdgeDissipation
+                              : last_edge()] += s * e;
   }
   void flush(double* out) {
     std::copy(acc_.begin(), acc_.end(), out);

@@ -1,6 +1,7 @@
-// Exact time integrals over free flights per stripe (DESIGN.md §3): for the time t_k a flight spends in
-// stripe k it adds t_k (1, v_x, v_y, v_x^2, v_y^2, v^2 v_x / 2). Divided by stripe area and elapsed time
-// they are n, n u, n <v_x^2> (the kinetic p_xx), n <v_y^2> and the kinetic heat flux q_kin,x.
+// Exact time integrals over free flights per stripe (DESIGN.md §3): for the time t_k a flight
+// spends in stripe k it adds t_k (1, v_x, v_y, v_x^2, v_y^2, v^2 v_x / 2). Divided by stripe area
+// and elapsed time they are n, n u, n <v_x^2> (the kinetic p_xx), n <v_y^2> and the kinetic heat
+// flux q_kin,x.
 #pragma once
 #include <algorithm>
 #include <vector>
@@ -12,7 +13,8 @@ namespace granflux {
 class FlightMoments {
  public:
   enum Moment { kTime, kVx, kVy, kVxx, kVyy, kEnergyFlux, kMoments };
-  explicit FlightMoments(const StripeGrid& g) : grid_(g), acc_(kMoments * static_cast<size_t>(g.size()), 0.0) {}
+  explicit FlightMoments(const StripeGrid& g)
+      : grid_(g), acc_(kMoments * static_cast<size_t>(g.size()), 0.0) {}
 
   void flight(double x0, double vx, double vy, double dt) {
     const double e = 0.5 * (vx * vx + vy * vy);

@@ -32,15 +32,17 @@ size_t histogram_width(const MeasurementConfig& c) {
 }  // namespace
 
 Measurement::Measurement(const MeasurementConfig& c) : cfg_(c), grid_(c.Lx, c.stripes, c.periodic) {
-  if (c.stripes < 1) throw InputError(fmt::format("measure: {} stripes; at least one is needed", c.stripes));
+  if (c.stripes < 1)
+    throw InputError(fmt::format("measure: {} stripes; at least one is needed", c.stripes));
   for (int k : c.histogram_stripes)
     if (k < 0 || k >= c.stripes)
-      throw InputError(fmt::format("measure.histogram_stripes: stripe {} does not exist (allowed: 0 to {})", k,
-                                   c.stripes - 1));
+      throw InputError(
+          fmt::format("measure.histogram_stripes: stripe {} does not exist (allowed: 0 to {})", k,
+                      c.stripes - 1));
   if (c.flight) moments_.emplace(grid_);
   if (c.collisional) transfer_.emplace(grid_);
-  width_ = (moments_ ? moments_->width() : 0) + (transfer_ ? transfer_->width() : 0) + histogram_width(c) +
-           kGlobalSums;
+  width_ = (moments_ ? moments_->width() : 0) + (transfer_ ? transfer_->width() : 0) +
+           histogram_width(c) + kGlobalSums;
   blocks_ = BlockSeries(width_);
   row_.assign(width_, 0.0);
 }
@@ -60,8 +62,9 @@ void Measurement::make_histogram(double v_max) {
 void Measurement::start(const Engine& e) {
   t_start_ = t_block_ = e.time();
   totals_at_block_start_ = engine_sums(e);
-  make_histogram(cfg_.histogram_vmax > 0 ? cfg_.histogram_vmax
-                                         : 6.0 * std::sqrt(std::max(e.kinetic_energy() / e.size(), 1e-300)));
+  make_histogram(cfg_.histogram_vmax > 0
+                     ? cfg_.histogram_vmax
+                     : 6.0 * std::sqrt(std::max(e.kinetic_energy() / e.size(), 1e-300)));
 }
 
 void Measurement::end_block(const Engine& e) {
@@ -86,7 +89,8 @@ std::vector<double> Measurement::state() const {
 }
 
 void Measurement::restore(const std::vector<double>& s) {
-  if (s.size() < 3 + kGlobalSums) throw InputError("checkpoint: the measurement state is too short");
+  if (s.size() < 3 + kGlobalSums)
+    throw InputError("checkpoint: the measurement state is too short");
   t_start_ = s[0], t_block_ = s[1];
   if (s[2] > 0) make_histogram(s[2]);
   totals_at_block_start_.assign(s.begin() + 3, s.begin() + 3 + kGlobalSums);

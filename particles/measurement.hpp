@@ -1,6 +1,7 @@
-// The observers a scene asks for, fed by the engine and cut into time blocks (DESIGN.md §3). Each block
-// holds extensive sums: the flight moments and collisional parts per stripe, the velocity histograms,
-// and the engine totals over the block (wall hits, energy and momentum per wall, kinetic energy, virial).
+// The observers a scene asks for, fed by the engine and cut into time blocks (DESIGN.md §3). Each
+// block holds extensive sums: the flight moments and collisional parts per stripe, the velocity
+// histograms, and the engine totals over the block (wall hits, energy and momentum per wall,
+// kinetic energy, virial).
 #pragma once
 #include <memory>
 #include <optional>
@@ -23,18 +24,31 @@ struct MeasurementConfig {
   bool collisional = false;  // q_int, zeta, collisional p_xx
   std::vector<int> histogram_stripes;
   int histogram_bins = 64;
-  double histogram_vmax = 0;  // 0: 6 sqrt(T) at the start of the measurement
+  double histogram_vmax = 0;       // 0: 6 sqrt(T) at the start of the measurement
   double v_left = 0, v_right = 0;  // sawtooth drives, 0 for other walls
 };
 
 // Engine totals kept per block, in this order after the observers' sums.
-enum GlobalSum { kHitsLeft, kHitsRight, kEnergyLeft, kEnergyRight, kMomentumLeft, kMomentumRight, kKineticTime,
-                 kVxxTime, kVirialXX, kCollisions, kLoss, kGlobalSums };
+enum GlobalSum {
+  kHitsLeft,
+  kHitsRight,
+  kEnergyLeft,
+  kEnergyRight,
+  kMomentumLeft,
+  kMomentumRight,
+  kKineticTime,
+  kVxxTime,
+  kVirialXX,
+  kCollisions,
+  kLoss,
+  kGlobalSums
+};
 
 class Measurement final : public Observer {
  public:
   explicit Measurement(const MeasurementConfig& c);
-  // Begins measuring at the engine's present state (attach as observer next); fixes the histogram range.
+  // Begins measuring at the engine's present state (attach as observer next); fixes the histogram
+  // range.
   void start(const Engine& e);
   // Closes the block since the last call (or start) at the engine's present time.
   void end_block(const Engine& e);

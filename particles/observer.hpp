@@ -1,16 +1,17 @@
-// What an observer sees of the dynamics (DESIGN.md §3): every free-flight segment (a disk's x at the
-// segment start, its velocity and duration) and every disk-disk collision with the energy changes of
-// Eqs. (4)-(5). Observers only read; the engine calls them only when one is attached (a compile-time branch).
+// What an observer sees of the dynamics (DESIGN.md §3): every free-flight segment (a disk's x at
+// the segment start, its velocity and duration) and every disk-disk collision with the energy
+// changes of Eqs. (4)-(5). Observers only read; the engine calls them only when one is attached (a
+// compile-time branch).
 #pragma once
 
 namespace granflux {
 
 struct CollisionRecord {
-  double xi = 0, xj = 0;         // centres at contact; xj = xi - rx (the image nearest to xi)
-  double rx = 0;                 // x_i - x_j
-  double half_dE_difference = 0; // (dE_i - dE_j) / 2, carried along the segment (Eq. 5)
-  double half_dE_sum = 0;        // (dE_i + dE_j) / 2 = -loss / 2, put at x_i and at x_j (Eq. 4)
-  double dpx_i = 0;              // momentum change of i along x (collisional stress)
+  double xi = 0, xj = 0;          // centres at contact; xj = xi - rx (the image nearest to xi)
+  double rx = 0;                  // x_i - x_j
+  double half_dE_difference = 0;  // (dE_i - dE_j) / 2, carried along the segment (Eq. 5)
+  double half_dE_sum = 0;         // (dE_i + dE_j) / 2 = -loss / 2, put at x_i and at x_j (Eq. 4)
+  double dpx_i = 0;               // momentum change of i along x (collisional stress)
 };
 
 class Observer {

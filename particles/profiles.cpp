@@ -20,12 +20,59 @@ struct Entry {
 };
 
 // Quantities derive() fills, for offsets looked up once.
-enum Q { kN, kT, kTxx, kTyy, kUx, kUy, kQkin, kPkin, kQint, kZeta, kPcoll, kQx, kPxx, kT0, kPressure, kFreq, kLossRate,
-         kRateL, kPowerL, kForceL, kRateR, kPowerR, kForceR, kQouter, kZetaEdge, kQuantities };
-const char* const kNames[kQuantities] = {
-    "n", "T", "T_xx", "T_yy", "u_x", "u_y", "q_kin", "p_kin", "q_int", "zeta", "p_coll", "q_x", "p_xx", "T0",
-    "pressure", "collision_frequency", "loss_rate", "wall_rate_left", "wall_power_left", "wall_force_left",
-    "wall_rate_right", "wall_power_right", "wall_force_right", "q_outer", "zeta_edge"};
+enum Q {
+  kN,
+  kT,
+  kTxx,
+  kTyy,
+  kUx,
+  kUy,
+  kQkin,
+  kPkin,
+  kQint,
+  kZeta,
+  kPcoll,
+  kQx,
+  kPxx,
+  kT0,
+  kPressure,
+  kFreq,
+  kLossRate,
+  kRateL,
+  kPowerL,
+  kForceL,
+  kRateR,
+  kPowerR,
+  kForceR,
+  kQouter,
+  kZetaEdge,
+  kQuantities
+};
+const char* const kNames[kQuantities] = {"n",
+                                         "T",
+                                         "T_xx",
+                                         "T_yy",
+                                         "u_x",
+                                         "u_y",
+                                         "q_kin",
+                                         "p_kin",
+                                         "q_int",
+                                         "zeta",
+                                         "p_coll",
+                                         "q_x",
+                                         "p_xx",
+                                         "T0",
+                                         "pressure",
+                                         "collision_frequency",
+                                         "loss_rate",
+                                         "wall_rate_left",
+                                         "wall_power_left",
+                                         "wall_force_left",
+                                         "wall_rate_right",
+                                         "wall_power_right",
+                                         "wall_force_right",
+                                         "q_outer",
+                                         "zeta_edge"};
 
 // The derived vector of one block: a fixed layout of named entries, filled by derive().
 class Deriver {
@@ -38,7 +85,8 @@ class Deriver {
     x_hi_ = walls_ ? (c.Lx - kDiameter) / 2 : c.Lx / 2;
     for (int k = 0; k < g_.size(); ++k) f_.push_back(g_.accessible_fraction(k, x_lo_, x_hi_));
     const int n = g_.size();
-    const bool fl = m.moments_offset() != Measurement::npos, co = m.transfer_offset() != Measurement::npos;
+    const bool fl = m.moments_offset() != Measurement::npos,
+               co = m.transfer_offset() != Measurement::npos;
     if (fl) {
       add("n", n, "a^-2", "number density of centres per stripe area dx Ly");
       add("T", n, "m v0^2", "granular temperature (T_xx + T_yy)/2, mean velocity removed");
@@ -51,7 +99,8 @@ class Deriver {
     }
     if (co) {
       add("q_int", n, "m v0^3 / a", "collisional heat flux, paper Eq. (5), segment distribution");
-      add("zeta", n, "m v0^3 / a^3", "energy source per area and time, paper Eq. (4) (negative: a loss)");
+      add("zeta", n, "m v0^3 / a^3",
+          "energy source per area and time, paper Eq. (4) (negative: a loss)");
       add("p_coll", n, "m v0^2 / a^2", "collisional part of p_xx, segment distribution");
       add("zeta_edge", n + 1, "m v0^3 / a^3", "zeta with linear (hat) weights at the stripe edges");
     }
@@ -61,25 +110,30 @@ class Deriver {
     }
     gadd("T0", "m v0^2", "spatially averaged temperature N^-1 sum m v^2/2 (paper)");
     gadd("pressure", "m v0^2 / a^2", "virial p_xx over the region the centres reach");
-    gadd("collision_frequency", "v0 / a", "disk-disk collisions per particle and time (2 per collision)");
+    gadd("collision_frequency", "v0 / a",
+         "disk-disk collisions per particle and time (2 per collision)");
     gadd("loss_rate", "m v0^3 / a", "energy lost in collisions per length of wall and time");
     if (walls_) {
       for (const char* side : {"left", "right"}) {
         gadd(fmt::format("wall_rate_{}", side), "v0 / a^2", "wall collisions per length and time");
-        gadd(fmt::format("wall_power_{}", side), "m v0^3 / a", "energy delivered per length and time");
+        gadd(fmt::format("wall_power_{}", side), "m v0^3 / a",
+             "energy delivered per length and time");
         gadd(fmt::format("wall_force_{}", side), "m v0^2 / a^2", "normal force per length");
       }
     }
     if (fl && co && walls_) {
-      gadd("q_outer", "m v0^3 / a", "q_x towards the centre, averaged over the outer quarter of each half");
+      gadd("q_outer", "m v0^3 / a",
+           "q_x towards the centre, averaged over the outer quarter of each half");
       for (int k = 0; k < n; ++k)
         if (std::abs(g_.centre(k)) >= 3.0 * c.Lx / 8.0) outer_.push_back(k);
       if (outer_.empty()) outer_ = {0, n - 1};
     }
     if (opt.histograms && m.histogram_offset() != Measurement::npos) {
       for (int k : c.histogram_stripes) {
-        add(fmt::format("pdf_vx/stripe_{}", k), c.histogram_bins, "1 / v0", "time-weighted distribution of v_x");
-        add(fmt::format("pdf_vy/stripe_{}", k), c.histogram_bins, "1 / v0", "time-weighted distribution of v_y");
+        add(fmt::format("pdf_vx/stripe_{}", k), c.histogram_bins, "1 / v0",
+            "time-weighted distribution of v_x");
+        add(fmt::format("pdf_vy/stripe_{}", k), c.histogram_bins, "1 / v0",
+            "time-weighted distribution of v_y");
       }
     }
   }
@@ -102,12 +156,14 @@ class Deriver {
       const double* a = raw + m_.moments_offset();
       for (int k = 0; k < n; ++k, a += FlightMoments::kMoments) {
         const double t = a[FlightMoments::kTime];
-        const double ux = t > 0 ? a[FlightMoments::kVx] / t : 0, uy = t > 0 ? a[FlightMoments::kVy] / t : 0;
+        const double ux = t > 0 ? a[FlightMoments::kVx] / t : 0,
+                     uy = t > 0 ? a[FlightMoments::kVy] / t : 0;
         const double txx = t > 0 ? a[FlightMoments::kVxx] / t - ux * ux : 0;
         const double tyy = t > 0 ? a[FlightMoments::kVyy] / t - uy * uy : 0;
         put(kN, k, t / AD), put(kUx, k, ux), put(kUy, k, uy);
         put(kTxx, k, txx), put(kTyy, k, tyy), put(kT, k, 0.5 * (txx + tyy));
-        put(kQkin, k, a[FlightMoments::kEnergyFlux] / AD), put(kPkin, k, a[FlightMoments::kVxx] / AD);
+        put(kQkin, k, a[FlightMoments::kEnergyFlux] / AD),
+            put(kPkin, k, a[FlightMoments::kVxx] / AD);
       }
     }
     if (m_.transfer_offset() != Measurement::npos) {
@@ -119,7 +175,8 @@ class Deriver {
         put(kZetaEdge, k, a[CollisionalTransfer::kEdgeDissipation] / AD);
       }
       put(kZetaEdge, n, *a / AD);  // the last edge follows the per-stripe parts
-      if (c.periodic) out[o_[kZetaEdge]] = out[o_[kZetaEdge] + n] = out[o_[kZetaEdge]] + out[o_[kZetaEdge] + n];
+      if (c.periodic)
+        out[o_[kZetaEdge]] = out[o_[kZetaEdge] + n] = out[o_[kZetaEdge]] + out[o_[kZetaEdge] + n];
       if (m_.moments_offset() != Measurement::npos)
         for (int k = 0; k < n; ++k) {
           put(kQx, k, out[o_[kQkin] + k] + out[o_[kQint] + k]);
@@ -151,7 +208,8 @@ class Deriver {
           double total = h[2 * bins + comp];
           for (int b = 0; b < bins; ++b) total += h[comp * bins + b];
           const size_t o = at(fmt::format("{}/stripe_{}", comp == 0 ? "pdf_vx" : "pdf_vy", k));
-          for (int b = 0; b < bins; ++b) out[o + b] = total > 0 ? h[comp * bins + b] / (total * bw) : 0.0;
+          for (int b = 0; b < bins; ++b)
+            out[o + b] = total > 0 ? h[comp * bins + b] / (total * bw) : 0.0;
         }
         h += 2 * bins + 2;
       }
@@ -159,7 +217,8 @@ class Deriver {
   }
 
  private:
-  void add(const std::string& name, int n, const char* units, const char* description, bool per_stripe = true) {
+  void add(const std::string& name, int n, const char* units, const char* description,
+           bool per_stripe = true) {
     entries_.push_back({name, units, description, size_, static_cast<size_t>(n), per_stripe});
     for (int q = 0; q < kQuantities; ++q)
       if (name == kNames[q]) o_[q] = size_;
@@ -227,8 +286,10 @@ MeasuredProfiles analyse_measurement(const Measurement& m, const ProfileOptions&
   // The balance checks, as functions of one block's derived vector.
   std::vector<CheckSpec> specs;
   if (d.at(kZeta) != Measurement::npos && walls) {
-    specs.push_back({"energy_balance", "sum zeta dx + wall power L + wall power R (q_R - q_L = integral of zeta)",
-                     {}, [&, w = g.width()](const double* v, double* out) {
+    specs.push_back({"energy_balance",
+                     "sum zeta dx + wall power L + wall power R (q_R - q_L = integral of zeta)",
+                     {},
+                     [&, w = g.width()](const double* v, double* out) {
                        double s = 0;
                        for (int k = 0; k < n; ++k) s += v[d.at(kZeta) + k] * w;
                        out[0] = s + v[d.at(kPowerL)] + v[d.at(kPowerR)];
@@ -241,12 +302,14 @@ MeasuredProfiles analyse_measurement(const Measurement& m, const ProfileOptions&
       if (f[k] == 1.0 && f[k + 1] == 1.0) ks.push_back(k), where.push_back(g.edge(k + 1));
     if (!ks.empty())
       specs.push_back({"energy_balance_stripes",
-                       "(q_x[k+1] - q_x[k])/dx - zeta_edge[k+1] at edges between fully reachable stripes (exact "
+                       "(q_x[k+1] - q_x[k])/dx - zeta_edge[k+1] at edges between fully reachable "
+                       "stripes (exact "
                        "for stripe averages: zeta_edge is zeta with hat weights of half-width dx)",
                        where, [&, ks, w = g.width()](const double* v, double* out) {
                          for (size_t i = 0; i < ks.size(); ++i) {
                            const int k = ks[i];
-                           out[i] = (v[d.at(kQx) + k + 1] - v[d.at(kQx) + k]) / w - v[d.at(kZetaEdge) + k + 1];
+                           out[i] = (v[d.at(kQx) + k + 1] - v[d.at(kQx) + k]) / w -
+                                    v[d.at(kZetaEdge) + k + 1];
                          }
                        }});
     std::vector<int> reach;
@@ -258,14 +321,18 @@ MeasuredProfiles analyse_measurement(const Measurement& m, const ProfileOptions&
       for (int k : reach) s += v[d.at(kPxx) + k] / f[k];
       return s / reach.size();
     };
-    specs.push_back({"momentum_flatness", "p_xx[k]/f[k] - mean (f: reachable fraction of the stripe)", rwhere,
+    specs.push_back({"momentum_flatness",
+                     "p_xx[k]/f[k] - mean (f: reachable fraction of the stripe)", rwhere,
                      [&, reach, mean_p](const double* v, double* out) {
                        const double p = mean_p(v);
-                       for (size_t i = 0; i < reach.size(); ++i) out[i] = v[d.at(kPxx) + reach[i]] / f[reach[i]] - p;
+                       for (size_t i = 0; i < reach.size(); ++i)
+                         out[i] = v[d.at(kPxx) + reach[i]] / f[reach[i]] - p;
                      },
                      1});
     if (walls)
-      specs.push_back({"momentum_walls", "wall force (left, right) - mean p_xx", {g.edge(0), g.edge(n)},
+      specs.push_back({"momentum_walls",
+                       "wall force (left, right) - mean p_xx",
+                       {g.edge(0), g.edge(n)},
                        [&, mean_p](const double* v, double* out) {
                          const double p = mean_p(v);
                          out[0] = v[d.at(kForceL)] - p;
@@ -273,12 +340,15 @@ MeasuredProfiles analyse_measurement(const Measurement& m, const ProfileOptions&
                        }});
   }
   if (walls) {
-    specs.push_back({"wall_identity", "wall power - (v_drive/2) wall force, left and right (exact, DESIGN.md §2)",
-                     {g.edge(0), g.edge(n)}, [&](const double* v, double* out) {
+    specs.push_back({"wall_identity",
+                     "wall power - (v_drive/2) wall force, left and right (exact, DESIGN.md §2)",
+                     {g.edge(0), g.edge(n)},
+                     [&](const double* v, double* out) {
                        out[0] = v[d.at(kPowerL)] - 0.5 * c.v_left * v[d.at(kForceL)];
                        out[1] = v[d.at(kPowerR)] - 0.5 * c.v_right * v[d.at(kForceR)];
                      },
-                     0, true});
+                     0,
+                     true});
   }
   if (walls && opt.symmetric_driving && d.at(kN) != Measurement::npos) {
     std::vector<double> where;
@@ -289,17 +359,21 @@ MeasuredProfiles analyse_measurement(const Measurement& m, const ProfileOptions&
       if (o == Measurement::npos) continue;
       const double sign = qi == kQx ? 1.0 : -1.0;
       specs.push_back({fmt::format("symmetry_{}", q),
-                       std::string(q) == "q_x" ? "q_x(x) + q_x(-x): antisymmetry" : fmt::format("{0}(x) - {0}(-x)", q),
+                       std::string(q) == "q_x" ? "q_x(x) + q_x(-x): antisymmetry"
+                                               : fmt::format("{0}(x) - {0}(-x)", q),
                        where, [&, o, sign](const double* v, double* out) {
-                         for (int k = 0; k < n / 2; ++k) out[k] = v[o + n - 1 - k] + sign * v[o + k];
+                         for (int k = 0; k < n / 2; ++k)
+                           out[k] = v[o + n - 1 - k] + sign * v[o + k];
                        }});
     }
   }
   std::vector<size_t> check_offset;
   size_t total = d.size();
-  for (const auto& s : specs) check_offset.push_back(total), total += s.where.empty() ? 1 : s.where.size();
+  for (const auto& s : specs)
+    check_offset.push_back(total), total += s.where.empty() ? 1 : s.where.size();
 
-  const std::vector<BlockEstimate> est = m.blocks().analyse(opt.errors ? BlockSeries::kAnalyse : BlockSeries::kValuesOnly,
+  const std::vector<BlockEstimate> est = m.blocks().analyse(
+      opt.errors ? BlockSeries::kAnalyse : BlockSeries::kValuesOnly,
       [&](const double* raw, double D, double* out) {
         d.derive(raw, D, out);
         for (size_t i = 0; i < specs.size(); ++i) specs[i].f(out, out + check_offset[i]);
@@ -313,16 +387,21 @@ MeasuredProfiles analyse_measurement(const Measurement& m, const ProfileOptions&
   r.blocks = m.blocks().blocks();
   r.fine_blocks_per_block = m.blocks().fine_blocks_per_block();
   for (const auto& e : d.entries()) {
-    MeasuredValue v{e.name, e.units, e.description,
-                    std::vector<BlockEstimate>(est.begin() + e.offset, est.begin() + e.offset + e.size)};
+    MeasuredValue v{
+        e.name, e.units, e.description,
+        std::vector<BlockEstimate>(est.begin() + e.offset, est.begin() + e.offset + e.size)};
     for (const auto& x : v.v) r.unconverged += !x.converged;
-    if (e.name.rfind("pdf_", 0) == 0) r.histograms.push_back(std::move(v));
-    else if (!e.per_stripe) r.globals.push_back(std::move(v));
-    else r.profiles.push_back(std::move(v));
+    if (e.name.rfind("pdf_", 0) == 0)
+      r.histograms.push_back(std::move(v));
+    else if (!e.per_stripe)
+      r.globals.push_back(std::move(v));
+    else
+      r.profiles.push_back(std::move(v));
   }
   if (!c.histogram_stripes.empty())
     for (int b = 0; b <= c.histogram_bins; ++b)
-      r.histogram_edges.push_back(-m.histogram_vmax() + 2.0 * m.histogram_vmax() * b / c.histogram_bins);
+      r.histogram_edges.push_back(-m.histogram_vmax() +
+                                  2.0 * m.histogram_vmax() * b / c.histogram_bins);
   for (size_t i = 0; i < specs.size(); ++i) {
     BalanceCheck ch;
     ch.name = specs[i].name;
@@ -330,13 +409,16 @@ MeasuredProfiles analyse_measurement(const Measurement& m, const ProfileOptions&
     ch.where = specs[i].where;
     ch.exact = specs[i].exact;
     const size_t len = specs[i].where.empty() ? 1 : specs[i].where.size();
-    evaluate(ch, std::vector<BlockEstimate>(est.begin() + check_offset[i], est.begin() + check_offset[i] + len),
+    evaluate(ch,
+             std::vector<BlockEstimate>(est.begin() + check_offset[i],
+                                        est.begin() + check_offset[i] + len),
              specs[i].dof_offset);
     if (ch.exact) {
       const double scale = std::abs(r.global("wall_power_left")->v[0].value) +
                            std::abs(r.global("wall_power_right")->v[0].value) + 1e-300;
       ch.relative = 0;
-      for (const auto& e : ch.residual) ch.relative = std::max(ch.relative, std::abs(e.value) / scale);
+      for (const auto& e : ch.residual)
+        ch.relative = std::max(ch.relative, std::abs(e.value) / scale);
       ch.pass = ch.relative < 1e-9 || scale < 1e-250;
     }
     r.checks.push_back(std::move(ch));
@@ -351,10 +433,12 @@ BlockEstimate target_estimate(const Measurement& m, const std::string& quantity)
   const std::string name = quantity == "temperature" ? "T0" : quantity;
   const size_t o = d.at(name);
   if (o == Measurement::npos)
-    throw InputError(fmt::format("measure.target = \"{}\" is not measured by this scene's observers (allowed: {})",
-                                 quantity, fmt::join(target_quantities(), ", ")));
+    throw InputError(fmt::format(
+        "measure.target = \"{}\" is not measured by this scene's observers (allowed: {})", quantity,
+        fmt::join(target_quantities(), ", ")));
   std::vector<double> buf(d.size());
-  return m.blocks().analyse(BlockSeries::kAnalyse,
+  return m.blocks().analyse(
+      BlockSeries::kAnalyse,
       [&](const double* raw, double D, double* out) {
         d.derive(raw, D, buf.data());
         out[0] = buf[o];

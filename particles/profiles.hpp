@@ -1,7 +1,8 @@
-// Profiles, global values and balance checks from the measurement's blocks (DESIGN.md §1-§3), each with
-// a block-averaged error bar. Stripe area A = dx Ly; per stripe of block duration D:
-//   n = t/(A D), u = <v>, T_xx = <v_x^2> - u_x^2, T = (T_xx + T_yy)/2, q_kin = sum t v^2 v_x/2 /(A D),
-//   q_int, zeta, p_xx from the segment sums /(A D); q_x = q_kin + q_int, p_xx = kinetic + collisional.
+// Profiles, global values and balance checks from the measurement's blocks (DESIGN.md §1-§3), each
+// with a block-averaged error bar. Stripe area A = dx Ly; per stripe of block duration D:
+//   n = t/(A D), u = <v>, T_xx = <v_x^2> - u_x^2, T = (T_xx + T_yy)/2, q_kin = sum t v^2 v_x/2 /(A
+//   D), q_int, zeta, p_xx from the segment sums /(A D); q_x = q_kin + q_int, p_xx = kinetic +
+//   collisional.
 #pragma once
 #include <string>
 #include <vector>
@@ -18,7 +19,8 @@ struct MeasuredValue {
 // A balance that must hold in a steady state: residuals that should vanish within their error bars.
 struct BalanceCheck {
   std::string name, description;
-  std::vector<double> where;  // x of each residual (stripe centre or interface), or empty for a global one
+  std::vector<double>
+      where;  // x of each residual (stripe centre or interface), or empty for a global one
   std::vector<BlockEstimate> residual;
   int dof = 0;
   double max_abs_z = 0, chi2_per_dof = 0;
@@ -48,8 +50,8 @@ struct ProfileOptions {
 
 MeasuredProfiles analyse_measurement(const Measurement& m, const ProfileOptions& opt);
 
-// Quantities a run can be asked to measure to a relative error: q_outer (q_x averaged, with its sign
-// towards the centre, over the outer quarter of each half), pressure, temperature (global T0).
+// Quantities a run can be asked to measure to a relative error: q_outer (q_x averaged, with its
+// sign towards the centre, over the outer quarter of each half), pressure, temperature (global T0).
 std::vector<std::string> target_quantities();
 BlockEstimate target_estimate(const Measurement& m, const std::string& quantity);
 

@@ -1,5 +1,5 @@
-// xoshiro256** (Blackman & Vigna 2018) seeded by splitmix64: the same seed gives the same stream on any
-// platform, so a run is reproducible bit for bit (std:: distributions are not portable).
+// xoshiro256** (Blackman & Vigna 2018) seeded by splitmix64: the same seed gives the same stream on
+// any platform, so a run is reproducible bit for bit (std:: distributions are not portable).
 #pragma once
 #include <cmath>
 #include <cstdint>
@@ -27,7 +27,7 @@ class Rng {
     s_[3] = rotl(s_[3], 45);
     return r;
   }
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // [0, 1)
+  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }               // [0, 1)
   double uniform_open() { return (static_cast<double>(next() >> 11) + 0.5) * 0x1.0p-53; }  // (0, 1)
   double normal() {  // Box-Muller, no cached value so the stream position is simple to checkpoint
     const double u = uniform_open(), v = uniform();

@@ -1,6 +1,7 @@
 // Stripes of width w covering x in [-Lx/2, Lx/2] (DESIGN.md §3). An x-interval [xa, xb] is split
-// exactly: stripe k receives the fraction |[xa, xb] ∩ stripe k| / |xb - xa| (all of it if xa == xb).
-// Flights use it for the time spent per stripe, collisions for the segment distribution of Eq. (5).
+// exactly: stripe k receives the fraction |[xa, xb] ∩ stripe k| / |xb - xa| (all of it if xa ==
+// xb). Flights use it for the time spent per stripe, collisions for the segment distribution of Eq.
+// (5).
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -11,8 +12,10 @@ namespace granflux {
 class StripeGrid {
  public:
   StripeGrid() = default;
-  // Periodic grids wrap intervals that leave the box; otherwise indices are clamped (round-off only).
-  StripeGrid(double Lx, int n, bool periodic) : Lx_(Lx), x0_(-Lx / 2), w_(Lx / n), n_(n), periodic_(periodic) {}
+  // Periodic grids wrap intervals that leave the box; otherwise indices are clamped (round-off
+  // only).
+  StripeGrid(double Lx, int n, bool periodic)
+      : Lx_(Lx), x0_(-Lx / 2), w_(Lx / n), n_(n), periodic_(periodic) {}
 
   int size() const { return n_; }
   double width() const { return w_; }

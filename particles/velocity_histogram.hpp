@@ -1,5 +1,6 @@
-// Time-weighted distributions of v_x and v_y in chosen stripes: each flight adds the time it spends in
-// such a stripe to the bins of its v_x and v_y on [-v_max, v_max]; speeds beyond go to an overflow count.
+// Time-weighted distributions of v_x and v_y in chosen stripes: each flight adds the time it spends
+// in such a stripe to the bins of its v_x and v_y on [-v_max, v_max]; speeds beyond go to an
+// overflow count.
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -39,8 +40,10 @@ class VelocityHistogram {
  private:
   void add(double* a, int component, double v, double t) const {
     const double b = std::floor((v + v_max_) * scale_);
-    if (b >= 0 && b < bins_) a[component * bins_ + static_cast<int>(b)] += t;
-    else a[2 * bins_ + component] += t;
+    if (b >= 0 && b < bins_)
+      a[component * bins_ + static_cast<int>(b)] += t;
+    else
+      a[2 * bins_ + component] += t;
   }
   StripeGrid grid_;
   std::vector<int> slot_;

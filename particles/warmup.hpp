@@ -1,6 +1,6 @@
-// Warm-up detection by a drift test on the global time series: the run is taken as stationary when the
-// mean kinetic energy of the last m sample intervals agrees with that of the m before them within
-// 2 combined standard errors (each from its own scatter), in two successive windows.
+// Warm-up detection by a drift test on the global time series: the run is taken as stationary when
+// the mean kinetic energy of the last m sample intervals agrees with that of the m before them
+// within 2 combined standard errors (each from its own scatter), in two successive windows.
 #pragma once
 #include <cmath>
 #include <vector>
