@@ -127,14 +127,15 @@ double Engine::boundary_event(int i, uint8_t& type) const {
   const bool right = vx > 0, up = vy > 0;
   const int cx = d.cx;
   const double left_edge = -cfg_.Lx / 2 + cx * cell_w_, bottom = d.cy * cell_h_;
-  double ex = right ? left_edge + cell_w_ : left_edge;
+  // Arithmetic rather than selects: compilers turn those into branches, and the signs are random.
+  double ex = left_edge + cell_w_ * static_cast<double>(right);
   uint8_t xtype = kCellX;
   if constexpr (kWalls) {
-    const bool at_wall = right ? cx == ncx_ - 1 : cx == 0;
+    const bool at_wall = cx == ((ncx_ - 1) & -static_cast<int>(right));
     ex = at_wall ? (right ? x_hi_ : x_lo_) : ex;
     xtype = at_wall ? static_cast<uint8_t>(right ? kWallRight : kWallLeft) : xtype;
   }
-  const double ey = up ? bottom + cell_h_ : bottom;
+  const double ey = bottom + cell_h_ * static_cast<double>(up);
   const double tx = vx != 0 ? std::max(0.0, (ex - x) / vx) : inf;
   const double ty = vy != 0 ? std::max(0.0, (ey - y) / vy) : inf;
   const bool xfirst = tx <= ty;

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace granflux {
@@ -61,8 +62,8 @@ class EventCalendar {
   template <class Probe>
   int top(double& t, const Probe& probe) {
     for (;;) {
-      int best = -1;
-      double tb = 0;
+      int best = -1;  // as unsigned above every particle, so that the first valid entry wins
+      double tb = std::numeric_limits<double>::infinity();
       size_t at = 0;
       for (size_t k = 0; k < front_.size();) {
         const Entry& e = front_[k];
@@ -73,10 +74,15 @@ class EventCalendar {
           --entries_;
           continue;
         }
-        const bool earlier = best < 0 || e.t < tb || (e.t == tb && e.i < best);
-        best = earlier ? e.i : best;
-        tb = earlier ? e.t : tb;
-        at = earlier ? k : at;
+        // Masks rather than branches: which entry is earliest is random. Equal times keep the same
+        // minimum, so tb is a plain min.
+        const bool earlier =
+            (e.t < tb) | ((e.t == tb) & (static_cast<unsigned>(e.i) < static_cast<unsigned>(best)));
+        const size_t keep = static_cast<size_t>(earlier) - 1;  // 0 if earlier, all ones if not
+        const int keep_i = static_cast<int>(earlier) - 1;
+        best = (best & keep_i) | (e.i & ~keep_i);
+        at = (at & keep) | (k & ~keep);
+        tb = std::min(tb, e.t);
         ++k;
       }
       if (best >= 0) {
