@@ -17,9 +17,8 @@ namespace granflux {
 void Engine::insert_in_cell(int i) {
   Disk& d = d_[i];
   const double s = since_epoch();
-  d.cx = std::clamp(static_cast<int>((d.x + d.vx * s + cfg_.Lx / 2) / cell_w_), 0, ncx_ - 1);
-  d.cy =
-      static_cast<int16_t>(std::clamp(static_cast<int>((d.y + d.vy * s) / cell_h_), 0, ncy_ - 1));
+  d.set_cx(std::clamp(static_cast<int>((d.x + d.vx * s + cfg_.Lx / 2) / cell_w_), 0, ncx_ - 1));
+  d.set_cy(std::clamp(static_cast<int>((d.y + d.vy * s) / cell_h_), 0, ncy_ - 1));
   link(i);
 }
 
@@ -32,24 +31,24 @@ int Engine::cell_count(int c) const {
 
 void Engine::link(int i) {
   Disk& p = d_[i];
-  const int c = cell_index(p.cx, p.cy), count = cell_count(c);
+  const int c = cell_index(p.cx(), p.cy()), count = cell_count(c);
   if (count == stride_)
     throw ComputeError(
-        fmt::format("cell ({}, {}) holds more than {} disks: overlapping disks at t = {:.9g}", p.cx,
-                    p.cy, stride_, now_));
-  p.slot = static_cast<uint8_t>(count);
+        fmt::format("cell ({}, {}) holds more than {} disks: overlapping disks at t = {:.9g}",
+                    p.cx(), p.cy(), stride_, now_));
+  p.set_slot(count);
   cell(c)[count] = i;
 }
 
 void Engine::remove_from_cell(int i) {
   Disk& p = d_[i];
-  const int c = cell_index(p.cx, p.cy), last_slot = cell_count(c) - 1;
+  const int c = cell_index(p.cx(), p.cy()), last_slot = cell_count(c) - 1;
   int* m = cell(c);
   const int last = m[last_slot];
-  m[p.slot] = last;
-  d_[last].slot = p.slot;
+  m[p.slot()] = last;
+  d_[last].set_slot(p.slot());
   m[last_slot] = -1;
-  p.slot = kNoSlot;
+  p.set_slot(kNoSlot);
 }
 
 // A dense cell is copied as one block and its count read from the sign bits of its slots (members

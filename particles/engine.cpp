@@ -44,11 +44,12 @@ Engine::Engine(const EngineConfig& cfg) : cfg_(cfg), rng_(cfg.seed) {
   };
   ncx_ = cells_along(cfg.Lx, cfg.periodic_x);
   ncy_ = cells_along(cfg.Ly, true);
-  if (ncy_ > 32767)
+  // The disk record packs cy in 24 bits and cx in 29.
+  if (ncy_ >= (1 << 24) || ncx_ >= (1 << 29))
     throw InputError(
-        fmt::format("simulation: system.Ly = {} gives {} cell rows; at most 32767 are "
-                    "supported (shorten Ly or lower the density less)",
-                    cfg.Ly, ncy_));
+        fmt::format("simulation: a box of {} x {} cells (system.Lx = {}, system.Ly = {}) "
+                    "exceeds the grid limits ({} columns, {} rows)",
+                    ncx_, ncy_, cfg.Lx, cfg.Ly, (1 << 29) - 1, (1 << 24) - 1));
   // Narrower boxes (fewer than 4 cells of one diameter) test every pair at all three images.
   few_images_ = ncy_ < 4 || (cfg.periodic_x && ncx_ < 4);
   cell_w_ = cfg.Lx / ncx_;
@@ -125,8 +126,8 @@ double Engine::boundary_event(int i, uint8_t& type) const {
   const Disk& d = d_[i];
   const double s = since_epoch(), vx = d.vx, vy = d.vy, x = d.x + vx * s, y = d.y + vy * s;
   const bool right = vx > 0, up = vy > 0;
-  const int cx = d.cx;
-  const double left_edge = -cfg_.Lx / 2 + cx * cell_w_, bottom = d.cy * cell_h_;
+  const int cx = d.cx();
+  const double left_edge = -cfg_.Lx / 2 + cx * cell_w_, bottom = d.cy() * cell_h_;
   // Arithmetic rather than selects: compilers turn those into branches, and the signs are random.
   double ex = left_edge + cell_w_ * static_cast<double>(right);
   uint8_t xtype = kCellX;
@@ -214,10 +215,10 @@ void Engine::commit_event(int i, double t_boundary, uint8_t boundary_type, doubl
   d.partner = partner;
   if (partner >= 0) d.partner_ctr = d_[partner].ctr;
   const bool collision = partner >= 0 && t_coll < t_boundary;
-  d.type = collision ? static_cast<uint8_t>(kCollision) : boundary_type;
+  d.set_type(collision ? static_cast<uint8_t>(kCollision) : boundary_type);
   d.ev_t = collision ? t_coll : t_boundary;
   ++d.stamp;  // any earlier calendar entry of i is stale from here on
-  if (d.type != kNone) calendar_.insert(i, d.ev_t, d.stamp);
+  if (d.type() != kNone) calendar_.insert(i, d.ev_t, d.stamp);
 }
 
 template <bool kWalls>
@@ -227,7 +228,7 @@ void Engine::schedule(int i) {
   double tc = kInf;
   int partner = -1;
   int* cand = candidates_.data();
-  scan<kWalls>(i, cand, gather_around(d_[i].cx, d_[i].cy, cand), tc, partner);
+  scan<kWalls>(i, cand, gather_around(d_[i].cx(), d_[i].cy(), cand), tc, partner);
   commit_event(i, tb, type, tc, partner);
 }
 
@@ -251,13 +252,13 @@ void Engine::schedule_after_crossing(int i, uint8_t type, int step) {
   int count = 0;
   const Disk& p = d_[i];
   if (type == kCellX) {
-    int ux = p.cx + step;
+    int ux = p.cx() + step;
     if (ux < 0 || ux >= ncx_) ux = kWalls ? -1 : (ux + ncx_) % ncx_;
-    const Around& rows = rows_[p.cy];
+    const Around& rows = rows_[p.cy()];
     for (int r = 0; ux >= 0 && r < rows.n; ++r) count = gather_cell(rows.v[r] + ux, cand, count);
   } else {
-    const int uy = (p.cy + step + ncy_) % ncy_;
-    const Around& cols = cols_[p.cx];
+    const int uy = (p.cy() + step + ncy_) % ncy_;
+    const Around& cols = cols_[p.cx()];
     for (int k = 0; k < cols.n; ++k) count = gather_cell(uy * ncx_ + cols.v[k], cand, count);
   }
   scan<kWalls>(i, cand, count, tc, partner);
@@ -331,19 +332,23 @@ void Engine::cross(int i, EventType type) {
   // On the edge now, in the coordinates of the new cell (wrapped on periodic sides).
   if (type == kCellX) {
     if (p.vx > 0) {
-      if (++p.cx == ncx_) p.cx = 0;  // only reachable when x is periodic
-      p.x = -cfg_.Lx / 2 + p.cx * cell_w_ - p.vx * s;
+      const int cx = p.cx() + 1 == ncx_ ? 0 : p.cx() + 1;  // wraps only when x is periodic
+      p.set_cx(cx);
+      p.x = -cfg_.Lx / 2 + cx * cell_w_ - p.vx * s;
     } else {
-      if (--p.cx < 0) p.cx = ncx_ - 1;
-      p.x = -cfg_.Lx / 2 + (p.cx + 1) * cell_w_ - p.vx * s;
+      const int cx = p.cx() == 0 ? ncx_ - 1 : p.cx() - 1;
+      p.set_cx(cx);
+      p.x = -cfg_.Lx / 2 + (cx + 1) * cell_w_ - p.vx * s;
     }
   } else {
     if (p.vy > 0) {
-      if (++p.cy == ncy_) p.cy = 0;
-      p.y = p.cy * cell_h_ - p.vy * s;
+      const int cy = p.cy() + 1 == ncy_ ? 0 : p.cy() + 1;
+      p.set_cy(cy);
+      p.y = cy * cell_h_ - p.vy * s;
     } else {
-      if (--p.cy < 0) p.cy = static_cast<int16_t>(ncy_ - 1);
-      p.y = (p.cy + 1) * cell_h_ - p.vy * s;
+      const int cy = p.cy() == 0 ? ncy_ - 1 : p.cy() - 1;
+      p.set_cy(cy);
+      p.y = (cy + 1) * cell_h_ - p.vy * s;
     }
   }
   link(i);
@@ -361,18 +366,18 @@ void Engine::prefetch_ahead() const {
   calendar_.for_each_ahead(1, [this](const EventCalendar::Ticket& e) {
     const Disk& d = d_[e.i];
     if (d.stamp != e.stamp) return;
-    const Around cols = cols_[d.cx], rows = rows_[d.cy];
+    const Around cols = cols_[d.cx()], rows = rows_[d.cy()];
     for (int r = 0; r < rows.n; ++r) {
       const int* row = members_.data() + static_cast<ptrdiff_t>(stride_) * rows.v[r];
       __builtin_prefetch(row + stride_ * cols.v[0]);
       __builtin_prefetch(row + stride_ * cols.v[cols.n - 1] + stride_ - 1);
     }
-    if (d.type == kCollision) __builtin_prefetch(&d_[d.partner]);
+    if (d.type() == kCollision) __builtin_prefetch(&d_[d.partner]);
   });
   calendar_.for_each_front([this](const EventCalendar::Entry& e) {
     const Disk& p = d_[e.i];
     int* cand = candidates_.data();
-    const int n = gather_around(p.cx, p.cy, cand);
+    const int n = gather_around(p.cx(), p.cy(), cand);
     for (int k = 0; k < n; ++k) __builtin_prefetch(&d_[cand[k]]);
   });
 }
@@ -428,7 +433,7 @@ void Engine::run_impl(double t_stop, long max_collisions) {
     totals_.kinetic_time_integral += kinetic_ * (te - now_);
     totals_.vxx_time_integral += vxx_ * (te - now_);
     now_ = te;
-    const uint8_t type = d_[i].type;
+    const uint8_t type = d_[i].type();
     switch (type) {
       case kCollision: {
         const int j = d_[i].partner;

@@ -155,10 +155,18 @@ class Engine {
     uint32_t stamp = 0;                                     // of its calendar entry
     int32_t partner = -1;      // of the earliest predicted collision (kept across cell crossings)
     uint32_t partner_ctr = 0;  // the partner's ctr at prediction
-    int32_t cx = 0;
-    int16_t cy = 0;
-    uint8_t slot = kNoSlot;
-    uint8_t type = kNone;
+    // Packed, so that boxes of any shape fit: cx and the event type (3 bits) in one word, cy and
+    // the slot in the cell (8 bits) in another.
+    uint32_t cx_type = kNone;
+    uint32_t cy_slot = kNoSlot;
+    int cx() const { return static_cast<int>(cx_type >> 3); }
+    uint8_t type() const { return static_cast<uint8_t>(cx_type & 7u); }
+    int cy() const { return static_cast<int>(cy_slot >> 8); }
+    int slot() const { return static_cast<int>(cy_slot & 255u); }
+    void set_cx(int v) { cx_type = (static_cast<uint32_t>(v) << 3) | (cx_type & 7u); }
+    void set_type(uint8_t v) { cx_type = (cx_type & ~7u) | v; }
+    void set_cy(int v) { cy_slot = (static_cast<uint32_t>(v) << 8) | (cy_slot & 255u); }
+    void set_slot(int v) { cy_slot = (cy_slot & ~255u) | static_cast<uint32_t>(v); }
   };
   static constexpr uint8_t kNoSlot = 255;
   std::vector<Disk> d_;

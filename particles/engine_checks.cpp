@@ -31,7 +31,7 @@ void Engine::momentum(double& px, double& py) const {
 // (O(N)).
 void Engine::check_invariants(int i) const {
   int* near = candidates_.data();  // free between a collision and the next prediction
-  const int count = gather_around(d_[i].cx, d_[i].cy, near);
+  const int count = gather_around(d_[i].cx(), d_[i].cy(), near);
   for (int k = 0; k < count; ++k) {
     const int j = near[k];
     if (j == i) continue;

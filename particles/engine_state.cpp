@@ -103,8 +103,8 @@ void Engine::serialize(Archive& a) {
     r[0] = d.x, r[1] = d.y, r[2] = d.vx, r[3] = d.vy, r[4] = tc ? t_last_[i] : -kInfinity;
     times[i] = d.ev_t;
     counters[2 * i] = d.ctr, counters[2 * i + 1] = d.partner_ctr;
-    place[4 * i] = d.cx, place[4 * i + 1] = d.cy, place[4 * i + 2] = d.slot,
-              place[4 * i + 3] = d.type;
+    place[4 * i] = d.cx(), place[4 * i + 1] = d.cy(), place[4 * i + 2] = d.slot(),
+              place[4 * i + 3] = d.type();
     partners[i] = d.partner;
   }
   a(disks), a(times), a(counters), a(place), a(partners), a(members_);
@@ -115,9 +115,8 @@ void Engine::serialize(Archive& a) {
     if (tc) t_last_[i] = r[4];
     d.ev_t = times[i];
     d.ctr = counters[2 * i], d.partner_ctr = counters[2 * i + 1];
-    d.cx = place[4 * i], d.cy = static_cast<int16_t>(place[4 * i + 1]),
-    d.slot = static_cast<uint8_t>(place[4 * i + 2]),
-    d.type = static_cast<uint8_t>(place[4 * i + 3]);
+    d.set_cx(place[4 * i]), d.set_cy(place[4 * i + 1]), d.set_slot(place[4 * i + 2]);
+    d.set_type(static_cast<uint8_t>(place[4 * i + 3]));
     d.partner = partners[i];
   }
 }
@@ -137,7 +136,7 @@ void Engine::restore(const std::vector<double>& state) {
   calendar_.reset(static_cast<int>(cfg_.N), now_,
                   EventCalendar::kPerBucket * mean_free_time_ / (3.0 * cfg_.N));
   for (int i = 0; i < cfg_.N; ++i)
-    if (d_[i].type != kNone) calendar_.insert(i, d_[i].ev_t, ++d_[i].stamp);
+    if (d_[i].type() != kNone) calendar_.insert(i, d_[i].ev_t, ++d_[i].stamp);
   std::fill(t_seen_.begin(), t_seen_.end(), now_);
 }
 

@@ -273,14 +273,25 @@ TEST(Engine, RestoredStateContinuesBitForBit) {
   EXPECT_THROW(wrong.restore(a.state()), InputError);
 }
 
-// The disk record keeps the cell row in 16 bits: a box with more rows is refused by name.
+// The disk record packs the cell row in 24 bits: a box with more rows is refused by name. (Only
+// the grid is built before the check, so the test is cheap.)
 TEST(Engine, TooManyCellRowsIsAClearError) {
   try {
-    Engine e(box(7000, 2, 33000, 1.0, false));
-    FAIL() << "built an engine of 33000 cell rows";
+    Engine e(box(3000000, 1.5, 1.7e7, 1.0, false));
+    FAIL() << "built an engine of 1.7e7 cell rows";
   } catch (const InputError& err) {
     const std::string m = err.what();
-    EXPECT_NE(m.find("system.Ly = 33000"), std::string::npos) << m;
-    EXPECT_NE(m.find("32767"), std::string::npos) << m;
+    EXPECT_NE(m.find("system.Ly = 17000000"), std::string::npos) << m;
+    EXPECT_NE(m.find("16777215 rows"), std::string::npos) << m;
   }
+}
+
+// Long boxes in y (here 51472 cell rows, beyond 16 bits) run like any other.
+TEST(Engine, ManyCellRowsRun) {
+  EngineConfig c = box(20000, 2.0, 51472, 1.0, false);
+  c.check = true;
+  Engine e(c);
+  e.run(std::numeric_limits<double>::infinity(), 200000);
+  EXPECT_NEAR(e.recomputed_kinetic_energy(), e.initial_kinetic_energy(),
+              1e-10 * e.initial_kinetic_energy());
 }
