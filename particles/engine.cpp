@@ -246,21 +246,10 @@ void Engine::schedule_after_crossing(int i, uint8_t type, int step) {
   double tc = kInf;
   int partner = -1;
   if (partner0 >= 0) scan<kWalls>(i, &partner0, 1, tc, partner);
-  // The leading column (x crossing) or row (y crossing) of the new neighbourhood; none beyond a
-  // wall.
   int* cand = candidates_.data();
-  int count = 0;
-  const Disk& p = d_[i];
-  if (type == kCellX) {
-    int ux = p.cx() + step;
-    if (ux < 0 || ux >= ncx_) ux = kWalls ? -1 : (ux + ncx_) % ncx_;
-    const Around& rows = rows_[p.cy()];
-    for (int r = 0; ux >= 0 && r < rows.n; ++r) count = gather_cell(rows.v[r] + ux, cand, count);
-  } else {
-    const int uy = (p.cy() + step + ncy_) % ncy_;
-    const Around& cols = cols_[p.cx()];
-    for (int k = 0; k < cols.n; ++k) count = gather_cell(uy * ncx_ + cols.v[k], cand, count);
-  }
+  int count = 0, cells[3];
+  const int n = leading_cells(d_[i].cx(), d_[i].cy(), type, step, cells);
+  for (int k = 0; k < n; ++k) count = gather_cell(cells[k], cand, count);
   scan<kWalls>(i, cand, count, tc, partner);
   commit_event(i, tb, btype, tc, partner);
 }
@@ -354,11 +343,40 @@ void Engine::cross(int i, EventType type) {
   link(i);
 }
 
+int Engine::leading_cells(int cx, int cy, uint8_t type, int step, int* out) const {
+  int n = 0;
+  if (type == kCellX) {
+    int ux = cx + step;
+    if (ux < 0 || ux >= ncx_) {
+      if (!cfg_.periodic_x) return 0;
+      ux = (ux + ncx_) % ncx_;
+    }
+    const Around& rows = rows_[cy];
+    for (int r = 0; r < rows.n; ++r) out[n++] = rows.v[r] + ux;
+  } else {
+    const int uy = (cy + step + ncy_) % ncy_;
+    const Around& cols = cols_[cx];
+    for (int k = 0; k < cols.n; ++k) out[n++] = uy * ncx_ + cols.v[k];
+  }
+  return n;
+}
+
 // A software pipeline over the buckets, one stage per bucket, so that an event finds its data in
 // cache when the engine outgrows the caches: three buckets ahead the bucket's ticket line, two
 // ahead the disks named on it, one ahead their partners and the cells around them, and for the
 // front the disks in those cells. It costs some 15 % more instructions, so smaller engines (whose
 // data stay in cache) skip it.
+int Engine::crossing_cells(int i, uint8_t type, int* out) const {
+  const Disk& d = d_[i];
+  int cx = d.cx(), cy = d.cy();
+  const int step = (type == kCellX ? d.vx : d.vy) > 0 ? 1 : -1;
+  if (type == kCellX)
+    cx = (cx + step + ncx_) % ncx_;
+  else
+    cy = (cy + step + ncy_) % ncy_;
+  return leading_cells(cx, cy, type, step, out);
+}
+
 void Engine::prefetch_ahead() const {
   calendar_.prefetch_ahead(3);
   calendar_.for_each_ahead(
@@ -366,6 +384,14 @@ void Engine::prefetch_ahead() const {
   calendar_.for_each_ahead(1, [this](const EventCalendar::Ticket& e) {
     const Disk& d = d_[e.i];
     if (d.stamp != e.stamp) return;
+    const uint8_t type = d.type();
+    if (type == kCellX || type == kCellY) {  // it will read the cells it brings into reach
+      int cells[3];
+      const int n = crossing_cells(e.i, type, cells);
+      for (int k = 0; k < n; ++k) __builtin_prefetch(cell(cells[k]));
+      if (d.partner >= 0) __builtin_prefetch(&d_[d.partner]);
+      return;
+    }
     const Around cols = cols_[d.cx()], rows = rows_[d.cy()];
     for (int r = 0; r < rows.n; ++r) {
       const int* row = members_.data() + static_cast<ptrdiff_t>(stride_) * rows.v[r];
@@ -377,7 +403,15 @@ void Engine::prefetch_ahead() const {
   calendar_.for_each_front([this](const EventCalendar::Entry& e) {
     const Disk& p = d_[e.i];
     int* cand = candidates_.data();
-    const int n = gather_around(p.cx(), p.cy(), cand);
+    const uint8_t type = p.type();
+    int n = 0;
+    if (type == kCellX || type == kCellY) {
+      int cells[3];
+      const int m = crossing_cells(e.i, type, cells);
+      for (int k = 0; k < m; ++k) n = gather_cell(cells[k], cand, n);
+    } else {
+      n = gather_around(p.cx(), p.cy(), cand);
+    }
     for (int k = 0; k < n; ++k) __builtin_prefetch(&d_[cand[k]]);
   });
 }

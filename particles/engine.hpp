@@ -86,6 +86,11 @@ class Engine {
   void run_impl(double t_stop, long max_collisions);
   // Prefetches what the events of the next buckets will read (see run_impl).
   void prefetch_ahead() const;
+  // The cells that come into the 3 x 3 neighbourhood of cell (cx, cy) when a disk has entered it
+  // by a crossing of this type and direction: one column or row further on, none beyond a wall.
+  int leading_cells(int cx, int cy, uint8_t type, int step, int* out) const;
+  // The same for the crossing disk i has scheduled, from its cell before the crossing.
+  int crossing_cells(int i, uint8_t type, int* out) const;
   template <bool kWalls>
   double boundary_event(int i, uint8_t& type) const;
   // Appends the members of cell c to out[pos...]; returns the new end.
