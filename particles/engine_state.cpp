@@ -76,7 +76,10 @@ void Engine::serialize(Archive& a) {
   double version = 4.0;
   a(version);
   if (version != 4.0)
-    throw InputError(fmt::format("checkpoint: state version {} is not supported (4)", version));
+    throw InputError(fmt::format(
+        "checkpoint: state version {} is not supported (this build reads version 4; a checkpoint "
+        "of an earlier build cannot be resumed: rerun the scene from the start)",
+        version));
   a(now_), a(kinetic_), a(kinetic0_), a(vxx_), a(mean_free_time_), a(watch_time_),
       a(watch_collisions_);
   a(same_time_events_), a(epoch_), a(epoch_events_);

@@ -271,6 +271,15 @@ TEST(Engine, RestoredStateContinuesBitForBit) {
   other.N = 200;
   Engine wrong(other);
   EXPECT_THROW(wrong.restore(a.state()), InputError);
+  std::vector<double> old = a.state();
+  old[0] = 3.0;  // the state version of the engine before the shared epoch
+  try {
+    a.restore(old);
+    FAIL() << "restored a version-3 state";
+  } catch (const InputError& err) {
+    EXPECT_NE(std::string(err.what()).find("state version 3 is not supported"), std::string::npos)
+        << err.what();
+  }
 }
 
 // The disk record packs the cell row in 24 bits: a box with more rows is refused by name. (Only
