@@ -361,61 +361,6 @@ int Engine::leading_cells(int cx, int cy, uint8_t type, int step, int* out) cons
   return n;
 }
 
-// A software pipeline over the buckets, one stage per bucket, so that an event finds its data in
-// cache when the engine outgrows the caches: three buckets ahead the bucket's ticket line, two
-// ahead the disks named on it, one ahead their partners and the cells around them, and for the
-// front the disks in those cells. It costs some 15 % more instructions, so smaller engines (whose
-// data stay in cache) skip it.
-int Engine::crossing_cells(int i, uint8_t type, int* out) const {
-  const Disk& d = d_[i];
-  int cx = d.cx(), cy = d.cy();
-  const int step = (type == kCellX ? d.vx : d.vy) > 0 ? 1 : -1;
-  if (type == kCellX)
-    cx = (cx + step + ncx_) % ncx_;
-  else
-    cy = (cy + step + ncy_) % ncy_;
-  return leading_cells(cx, cy, type, step, out);
-}
-
-void Engine::prefetch_ahead() const {
-  calendar_.prefetch_ahead(3);
-  calendar_.for_each_ahead(
-      2, [this](const EventCalendar::Ticket& e) { __builtin_prefetch(&d_[e.i]); });
-  calendar_.for_each_ahead(1, [this](const EventCalendar::Ticket& e) {
-    const Disk& d = d_[e.i];
-    if (d.stamp != e.stamp) return;
-    const uint8_t type = d.type();
-    if (type == kCellX || type == kCellY) {  // it will read the cells it brings into reach
-      int cells[3];
-      const int n = crossing_cells(e.i, type, cells);
-      for (int k = 0; k < n; ++k) __builtin_prefetch(cell(cells[k]));
-      if (d.partner >= 0) __builtin_prefetch(&d_[d.partner]);
-      return;
-    }
-    const Around cols = cols_[d.cx()], rows = rows_[d.cy()];
-    for (int r = 0; r < rows.n; ++r) {
-      const int* row = members_.data() + static_cast<ptrdiff_t>(stride_) * rows.v[r];
-      __builtin_prefetch(row + stride_ * cols.v[0]);
-      __builtin_prefetch(row + stride_ * cols.v[cols.n - 1] + stride_ - 1);
-    }
-    if (d.type() == kCollision) __builtin_prefetch(&d_[d.partner]);
-  });
-  calendar_.for_each_front([this](const EventCalendar::Entry& e) {
-    const Disk& p = d_[e.i];
-    int* cand = candidates_.data();
-    const uint8_t type = p.type();
-    int n = 0;
-    if (type == kCellX || type == kCellY) {
-      int cells[3];
-      const int m = crossing_cells(e.i, type, cells);
-      for (int k = 0; k < m; ++k) n = gather_cell(cells[k], cand, n);
-    } else {
-      n = gather_around(p.cx(), p.cy(), cand);
-    }
-    for (int k = 0; k < n; ++k) __builtin_prefetch(&d_[cand[k]]);
-  });
-}
-
 void Engine::run(double t_stop, long max_collisions) {
   const bool walls = !cfg_.periodic_x, tc = cfg_.tc > 0;
   if (observer_) {
