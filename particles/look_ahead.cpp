@@ -46,7 +46,7 @@ void Engine::prefetch_ahead() const {
       __builtin_prefetch(row + stride_ * cols.v[0]);
       __builtin_prefetch(row + stride_ * cols.v[cols.n - 1] + stride_ - 1);
     }
-    if (d.type() == kCollision) __builtin_prefetch(&d_[d.partner]);
+    if (type == kCollision) __builtin_prefetch(&d_[d.partner]);
   });
   calendar_.for_each_front([this](const EventCalendar::Entry& e) {
     const Disk& p = d_[e.i];
