@@ -2,10 +2,11 @@
 // b = floor((t - T0) / width), an unsorted current bucket (the "front", a few events searched with
 // selects; ties go to the lower particle index) and an overflow list beyond the ring. A ring bucket
 // owns one cache line of (particle, stamp) tickets, with spill lines linked when it fills, so that
-// an insertion appends to a fixed line and taking a bucket reads one line whose address is known in
-// advance; the event times stay with the particles, and the caller's
-// probe(i, stamp, t) says whether a ticket is still particle i's event and gives its time. A
-// replaced event is not removed: its stamp goes stale and the ticket is dropped when reached.
+// an insertion appends to a fixed line (a store only: the counts are a separate, cached array) and
+// taking a bucket reads one line whose address is known in advance; the event times stay with the
+// particles, and the caller's probe(i, stamp, t) says whether a ticket is still particle i's event
+// and gives its time. A replaced event is not removed: its stamp goes stale and the ticket is
+// dropped when reached.
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -35,6 +36,7 @@ class EventCalendar {
     nb_ = 1;
     while (nb_ < n) nb_ <<= 1;
     own_.assign(static_cast<size_t>(nb_), Chunk{});
+    count_.assign(static_cast<size_t>(nb_), 0);
     spill_.clear(), front_.clear(), overflow_.clear();
     free_ = -1;
     t0_ = t0;
@@ -112,8 +114,8 @@ class EventCalendar {
   template <class F>
   void for_each_ahead(int ahead, const F& f) const {
     const Chunk* c = &own_[slot_ahead(ahead)];
-    for (;;) {
-      for (int s = 0; s < c->count; ++s) f(c->tickets[s]);
+    for (int count = count_[slot_ahead(ahead)];; count = c->count) {
+      for (int s = 0; s < count; ++s) f(c->tickets[s]);
       if (c->next < 0) return;
       c = &spill_[static_cast<size_t>(c->next)];
     }
@@ -121,13 +123,14 @@ class EventCalendar {
   void prefetch_ahead(int ahead) const { __builtin_prefetch(&own_[slot_ahead(ahead)]); }
 
   size_t memory_bytes() const {
-    return (own_.capacity() + spill_.capacity()) * sizeof(Chunk) +
+    return (own_.capacity() + spill_.capacity()) * sizeof(Chunk) + count_.capacity() +
            (front_.capacity() + overflow_.capacity()) * sizeof(Entry);
   }
 
  private:
   // One cache line of tickets. Bucket b owns own_[b]; its next is the newest spill chunk (in
-  // spill_), whose next is the one before. Freed spill chunks are reused last-in first-out.
+  // spill_), whose next is the one before. Freed spill chunks are reused last-in first-out. An own
+  // line keeps its count in count_ instead (its count field stays 0).
   static constexpr int kTickets = 7;
   struct alignas(64) Chunk {
     int32_t next = -1;
@@ -141,31 +144,37 @@ class EventCalendar {
     const double rel = (t - t0_) / width_;
     return rel < 0 ? -1 : static_cast<long>(std::min(rel, 4e18));
   }
+  // The own line's count lives in count_, so that appending to a bucket is a store to a line that
+  // need not be read first (the ring is larger than the caches).
   void push(size_t b, Ticket e) {
-    Chunk* c = &own_[b];
-    if (c->count == kTickets) {  // rare: the bucket's own line is full
-      int32_t k = c->next;
-      if (k < 0 || spill_[static_cast<size_t>(k)].count == kTickets) {
-        int32_t fresh = free_;
-        if (fresh >= 0) {
-          free_ = spill_[static_cast<size_t>(fresh)].next;
-        } else {
-          fresh = static_cast<int32_t>(spill_.size());
-          spill_.emplace_back();
-        }
-        spill_[static_cast<size_t>(fresh)] = Chunk{k, 0, {}};
-        own_[b].next = k = fresh;
-      }
-      c = &spill_[static_cast<size_t>(k)];
+    uint8_t& n = count_[b];
+    if (n < kTickets) {
+      own_[b].tickets[n++] = e;
+      return;
     }
-    c->tickets[c->count++] = e;
+    // Rare: the bucket's own line is full.
+    int32_t k = own_[b].next;
+    if (k < 0 || spill_[static_cast<size_t>(k)].count == kTickets) {
+      int32_t fresh = free_;
+      if (fresh >= 0) {
+        free_ = spill_[static_cast<size_t>(fresh)].next;
+      } else {
+        fresh = static_cast<int32_t>(spill_.size());
+        spill_.emplace_back();
+      }
+      spill_[static_cast<size_t>(fresh)] = Chunk{k, 0, {}};
+      own_[b].next = k = fresh;
+    }
+    Chunk& c = spill_[static_cast<size_t>(k)];
+    c.tickets[c.count++] = e;
   }
   // Appends bucket b's valid tickets, with their times, to out and frees its spill chunks.
   template <class Probe>
   void take_bucket(size_t b, const Probe& probe, std::vector<Entry>& out) {
     Chunk* c = &own_[b];
     for (;;) {
-      for (int s = 0; s < c->count; ++s) {
+      const int count = c == &own_[b] ? count_[b] : c->count;
+      for (int s = 0; s < count; ++s) {
         double t;
         if (probe(c->tickets[s].i, c->tickets[s].stamp, t))
           out.push_back({t, c->tickets[s].i, c->tickets[s].stamp});
@@ -173,9 +182,14 @@ class EventCalendar {
           --entries_;
       }
       const int32_t next = c->next;
-      c->count = 0;
-      c->next = c == &own_[b] ? -1 : free_;
-      if (c != &own_[b]) free_ = static_cast<int32_t>(c - spill_.data());
+      if (c == &own_[b]) {
+        count_[b] = 0;
+        c->next = -1;
+      } else {
+        c->count = 0;
+        c->next = free_;
+        free_ = static_cast<int32_t>(c - spill_.data());
+      }
       if (next < 0) return;
       c = &spill_[static_cast<size_t>(next)];
     }
@@ -220,6 +234,7 @@ class EventCalendar {
 
   int nb_ = 1;
   std::vector<Chunk> own_, spill_;
+  std::vector<uint8_t> count_;  // tickets on each own line
   int32_t free_ = -1;
   std::vector<Entry> front_, overflow_;
   double t0_ = 0.0, width_ = 1.0;
