@@ -107,6 +107,9 @@ class EventCalendar {
   // the front is refilled; the front's entries; and the tickets of the bucket `ahead` (< ring size)
   // after the front, stale ones included.
   long current_bucket() const { return current_; }
+  // Entries held, stale ones included (at least the pending events, at most those inserted and
+  // not yet popped or dropped).
+  long stored() const { return entries_; }
   template <class F>
   void for_each_front(const F& f) const {
     for (const Entry& e : front_) f(e);

@@ -49,6 +49,7 @@ void agree(int n, long events, int touch, double width, Delay delay, uint64_t se
     ref.set(i, t);
   };
   for (int i = 0; i < n; ++i) schedule(i, delay(rng));
+  long inserted = n;
   std::uniform_int_distribution<int> pick(0, n - 1);
   double now = 0.0;
   for (long k = 0; k < events; ++k) {
@@ -64,6 +65,11 @@ void agree(int n, long events, int touch, double width, Delay delay, uint64_t se
     ref.drop(i);
     schedule(i, now + delay(rng));
     for (int m = 0; m < touch; ++m) schedule(pick(rng), now + delay(rng));
+    // The count of stored entries bounds the pending events from above and the insertions not
+    // yet popped from below: a ticket dropped twice, or never, breaks one side.
+    inserted += 1 + touch;
+    ASSERT_GE(cal.stored(), static_cast<long>(ref.order.size())) << "event " << k;
+    ASSERT_LE(cal.stored(), inserted - (k + 1)) << "event " << k;
   }
 }
 
