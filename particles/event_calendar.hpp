@@ -39,12 +39,18 @@ class EventCalendar {
     count_.assign(static_cast<size_t>(nb_), 0);
     spill_.clear(), front_.clear(), overflow_.clear();
     free_ = -1;
+    deferred_ = -1;
+    defer_ = static_cast<size_t>(nb_) * sizeof(Chunk) > defer_beyond_;
     t0_ = t0;
     width_ = std::max(width, 1e-300);
     current_ = 0;
     entries_ = 0;
     popped_ = 0;
   }
+
+  // Rings of more than `bytes` write each ticket one insertion late (see defer()), from the next
+  // reset on; by default those beyond 1 MiB, the L2 cache. For tests.
+  void set_defer_beyond(size_t bytes) { defer_beyond_ = bytes; }
 
   // Schedules particle i at time t; the caller's stamp for i has moved on, so any earlier entry is
   // stale.
@@ -53,6 +59,8 @@ class EventCalendar {
     const long b = bucket_of(t);
     if (b <= current_)
       front_.push_back({t, i, stamp});
+    else if (b < current_ + nb_ && defer_)
+      defer(static_cast<size_t>(b & (nb_ - 1)), {i, stamp});
     else if (b < current_ + nb_)
       push(static_cast<size_t>(b & (nb_ - 1)), {i, stamp});
     else
@@ -147,6 +155,20 @@ class EventCalendar {
     const double rel = (t - t0_) / width_;
     return rel < 0 ? -1 : static_cast<long>(std::min(rel, 4e18));
   }
+  // A ring ticket is written one insertion late: its line is requested now (for writing) and
+  // stored to when the next ticket comes, or before a bucket is taken. The line, rarely cached in
+  // large engines, then arrives while other work goes on instead of holding up the stores behind
+  // it.
+  void defer(size_t b, Ticket e) {
+    if (deferred_ >= 0) push(static_cast<size_t>(deferred_), deferred_ticket_);
+    __builtin_prefetch(&own_[b].tickets[count_[b] < kTickets ? count_[b] : 0], 1);
+    deferred_ = static_cast<long>(b);
+    deferred_ticket_ = e;
+  }
+  void flush_deferred() {
+    if (deferred_ >= 0) push(static_cast<size_t>(deferred_), deferred_ticket_);
+    deferred_ = -1;
+  }
   // The own line's count lives in count_, so that appending to a bucket is a store to a line that
   // need not be read first (the ring is larger than the caches).
   void push(size_t b, Ticket e) {
@@ -202,6 +224,7 @@ class EventCalendar {
   // events per bucket.
   template <class Probe>
   void advance_bucket(const Probe& probe) {
+    flush_deferred();
     ++current_;
     if ((current_ & (nb_ - 1)) == 0) {
       const double per_bucket = static_cast<double>(popped_) / nb_;
@@ -238,6 +261,11 @@ class EventCalendar {
   int nb_ = 1;
   std::vector<Chunk> own_, spill_;
   std::vector<uint8_t> count_;  // tickets on each own line
+  // Rings beyond the L2 cache defer their writes (see defer()); smaller ones write at once.
+  size_t defer_beyond_ = size_t{1} << 20;
+  bool defer_ = false;
+  long deferred_ = -1;  // the bucket of the ticket not yet written, or -1
+  Ticket deferred_ticket_{};
   int32_t free_ = -1;
   std::vector<Entry> front_, overflow_;
   double t0_ = 0.0, width_ = 1.0;

@@ -32,9 +32,11 @@ struct Reference {
 // Runs `events` pops; after each, the popped particle and `touch` random others get new times drawn
 // from `delay(rng)` after the current time (a replacement leaves a stale entry in the calendar).
 template <class Delay>
-void agree(int n, long events, int touch, double width, Delay delay, uint64_t seed) {
+void agree_once(int n, long events, int touch, double width, Delay delay, uint64_t seed,
+                bool deferred) {
   std::mt19937_64 rng(seed);
   EventCalendar cal;
+  if (deferred) cal.set_defer_beyond(0);  // as large rings do
   cal.reset(n, 0.0, width);
   std::vector<uint32_t> stamp(n, 0);
   std::vector<double> when(n, 0.0);  // the calendar keeps no times of its own
@@ -70,6 +72,14 @@ void agree(int n, long events, int touch, double width, Delay delay, uint64_t se
     inserted += 1 + touch;
     ASSERT_GE(cal.stored(), static_cast<long>(ref.order.size())) << "event " << k;
     ASSERT_LE(cal.stored(), inserted - (k + 1)) << "event " << k;
+  }
+}
+// With ring writes at once (small rings) and one insertion late (large rings).
+template <class Delay>
+void agree(int n, long events, int touch, double width, Delay delay, uint64_t seed) {
+  for (bool deferred : {false, true}) {
+    SCOPED_TRACE(deferred ? "deferred ring writes" : "immediate ring writes");
+    agree_once(n, events, touch, width, delay, seed, deferred);
   }
 }
 
