@@ -3,8 +3,9 @@
 // periodic box; then what each optional effect costs (TC, a thermal wall, a short diagnostics
 // interval). The box keeps the Fig. 2 width Lx = 20 and grows in y, so that every N simulates the
 // same state (a box grown in both directions changes the physics: long boxes cluster) and the
-// scaling is the engine's. Last, the look-ahead prefetch against none at N = 65536, and with
-// --large also at N = 524288 (100 MB, memory-bound; the warm-up takes about a minute).
+// scaling is the engine's. Last, the look-ahead prefetch and the calendar's deferred ring writes,
+// each against none, at N = 65536, and with --large also at N = 524288 (100 MB, memory-bound; the
+// warm-up takes about a minute).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -149,18 +150,26 @@ void scaling(bool periodic) {
   }
 }
 
-// The same engine with and without the look-ahead prefetch, interleaved rounds, medians.
-void look_ahead_cost(long N, int rounds) {
+// The same engine with and without one way of hiding cache misses, interleaved rounds, medians.
+void hiding_cost(const char* what, long N, int rounds, void (*set)(Engine&, bool)) {
   std::vector<Case> cases;
   for (bool on : {false, true}) {
     cases.emplace_back(scene(N, false), 0.0, Observe::None);
-    cases.back().e->set_look_ahead(on);
+    set(*cases.back().e, on);
   }
   const std::vector<double> t = medians(cases, rounds, std::max(1000000L, 4 * N));
   fmt::print(
-      "  N = {:<7} ({:4.0f} MB)  none {:7.1f}  look-ahead {:7.1f} ns/collision ({:+.1f} %)\n", N,
-      static_cast<double>(cases[0].e->memory_bytes()) / 1e6, t[0], t[1], 100 * (t[1] / t[0] - 1));
+      "  N = {:<7} ({:4.0f} MB)  without {:7.1f}  with {:7.1f} ns/collision ({:+.1f} %)  {}\n", N,
+      static_cast<double>(cases[0].e->memory_bytes()) / 1e6, t[0], t[1], 100 * (t[1] / t[0] - 1),
+      what);
   std::fflush(stdout);
+}
+void look_ahead_cost(long N, int rounds) {
+  hiding_cost("look-ahead prefetch", N, rounds, [](Engine& e, bool on) { e.set_look_ahead(on); });
+}
+void deferred_writes_cost(long N, int rounds) {
+  hiding_cost("deferred ring writes", N, rounds,
+              [](Engine& e, bool on) { e.set_deferred_ring_writes(on); });
 }
 
 int main(int argc, char** argv) {
@@ -186,9 +195,10 @@ int main(int argc, char** argv) {
   scaling(false);
   scaling(true);
   probe("after");
-  fmt::print("\nlook-ahead prefetch, sawtooth, median of interleaved rounds:\n");
+  fmt::print("\nhiding cache misses, sawtooth, median of interleaved rounds:\n");
   look_ahead_cost(65536, 7);
-  if (large) look_ahead_cost(524288, 3);
+  deferred_writes_cost(65536, 7);
+  if (large) look_ahead_cost(524288, 3), deferred_writes_cost(524288, 3);
   // Optional effects and observers at N = 4096 between sawtooth walls, same seed, interleaved
   // rounds.
   const long N = 4096, n = 1000000;

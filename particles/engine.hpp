@@ -54,6 +54,9 @@ class Engine {
   // overrides the choice, for benchmarks and tests. It never changes the dynamics.
   void set_look_ahead(bool on) { look_ahead_ = on; }
   bool look_ahead() const { return look_ahead_; }
+  // Likewise the calendar's deferred ring writes (on by itself for rings beyond 1 MiB).
+  void set_deferred_ring_writes(bool on) { calendar_.set_deferred_writes(on); }
+  bool deferred_ring_writes() const { return calendar_.deferred_writes(); }
 
   double time() const { return now_; }
   long size() const { return cfg_.N; }

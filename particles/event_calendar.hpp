@@ -49,8 +49,15 @@ class EventCalendar {
   }
 
   // Rings of more than `bytes` write each ticket one insertion late (see defer()), from the next
-  // reset on; by default those beyond 1 MiB, the L2 cache. For tests.
+  // reset on; by default those beyond 1 MiB, the L2 cache. For tests and benchmarks.
   void set_defer_beyond(size_t bytes) { defer_beyond_ = bytes; }
+  // The same choice from now on, whatever the ring's size.
+  void set_deferred_writes(bool on) {
+    flush_deferred();
+    defer_beyond_ = on ? 0 : std::numeric_limits<size_t>::max();
+    defer_ = on;
+  }
+  bool deferred_writes() const { return defer_; }
 
   // Schedules particle i at time t; the caller's stamp for i has moved on, so any earlier entry is
   // stale.
