@@ -48,10 +48,8 @@ class EventCalendar {
     popped_ = 0;
   }
 
-  // Rings of more than `bytes` write each ticket one insertion late (see defer()), from the next
-  // reset on; by default those beyond 1 MiB, the L2 cache. For tests and benchmarks.
-  void set_defer_beyond(size_t bytes) { defer_beyond_ = bytes; }
-  // The same choice from now on, whatever the ring's size.
+  // Rings beyond 1 MiB (the L2 cache) write each ticket one insertion late (see defer()); this
+  // makes the choice for every ring from now on, resets included. For tests and benchmarks.
   void set_deferred_writes(bool on) {
     flush_deferred();
     defer_beyond_ = on ? 0 : std::numeric_limits<size_t>::max();
@@ -167,7 +165,7 @@ class EventCalendar {
   // large engines, then arrives while other work goes on instead of holding up the stores behind
   // it.
   void defer(size_t b, Ticket e) {
-    if (deferred_ >= 0) push(static_cast<size_t>(deferred_), deferred_ticket_);
+    flush_deferred();
     __builtin_prefetch(&own_[b].tickets[count_[b] < kTickets ? count_[b] : 0], 1);
     deferred_ = static_cast<long>(b);
     deferred_ticket_ = e;
@@ -268,7 +266,7 @@ class EventCalendar {
   int nb_ = 1;
   std::vector<Chunk> own_, spill_;
   std::vector<uint8_t> count_;  // tickets on each own line
-  // Rings beyond the L2 cache defer their writes (see defer()); smaller ones write at once.
+  // Rings beyond this many bytes defer their writes (see defer()); smaller ones write at once.
   size_t defer_beyond_ = size_t{1} << 20;
   bool defer_ = false;
   long deferred_ = -1;  // the bucket of the ticket not yet written, or -1

@@ -36,7 +36,7 @@ void agree_once(int n, long events, int touch, double width, Delay delay, uint64
                 bool deferred) {
   std::mt19937_64 rng(seed);
   EventCalendar cal;
-  if (deferred) cal.set_defer_beyond(0);  // as large rings do
+  cal.set_deferred_writes(deferred);  // as large rings do, or small ones
   cal.reset(n, 0.0, width);
   std::vector<uint32_t> stamp(n, 0);
   std::vector<double> when(n, 0.0);  // the calendar keeps no times of its own
