@@ -64,10 +64,9 @@ class EventCalendar {
     const long b = bucket_of(t);
     if (b <= current_)
       front_.push_back({t, i, stamp});
-    else if (b < current_ + nb_ && defer_)
-      defer(static_cast<size_t>(b & (nb_ - 1)), {i, stamp});
     else if (b < current_ + nb_)
-      push(static_cast<size_t>(b & (nb_ - 1)), {i, stamp});
+      defer_ ? defer(static_cast<size_t>(b & (nb_ - 1)), {i, stamp})
+             : push(static_cast<size_t>(b & (nb_ - 1)), {i, stamp});
     else
       overflow_.push_back({t, i, stamp});
   }
@@ -118,7 +117,7 @@ class EventCalendar {
 
   // For looking ahead (prefetching): the absolute number of the front bucket, which changes when
   // the front is refilled; the front's entries; and the tickets of the bucket `ahead` (< ring size)
-  // after the front, stale ones included.
+  // after the front, stale ones included (a deferred ticket not yet written is missed).
   long current_bucket() const { return current_; }
   // Entries held, stale ones included (at least the pending events, at most those inserted and
   // not yet popped or dropped).

@@ -88,6 +88,22 @@ TEST(Engine, LookAheadChangesNoBit) {
   }
 }
 
+// Deferring the calendar's ring writes (on by itself beyond 1 MiB) may only delay a ticket, never
+// lose or reorder an event: forced on in a small engine, the state must equal the run without it.
+TEST(Engine, DeferredRingWritesChangeNoBit) {
+  for (bool periodic : {false, true}) {
+    EngineConfig c = box(256, 20, 25, periodic ? 1.0 : 0.9, periodic);
+    c.left = c.right = {WallLawKind::Sawtooth, 0.19, 0.0};
+    c.tc = 1e-5;
+    Engine a(c), b(c);
+    ASSERT_FALSE(a.deferred_ring_writes());  // a ring of 256 lines stays in cache
+    b.set_deferred_ring_writes(true);
+    a.run(std::numeric_limits<double>::infinity(), 300000);
+    b.run(std::numeric_limits<double>::infinity(), 300000);
+    EXPECT_EQ(a.state(), b.state());
+  }
+}
+
 TEST(Engine, PeriodicBoxConservesMomentum) {
   EngineConfig c = box(300, 30, 30, 1.0, true);
   Engine e(c);
