@@ -56,7 +56,7 @@ Engine::Engine(const EngineConfig& cfg) : cfg_(cfg), rng_(cfg.seed) {
   cell_h_ = cfg.Ly / ncy_;
   const size_t n = static_cast<size_t>(cfg.N);
   d_.assign(n, Disk{});
-  if (cfg.tc > 0) t_last_.assign(n, -std::numeric_limits<double>::infinity());
+  if (cfg.tc > 0) t_last_.assign(n, -std::numeric_limits<double>::infinity()), inv_tc_ = 1 / cfg.tc;
   t_seen_.assign(n, 0.0);
   // Cell members in fixed slots. At most 4 centres at distance >= 1 fit in a square of side <
   // sqrt(2) (5 need side sqrt(2)), so dense grids take 4 slots; larger cells at most 1.155 (w +
@@ -217,8 +217,7 @@ void Engine::commit_event(int i, double t_boundary, uint8_t boundary_type, doubl
   const bool collision = partner >= 0 && t_coll < t_boundary;
   d.set_type(collision ? static_cast<uint8_t>(kCollision) : boundary_type);
   d.ev_t = collision ? t_coll : t_boundary;
-  ++d.stamp;  // any earlier calendar entry of i is stale from here on
-  if (d.type() != kNone) calendar_.insert(i, d.ev_t, d.stamp);
+  if (d.type() != kNone) calendar_.insert(i, d.ev_t);  // any earlier entry of i is stale now
 }
 
 template <bool kWalls>
@@ -266,11 +265,17 @@ void Engine::collide(int i, int j) {
   const double gn = (a.vx - b.vx) * nx + (a.vy - b.vy) * ny;
   double alpha = cfg_.alpha;
   if constexpr (kTC) {
-    if (now_ - t_last_[i] < cfg_.tc || now_ - t_last_[j] < cfg_.tc) {
+    // The exact last-collision times (an array the caches rarely hold) are read only when the
+    // ticks in the disk records cannot rule the TC rule out.
+    const bool ticks = tc_ticks_hold(now_);
+    const uint32_t tick = tc_tick_of(now_);
+    const bool near_i = !ticks || tick - a.tc_tick <= 2u, near_j = !ticks || tick - b.tc_tick <= 2u;
+    if ((near_i && now_ - t_last_[i] < cfg_.tc) || (near_j && now_ - t_last_[j] < cfg_.tc)) {
       alpha = 1.0;
       ++totals_.elastic_tc_collisions;
     }
     t_last_[i] = t_last_[j] = now_;
+    a.tc_tick = b.tc_tick = tick;
   }
   const double dv = 0.5 * (1.0 + alpha) * gn;
   const double loss = 0.25 * (1.0 - alpha * alpha) * gn * gn;
@@ -378,10 +383,7 @@ void Engine::run(double t_stop, long max_collisions) {
 
 template <bool kWalls, bool kTC, bool kObs>
 void Engine::run_impl(double t_stop, long max_collisions) {
-  const auto probe = [this](int i, uint32_t stamp, double& t) {
-    t = d_[i].ev_t;
-    return d_[i].stamp == stamp;
-  };
+  const auto probe = [this](int i) { return d_[i].ev_t; };
   long looked = -1;
   while (totals_.collisions < max_collisions) {
     double te;

@@ -4,6 +4,7 @@
 // (Paul 2007). Walls and the TC model are compile-time choices of the event loop, so a periodic box
 // or a run without TC pays nothing for them.
 #pragma once
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -57,6 +58,9 @@ class Engine {
   // Likewise the calendar's deferred ring writes (on by itself for rings beyond 1 MiB).
   void set_deferred_ring_writes(bool on) { calendar_.set_deferred_writes(on); }
   bool deferred_ring_writes() const { return calendar_.deferred_writes(); }
+  // The TC rule reads the exact last-collision times only when the ticks cannot rule it out; off,
+  // it reads them at every collision. For tests: it never changes the dynamics.
+  void set_tc_ticks(bool on) { tc_ticks_ = on; }
 
   double time() const { return now_; }
   long size() const { return cfg_.N; }
@@ -154,15 +158,15 @@ class Engine {
   bool few_images_ = false;  // a periodic direction of fewer than 4 cells
   bool look_ahead_ = false;  // prefetching pays only for engines beyond the caches (4 MiB)
   // Everything an event reads of a disk, in one cache line: position at the epoch and velocity, its
-  // scheduled event (time and type), the counters that invalidate predictions and calendar entries,
-  // its predicted partner, and its cell and slot there.
+  // scheduled event (time and type), the counter that invalidates predictions, its predicted
+  // partner, its cell and slot there, and the TC clock's tick.
   struct alignas(64) Disk {
     double x = 0, y = 0, vx = 0, vy = 0;                    // x(t) = x + vx (t - epoch_)
     double ev_t = std::numeric_limits<double>::infinity();  // scheduled event
     uint32_t ctr = 0;                                       // velocity changes so far
-    uint32_t stamp = 0;                                     // of its calendar entry
     int32_t partner = -1;      // of the earliest predicted collision (kept across cell crossings)
     uint32_t partner_ctr = 0;  // the partner's ctr at prediction
+    uint32_t tc_tick = 0;      // TC model: tc_tick_of(its last collision time), see collide()
     // Packed, so that boxes of any shape fit: cx and the event type (3 bits) in one word, cy and
     // the slot in the cell (8 bits) in another.
     uint32_t cx_type = kNone;
@@ -183,6 +187,15 @@ class Engine {
   // Read only where the scene calls for it: the last collision of each disk (TC model) and the
   // time up to which an observer has seen its flight.
   std::vector<double> t_last_, t_seen_;
+  // TC ticks: t / tc rounded down, modulo 2^32, for |t| < 2^48 tc, where the rounding of t / tc is
+  // below 0.07 (beyond, 0 and unused). Ticks 3 or more apart are then more than 1.8 tc apart.
+  double inv_tc_ = 0.0;
+  bool tc_ticks_ = true;
+  bool tc_ticks_hold(double t) const { return tc_ticks_ && std::abs(t * inv_tc_) < 0x1p48; }
+  uint32_t tc_tick_of(double t) const {
+    return tc_ticks_hold(t) ? static_cast<uint32_t>(static_cast<int64_t>(std::floor(t * inv_tc_)))
+                            : 0u;
+  }
   int stride_ = 8;
   std::vector<int> members_;
   mutable std::vector<int> candidates_;  // scratch of one scan: up to nine cells' slots

@@ -94,7 +94,7 @@ void Engine::serialize(Archive& a) {
   for (int k = 0; k < 4; ++k) rs[k] = rng_.state()[k];
   for (auto& w : rs) a(w);
   rng_.set_state(rs);
-  // Per-disk fields as columns; the calendar stamps are not state (the calendar is rebuilt).
+  // Per-disk fields as columns; the calendar is not state (it is rebuilt).
   const size_t n = d_.size();
   const bool tc = !t_last_.empty();
   std::vector<double> disks(5 * n), times(n);
@@ -115,7 +115,7 @@ void Engine::serialize(Archive& a) {
     Disk& d = d_[i];
     const double* r = &disks[5 * i];
     d.x = r[0], d.y = r[1], d.vx = r[2], d.vy = r[3];
-    if (tc) t_last_[i] = r[4];
+    if (tc) t_last_[i] = r[4], d.tc_tick = std::isfinite(r[4]) ? tc_tick_of(r[4]) : 0u;
     d.ev_t = times[i];
     d.ctr = counters[2 * i], d.partner_ctr = counters[2 * i + 1];
     d.set_cx(place[4 * i]), d.set_cy(place[4 * i + 1]), d.set_slot(place[4 * i + 2]);
@@ -139,7 +139,7 @@ void Engine::restore(const std::vector<double>& state) {
   calendar_.reset(static_cast<int>(cfg_.N), now_,
                   EventCalendar::kPerBucket * mean_free_time_ / (3.0 * cfg_.N));
   for (int i = 0; i < cfg_.N; ++i)
-    if (d_[i].type() != kNone) calendar_.insert(i, d_[i].ev_t, ++d_[i].stamp);
+    if (d_[i].type() != kNone) calendar_.insert(i, d_[i].ev_t);
   std::fill(t_seen_.begin(), t_seen_.end(), now_);
 }
 

@@ -1,12 +1,14 @@
 // Event calendar after Paul (2007): a ring of time buckets over absolute bucket numbers
 // b = floor((t - T0) / width), an unsorted current bucket (the "front", a few events searched with
 // selects; ties go to the lower particle index) and an overflow list beyond the ring. A ring bucket
-// owns one cache line of (particle, stamp) tickets, with spill lines linked when it fills, so that
-// an insertion appends to a fixed line (a store only: the counts are a separate, cached array) and
-// taking a bucket reads one line whose address is known in advance; the event times stay with the
-// particles, and the caller's probe(i, stamp, t) says whether a ticket is still particle i's event
-// and gives its time. A replaced event is not removed: its stamp goes stale and the ticket is
-// dropped when reached.
+// owns half a cache line of particle tickets, with spill lines linked when it fills, so that an
+// insertion appends to a fixed place (a store only: the counts are a separate, cached array) and
+// taking a bucket reads one line whose address is known in advance. The event times stay with the
+// particles: the caller's time(i) gives particle i's scheduled time. A replaced event is not
+// removed; its ticket is dropped when reached, for its particle's time is then in another bucket
+// (or differs from the entry's). A ticket left in the bucket of its particle's new time stands for
+// that same event: the copy reached second finds the time moved on, or is again the particle's
+// event at that time, so the events come out exactly as from a calendar without copies.
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -21,28 +23,25 @@ class EventCalendar {
   // Events per bucket the width aims at: the ring then spans most pending events (fewer go to the
   // overflow), and the front stays a handful of entries.
   static constexpr double kPerBucket = 4.0;
-  struct Ticket {
-    int32_t i;
-    uint32_t stamp;
-  };
-  struct Entry {  // in the front and the overflow, with its time
+  using Ticket = int32_t;  // a particle
+  struct Entry {           // in the front and the overflow, with its time
     double t;
     int32_t i;
-    uint32_t stamp;
   };
 
   // Empty calendar for about n pending events; bucket b covers [t0 + b width, t0 + (b + 1) width).
   void reset(int n, double t0, double width) {
     nb_ = 1;
     while (nb_ < n) nb_ <<= 1;
-    own_.assign(static_cast<size_t>(nb_), Chunk{});
+    own_.assign(static_cast<size_t>(nb_), Own{});
     count_.assign(static_cast<size_t>(nb_), 0);
     spill_.clear(), front_.clear(), overflow_.clear();
     free_ = -1;
     deferred_ = -1;
-    defer_ = static_cast<size_t>(nb_) * sizeof(Chunk) > defer_beyond_;
+    defer_ = static_cast<size_t>(nb_) * sizeof(Own) > defer_beyond_;
     t0_ = t0;
     width_ = std::max(width, 1e-300);
+    inv_width_ = 1.0 / width_;
     current_ = 0;
     entries_ = 0;
     popped_ = 0;
@@ -57,32 +56,31 @@ class EventCalendar {
   }
   bool deferred_writes() const { return defer_; }
 
-  // Schedules particle i at time t; the caller's stamp for i has moved on, so any earlier entry is
-  // stale.
-  void insert(int i, double t, uint32_t stamp) {
+  // Schedules particle i at time t, which the caller's time(i) gives from now on; any earlier
+  // entry of i is then stale.
+  void insert(int i, double t) {
     ++entries_;
     const long b = bucket_of(t);
     if (b <= current_)
-      front_.push_back({t, i, stamp});
+      front_.push_back({t, i});
     else if (b < current_ + nb_)
-      defer_ ? defer(static_cast<size_t>(b & (nb_ - 1)), {i, stamp})
-             : push(static_cast<size_t>(b & (nb_ - 1)), {i, stamp});
+      defer_ ? defer(static_cast<size_t>(b & (nb_ - 1)), i)
+             : push(static_cast<size_t>(b & (nb_ - 1)), i);
     else
-      overflow_.push_back({t, i, stamp});
+      overflow_.push_back({t, i});
   }
 
   // The earliest valid entry: its particle, or -1 when nothing is pending; t receives its time.
   // pop() then removes it.
-  template <class Probe>
-  int top(double& t, const Probe& probe) {
+  template <class Time>
+  int top(double& t, const Time& time) {
     for (;;) {
       int best = -1;  // as unsigned above every particle, so that the first valid entry wins
       double tb = std::numeric_limits<double>::infinity();
       size_t at = 0;
       for (size_t k = 0; k < front_.size();) {
         const Entry& e = front_[k];
-        double te;
-        if (!probe(e.i, e.stamp, te)) {
+        if (time(e.i) != e.t) {
           front_[k] = front_.back();
           front_.pop_back();
           --entries_;
@@ -105,7 +103,7 @@ class EventCalendar {
         return best;
       }
       if (entries_ == 0) return -1;
-      advance_bucket(probe);
+      advance_bucket(time);
     }
   }
   void pop() {
@@ -117,7 +115,8 @@ class EventCalendar {
 
   // For looking ahead (prefetching): the absolute number of the front bucket, which changes when
   // the front is refilled; the front's entries; and the tickets of the bucket `ahead` (< ring size)
-  // after the front, stale ones included (a deferred ticket not yet written is missed).
+  // after the front, stale ones included (a deferred ticket not yet written is missed), and
+  // whether time t falls in that bucket.
   long current_bucket() const { return current_; }
   // Entries held, stale ones included (at least the pending events, at most those inserted and
   // not yet popped or dropped).
@@ -128,35 +127,40 @@ class EventCalendar {
   }
   template <class F>
   void for_each_ahead(int ahead, const F& f) const {
-    const Chunk* c = &own_[slot_ahead(ahead)];
-    for (int count = count_[slot_ahead(ahead)];; count = c->count) {
-      for (int s = 0; s < count; ++s) f(c->tickets[s]);
-      if (c->next < 0) return;
-      c = &spill_[static_cast<size_t>(c->next)];
+    const Own& own = own_[slot_ahead(ahead)];
+    for (int s = 0; s < count_[slot_ahead(ahead)]; ++s) f(own.tickets[s]);
+    for (int32_t k = own.next; k >= 0; k = spill_[static_cast<size_t>(k)].next) {
+      const Chunk& c = spill_[static_cast<size_t>(k)];
+      for (int s = 0; s < c.count; ++s) f(c.tickets[s]);
     }
   }
+  bool in_bucket_ahead(int ahead, double t) const { return bucket_of(t) == current_ + ahead; }
   void prefetch_ahead(int ahead) const { __builtin_prefetch(&own_[slot_ahead(ahead)]); }
 
   size_t memory_bytes() const {
-    return (own_.capacity() + spill_.capacity()) * sizeof(Chunk) + count_.capacity() +
+    return own_.capacity() * sizeof(Own) + spill_.capacity() * sizeof(Chunk) + count_.capacity() +
            (front_.capacity() + overflow_.capacity()) * sizeof(Entry);
   }
 
  private:
-  // One cache line of tickets. Bucket b owns own_[b]; its next is the newest spill chunk (in
-  // spill_), whose next is the one before. Freed spill chunks are reused last-in first-out. An own
-  // line keeps its count in count_ instead (its count field stays 0).
-  static constexpr int kTickets = 7;
+  // Bucket b owns own_[b], half a cache line (its count is count_[b]); its next is the newest
+  // spill chunk (a line, in spill_), whose next is the one before. Freed spill chunks are reused
+  // last-in first-out.
+  static constexpr int kOwn = 7, kSpill = 14;
+  struct alignas(32) Own {
+    int32_t next = -1;
+    Ticket tickets[kOwn];
+  };
   struct alignas(64) Chunk {
     int32_t next = -1;
     int32_t count = 0;
-    Ticket tickets[kTickets];
+    Ticket tickets[kSpill];
   };
 
   size_t slot_ahead(int ahead) const { return static_cast<size_t>((current_ + ahead) & (nb_ - 1)); }
   // Monotone in t, so that a later bucket never holds an earlier event.
   long bucket_of(double t) const {
-    const double rel = (t - t0_) / width_;
+    const double rel = (t - t0_) * inv_width_;
     return rel < 0 ? -1 : static_cast<long>(std::min(rel, 4e18));
   }
   // A ring ticket is written one insertion late: its line is requested now (for writing) and
@@ -165,7 +169,7 @@ class EventCalendar {
   // it.
   void defer(size_t b, Ticket e) {
     flush_deferred();
-    __builtin_prefetch(&own_[b].tickets[count_[b] < kTickets ? count_[b] : 0], 1);
+    __builtin_prefetch(&own_[b], 1);
     deferred_ = static_cast<long>(b);
     deferred_ticket_ = e;
   }
@@ -177,13 +181,13 @@ class EventCalendar {
   // need not be read first (the ring is larger than the caches).
   void push(size_t b, Ticket e) {
     uint8_t& n = count_[b];
-    if (n < kTickets) {
+    if (n < kOwn) {
       own_[b].tickets[n++] = e;
       return;
     }
-    // Rare: the bucket's own line is full.
+    // Rare: the bucket's own place is full.
     int32_t k = own_[b].next;
-    if (k < 0 || spill_[static_cast<size_t>(k)].count == kTickets) {
+    if (k < 0 || spill_[static_cast<size_t>(k)].count == kSpill) {
       int32_t fresh = free_;
       if (fresh >= 0) {
         free_ = spill_[static_cast<size_t>(fresh)].next;
@@ -197,74 +201,73 @@ class EventCalendar {
     Chunk& c = spill_[static_cast<size_t>(k)];
     c.tickets[c.count++] = e;
   }
-  // Appends bucket b's valid tickets, with their times, to out and frees its spill chunks.
-  template <class Probe>
-  void take_bucket(size_t b, const Probe& probe, std::vector<Entry>& out) {
-    Chunk* c = &own_[b];
-    for (;;) {
-      const int count = c == &own_[b] ? count_[b] : c->count;
-      for (int s = 0; s < count; ++s) {
-        double t;
-        if (probe(c->tickets[s].i, c->tickets[s].stamp, t))
-          out.push_back({t, c->tickets[s].i, c->tickets[s].stamp});
-        else
-          --entries_;
-      }
-      const int32_t next = c->next;
-      if (c == &own_[b]) {
-        count_[b] = 0;
-        c->next = -1;
-      } else {
-        c->count = 0;
-        c->next = free_;
-        free_ = static_cast<int32_t>(c - spill_.data());
-      }
-      if (next < 0) return;
-      c = &spill_[static_cast<size_t>(next)];
+  // Appends the valid tickets of ring slot b (absolute bucket a), with their times, to out and
+  // frees its spill chunks. A ticket is valid when its particle's time is in bucket a.
+  template <class Time>
+  void take_bucket(size_t b, long a, const Time& time, std::vector<Entry>& out) {
+    auto keep = [&](Ticket i) {
+      const double t = time(i);
+      if (bucket_of(t) == a)
+        out.push_back({t, i});
+      else
+        --entries_;
+    };
+    Own& own = own_[b];
+    for (int s = 0; s < count_[b]; ++s) keep(own.tickets[s]);
+    count_[b] = 0;
+    for (int32_t k = own.next; k >= 0;) {
+      Chunk& c = spill_[static_cast<size_t>(k)];
+      for (int s = 0; s < c.count; ++s) keep(c.tickets[s]);
+      const int32_t next = c.next;
+      c.count = 0;
+      c.next = free_;
+      free_ = k;
+      k = next;
     }
+    own.next = -1;
   }
   // Moves to the next bucket and makes it the front. Once per ring the overflow is brought in, and
   // the width is re-fitted (a full rebuild) when the ring saw under half or over twice kPerBucket
   // events per bucket.
-  template <class Probe>
-  void advance_bucket(const Probe& probe) {
+  template <class Time>
+  void advance_bucket(const Time& time) {
     flush_deferred();
     ++current_;
     if ((current_ & (nb_ - 1)) == 0) {
       const double per_bucket = static_cast<double>(popped_) / nb_;
       popped_ = 0;
       if (per_bucket < 0.5 * kPerBucket || per_bucket > 2.0 * kPerBucket)
-        return rebuild(probe, std::clamp(per_bucket, 1e-6, 1e6));
+        return rebuild(time, std::clamp(per_bucket, 1e-6, 1e6));
       std::vector<Entry> far;
       far.swap(overflow_);
       for (const Entry& e : far) {
         --entries_;
-        double t;
-        if (probe(e.i, e.stamp, t)) insert(e.i, e.t, e.stamp);
+        if (time(e.i) == e.t) insert(e.i, e.t);
       }
     }
-    take_bucket(static_cast<size_t>(current_ & (nb_ - 1)), probe, front_);
+    take_bucket(static_cast<size_t>(current_ & (nb_ - 1)), current_, time, front_);
   }
   // All valid entries re-inserted with a width of about kPerBucket events per bucket, from the
   // front.
-  template <class Probe>
-  void rebuild(const Probe& probe, double per_bucket) {
+  template <class Time>
+  void rebuild(const Time& time, double per_bucket) {
     std::vector<Entry> all;
     all.swap(overflow_);
-    for (size_t b = 0; b < static_cast<size_t>(nb_); ++b) take_bucket(b, probe, all);
+    // At a ring boundary slot b holds bucket current_ + b (current_ itself not yet taken).
+    for (size_t b = 0; b < static_cast<size_t>(nb_); ++b)
+      take_bucket(b, current_ + static_cast<long>(b), time, all);
     const double origin = t0_ + static_cast<double>(current_) * width_;
     const double width = width_ * kPerBucket / per_bucket;
     const int n = nb_;
     reset(n, origin, width);
-    for (const Entry& e : all) {
-      double t;
-      if (probe(e.i, e.stamp, t)) insert(e.i, e.t, e.stamp);  // bucket 0 and earlier: the front
-    }
+    for (const Entry& e : all)
+      if (time(e.i) == e.t) insert(e.i, e.t);  // bucket 0 and earlier: the front
   }
 
   int nb_ = 1;
-  std::vector<Chunk> own_, spill_;
-  std::vector<uint8_t> count_;  // tickets on each own line
+  std::vector<Own> own_;
+  std::vector<Chunk> spill_;
+  std::vector<uint8_t> count_;  // tickets in each own place
   // Rings beyond this many bytes defer their writes (see defer()); smaller ones write at once.
   size_t defer_beyond_ = size_t{1} << 20;
   bool defer_ = false;
@@ -272,7 +275,7 @@ class EventCalendar {
   Ticket deferred_ticket_{};
   int32_t free_ = -1;
   std::vector<Entry> front_, overflow_;
-  double t0_ = 0.0, width_ = 1.0;
+  double t0_ = 0.0, width_ = 1.0, inv_width_ = 1.0;
   long current_ = 0;  // absolute number of the front bucket
   long entries_ = 0;  // stored entries, stale ones included
   long popped_ = 0;   // events taken since the last ring boundary

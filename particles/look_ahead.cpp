@@ -27,15 +27,14 @@ int Engine::crossing_cells(int i, uint8_t type, int* out) const {
 // some 16 % more instructions, so smaller engines (whose data stay in cache) skip it.
 void Engine::prefetch_ahead() const {
   calendar_.prefetch_ahead(3);
-  calendar_.for_each_ahead(
-      2, [this](const EventCalendar::Ticket& e) { __builtin_prefetch(&d_[e.i]); });
-  calendar_.for_each_ahead(1, [this](const EventCalendar::Ticket& e) {
-    const Disk& d = d_[e.i];
-    if (d.stamp != e.stamp) return;
+  calendar_.for_each_ahead(2, [this](EventCalendar::Ticket i) { __builtin_prefetch(&d_[i]); });
+  calendar_.for_each_ahead(1, [this](EventCalendar::Ticket i) {
+    const Disk& d = d_[i];
+    if (!calendar_.in_bucket_ahead(1, d.ev_t)) return;  // a stale ticket
     const uint8_t type = d.type();
     if (type == kCellX || type == kCellY) {  // it will read the cells it brings into reach
       int cells[3];
-      const int n = crossing_cells(e.i, type, cells);
+      const int n = crossing_cells(i, type, cells);
       for (int k = 0; k < n; ++k) __builtin_prefetch(cell(cells[k]));
       if (d.partner >= 0) __builtin_prefetch(&d_[d.partner]);
       return;

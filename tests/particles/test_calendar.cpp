@@ -1,9 +1,11 @@
 // The event calendar against a second method: an ordered set of (time, particle) with eager
-// removal. Random insertions, replacements (stale entries), far-future events (overflow) and rate
-// changes (width rebuilds) must come out in exactly the same order.
+// removal. Random insertions, replacements (stale entries, and copies where a replacement lands in
+// the same bucket or at the same time), far-future events (overflow) and rate changes (width
+// rebuilds) must come out in exactly the same order.
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <set>
 #include <utility>
@@ -13,6 +15,8 @@
 
 namespace granflux {
 namespace {
+
+constexpr double kNever = std::numeric_limits<double>::infinity();
 
 struct Reference {
   std::set<std::pair<double, int>> order;
@@ -38,16 +42,13 @@ void agree_once(int n, long events, int touch, double width, Delay delay, uint64
   EventCalendar cal;
   cal.set_deferred_writes(deferred);  // as large rings do, or small ones
   cal.reset(n, 0.0, width);
-  std::vector<uint32_t> stamp(n, 0);
-  std::vector<double> when(n, 0.0);  // the calendar keeps no times of its own
+  // The calendar keeps no times of its own; a popped particle has none until it is rescheduled.
+  std::vector<double> when(n, kNever);
   Reference ref(n);
-  auto probe = [&](int i, uint32_t s, double& t) {
-    t = when[i];
-    return stamp[i] == s;
-  };
+  auto time = [&](int i) { return when[i]; };
   auto schedule = [&](int i, double t) {
     when[i] = t;
-    cal.insert(i, t, ++stamp[i]);
+    cal.insert(i, t);
     ref.set(i, t);
   };
   for (int i = 0; i < n; ++i) schedule(i, delay(rng));
@@ -56,7 +57,7 @@ void agree_once(int n, long events, int touch, double width, Delay delay, uint64
   double now = 0.0;
   for (long k = 0; k < events; ++k) {
     double t;
-    const int i = cal.top(t, probe);
+    const int i = cal.top(t, time);
     ASSERT_FALSE(ref.order.empty());
     const auto [t_ref, i_ref] = *ref.order.begin();
     ASSERT_EQ(i, i_ref) << "event " << k;
@@ -65,6 +66,7 @@ void agree_once(int n, long events, int touch, double width, Delay delay, uint64
     now = t;
     cal.pop();
     ref.drop(i);
+    when[i] = kNever;
     schedule(i, now + delay(rng));
     for (int m = 0; m < touch; ++m) schedule(pick(rng), now + delay(rng));
     // The count of stored entries bounds the pending events from above and the insertions not
@@ -108,16 +110,11 @@ TEST(EventCalendar, FarEventsAndRateChangesRebuild) {
 TEST(EventCalendar, EmptyAfterAllRemoved) {
   EventCalendar cal;
   cal.reset(4, 0.0, 1.0);
-  std::vector<uint32_t> stamp(4, 0);
-  for (int i = 0; i < 4; ++i) cal.insert(i, 1.0 + i, ++stamp[i]);
-  for (int i = 0; i < 4; ++i) ++stamp[i];  // every entry stale
+  for (int i = 0; i < 4; ++i) cal.insert(i, 1.0 + i);
   double t;
-  EXPECT_EQ(cal.top(t,
-                    [&](int i, uint32_t s, double& when) {
-                      when = 1.0 + i;
-                      return stamp[i] == s;
-                    }),
-            -1);
+  // Every particle's event cancelled: all entries stale.
+  EXPECT_EQ(cal.top(t, [](int) { return kNever; }), -1);
+  EXPECT_EQ(cal.stored(), 0);
 }
 
 }  // namespace

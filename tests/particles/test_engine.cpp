@@ -104,6 +104,21 @@ TEST(Engine, DeferredRingWritesChangeNoBit) {
   }
 }
 
+// The TC rule's ticks only skip reading exact times that cannot matter: in a dense, strongly
+// inelastic gas where the rule acts often, the state must equal the run that reads them always.
+TEST(Engine, TcTicksChangeNoBit) {
+  EngineConfig c = box(400, 30, 25, 0.3, false);  // phi0 = 0.42
+  c.left = c.right = {WallLawKind::Sawtooth, 0.91, 0.0};
+  c.tc = 1e-2;
+  Engine a(c), b(c);
+  b.set_tc_ticks(false);
+  a.run(std::numeric_limits<double>::infinity(), 300000);
+  b.run(std::numeric_limits<double>::infinity(), 300000);
+  EXPECT_GT(a.totals().elastic_tc_collisions, 10000);  // the rule is exercised
+  EXPECT_EQ(a.totals().elastic_tc_collisions, b.totals().elastic_tc_collisions);
+  EXPECT_EQ(a.state(), b.state());
+}
+
 TEST(Engine, PeriodicBoxConservesMomentum) {
   EngineConfig c = box(300, 30, 30, 1.0, true);
   Engine e(c);
