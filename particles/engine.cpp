@@ -57,7 +57,6 @@ Engine::Engine(const EngineConfig& cfg) : cfg_(cfg), rng_(cfg.seed) {
   const size_t n = static_cast<size_t>(cfg.N);
   d_.assign(n, Disk{});
   if (cfg.tc > 0) t_last_.assign(n, -std::numeric_limits<double>::infinity()), inv_tc_ = 1 / cfg.tc;
-  t_seen_.assign(n, 0.0);
   // Cell members in fixed slots. At most 4 centres at distance >= 1 fit in a square of side <
   // sqrt(2) (5 need side sqrt(2)), so dense grids take 4 slots; larger cells at most 1.155 (w +
   // 1)(h + 1) (hexagonal packing of the disks in the cell grown by a radius).

@@ -50,7 +50,11 @@ class Engine {
   void run(double t_stop, long max_collisions);
   // Attaches an observer (or detaches with nullptr) between runs; without one the event loop has no
   // observer code at all. Observing never changes the dynamics.
-  void set_observer(Observer* o) { observer_ = o; }
+  void set_observer(Observer* o) {
+    observer_ = o;
+    // Between runs every flight is seen up to now; the clocks exist once something observes.
+    if (o && t_seen_.empty()) t_seen_.assign(static_cast<size_t>(cfg_.N), now_);
+  }
   // Prefetching buckets ahead (see prefetch_ahead()) is on by itself for engines beyond 4 MiB; this
   // overrides the choice, for benchmarks and tests. It never changes the dynamics.
   void set_look_ahead(bool on) { look_ahead_ = on; }
@@ -184,8 +188,8 @@ class Engine {
   std::vector<Disk> d_;
   double epoch_ = 0.0;
   long epoch_events_ = 0;  // events since the epoch moved
-  // Read only where the scene calls for it: the last collision of each disk (TC model) and the
-  // time up to which an observer has seen its flight.
+  // Held only where the scene calls for it: the last collision of each disk (TC model) and the
+  // time up to which an observer has seen its flight (from the first attached observer on).
   std::vector<double> t_last_, t_seen_;
   // TC ticks: t / tc rounded down, modulo 2^32, for |t| < 2^48 tc, where the rounding of t / tc is
   // below 0.07 (beyond, 0 and unused). Ticks 3 or more apart are then more than 1.8 tc apart.
