@@ -70,8 +70,9 @@ Engine::Engine(const EngineConfig& cfg) : cfg_(cfg), rng_(cfg.seed) {
                     cell_w_, cell_h_, stride_));
   candidates_.assign(9 * static_cast<size_t>(stride_) + 4, -1);
   meetings_.resize(candidates_.size());
-  members_.assign(static_cast<size_t>(ncx_) * ncy_ * stride_, -1);
-  auto around = [](int c, int n, bool periodic, int scale) {
+  ntx_ = (ncx_ + 1) / 2;
+  members_.assign(static_cast<size_t>(ntx_) * ((ncy_ + 1) / 2) * 4 * stride_, -1);
+  auto around = [](int c, int n, bool periodic, auto part) {
     Around a{{0, 0, 0}, 0};
     for (int d = -1; d <= 1; ++d) {
       int u = c + d;
@@ -79,12 +80,13 @@ Engine::Engine(const EngineConfig& cfg) : cfg_(cfg), rng_(cfg.seed) {
         if (!periodic) continue;
         u = (u + n) % n;
       }
-      if (std::find(a.v, a.v + a.n, u * scale) == a.v + a.n) a.v[a.n++] = u * scale;
+      if (std::find(a.v, a.v + a.n, part(u)) == a.v + a.n) a.v[a.n++] = part(u);
     }
     return a;
   };
-  for (int cx = 0; cx < ncx_; ++cx) cols_.push_back(around(cx, ncx_, cfg.periodic_x, 1));
-  for (int cy = 0; cy < ncy_; ++cy) rows_.push_back(around(cy, ncy_, true, ncx_));
+  for (int cx = 0; cx < ncx_; ++cx) cols_.push_back(around(cx, ncx_, cfg.periodic_x, col_part));
+  const auto row = [this](int cy) { return row_part(cy); };
+  for (int cy = 0; cy < ncy_; ++cy) rows_.push_back(around(cy, ncy_, true, row));
   place_initial(rng_);
   kinetic0_ = kinetic_ = recomputed_kinetic_energy();
   for (long i = 0; i < cfg.N; ++i) vxx_ += d_[i].vx * d_[i].vx;
@@ -356,11 +358,11 @@ int Engine::leading_cells(int cx, int cy, uint8_t type, int step, int* out) cons
       ux = (ux + ncx_) % ncx_;
     }
     const Around& rows = rows_[cy];
-    for (int r = 0; r < rows.n; ++r) out[n++] = rows.v[r] + ux;
+    for (int r = 0; r < rows.n; ++r) out[n++] = rows.v[r] + col_part(ux);
   } else {
     const int uy = (cy + step + ncy_) % ncy_;
     const Around& cols = cols_[cx];
-    for (int k = 0; k < cols.n; ++k) out[n++] = uy * ncx_ + cols.v[k];
+    for (int k = 0; k < cols.n; ++k) out[n++] = row_part(uy) + cols.v[k];
   }
   return n;
 }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "particles/event_calendar.hpp"
+#include "particles/line_aligned.hpp"
 #include "particles/observer.hpp"
 #include "particles/rng.hpp"
 #include "particles/wall_law.hpp"
@@ -138,7 +139,11 @@ class Engine {
       t_seen_[i] = now_;
     }
   }
-  int cell_index(int cx, int cy) const { return cy * ncx_ + cx; }
+  // Cells are numbered in tiles of 2 x 2 (a cache line of 4-slot cells), so that the 3 x 3 cells
+  // around any cell are 4 lines; the number is a column part plus a row part.
+  static int col_part(int cx) { return ((cx >> 1) << 2) | (cx & 1); }
+  int row_part(int cy) const { return (((cy >> 1) * ntx_) << 2) | ((cy & 1) << 1); }
+  int cell_index(int cx, int cy) const { return row_part(cy) + col_part(cx); }
   // A cell's disks fill the first of its stride_ fixed slots; the rest hold -1, so that the count
   // is read from the slots themselves and a dense cell is one 16-byte block.
   int* cell(int c) { return &members_[static_cast<size_t>(c) * stride_]; }
@@ -159,6 +164,7 @@ class Engine {
   double x_lo_, x_hi_;      // reachable centre range (walls) or box [-Lx/2, Lx/2) (periodic)
   double cell_w_, cell_h_;  // cell sizes >= one diameter
   int ncx_, ncy_;
+  int ntx_ = 1;              // tiles across: ceil(ncx_ / 2)
   bool few_images_ = false;  // a periodic direction of fewer than 4 cells
   bool look_ahead_ = false;  // prefetching pays only for engines beyond the caches (4 MiB)
   // Everything an event reads of a disk, in one cache line: position at the epoch and velocity, its
@@ -201,15 +207,16 @@ class Engine {
                             : 0u;
   }
   int stride_ = 8;
-  std::vector<int> members_;
+  std::vector<int, LineAligned<int>> members_;
   mutable std::vector<int> candidates_;  // scratch of one scan: up to nine cells' slots
   struct Meeting {
     double b, c, disc;
     int j;
   };
   mutable std::vector<Meeting> meetings_;  // scratch of one scan: the pairs that meet
-  // Per column its distinct neighbour columns, per row its distinct neighbour rows (as first cell
-  // indices): walls clip, periodic sides wrap, and grids narrower than three cells repeat nothing.
+  // Per column its distinct neighbour columns, per row its distinct neighbour rows (as the column
+  // and row parts of cell numbers): walls clip, periodic sides wrap, and grids narrower than three
+  // cells repeat nothing.
   struct Around {
     int v[3];
     int n;

@@ -35,8 +35,8 @@ struct SaveArchive {
     out.push_back(static_cast<double>(v >> 32));
     out.push_back(static_cast<double>(v & 0xffffffffULL));
   }
-  template <class T>
-  void operator()(std::vector<T>& v) {
+  template <class T, class A>
+  void operator()(std::vector<T, A>& v) {
     out.push_back(static_cast<double>(v.size()));
     for (auto& x : v) (*this)(x);
   }
@@ -61,8 +61,8 @@ struct LoadArchive {
     const uint64_t hi = static_cast<uint64_t>(next()), lo = static_cast<uint64_t>(next());
     v = (hi << 32) | lo;
   }
-  template <class T>
-  void operator()(std::vector<T>& v) {
+  template <class T, class A>
+  void operator()(std::vector<T, A>& v) {
     const size_t n = static_cast<size_t>(next());
     if (n != v.size())
       throw InputError("checkpoint: array sizes do not match the scene (N or box changed?)");
@@ -73,11 +73,11 @@ struct LoadArchive {
 
 template <class Archive>
 void Engine::serialize(Archive& a) {
-  double version = 4.0;
+  double version = 5.0;  // 5: cells numbered in 2 x 2 tiles
   a(version);
-  if (version != 4.0)
+  if (version != 5.0)
     throw InputError(fmt::format(
-        "checkpoint: state version {} is not supported (this build reads version 4; a checkpoint "
+        "checkpoint: state version {} is not supported (this build reads version 5; a checkpoint "
         "of an earlier build cannot be resumed: rerun the scene from the start)",
         version));
   a(now_), a(kinetic_), a(kinetic0_), a(vxx_), a(mean_free_time_), a(watch_time_),
