@@ -384,11 +384,11 @@ void Engine::run(double t_stop, long max_collisions) {
 
 template <bool kWalls, bool kTC, bool kObs>
 void Engine::run_impl(double t_stop, long max_collisions) {
-  const auto probe = [this](int i) { return d_[i].ev_t; };
+  const auto event_time = [this](int i) { return d_[i].ev_t; };
   long looked = -1;
   while (totals_.collisions < max_collisions) {
     double te;
-    const int i = calendar_.top(te, probe);
+    const int i = calendar_.top(te, event_time);
     if (look_ahead_ && calendar_.current_bucket() != looked) {
       looked = calendar_.current_bucket();
       prefetch_ahead();

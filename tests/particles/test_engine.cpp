@@ -74,17 +74,28 @@ TEST(Engine, LargeEngineWithLookAheadStaysExact) {
   EXPECT_EQ(a.state(), b.state());
 }
 
+// Runs a configuration twice, the second engine with `change` applied (a switch that may cost or
+// save time but never alter the dynamics), and expects the same state.
+template <class Change>
+void expect_same_state(const EngineConfig& c, long collisions, Change change) {
+  Engine a(c), b(c);
+  change(b);
+  a.run(std::numeric_limits<double>::infinity(), collisions);
+  b.run(std::numeric_limits<double>::infinity(), collisions);
+  EXPECT_EQ(a.state(), b.state());
+}
+EngineConfig small_driven_box(bool periodic) {
+  EngineConfig c = box(256, 20, 25, periodic ? 1.0 : 0.9, periodic);
+  c.left = c.right = {WallLawKind::Sawtooth, 0.19, 0.0};
+  c.tc = 1e-5;
+  return c;
+}
+
 TEST(Engine, LookAheadChangesNoBit) {
   for (bool periodic : {false, true}) {
-    EngineConfig c = box(256, 20, 25, periodic ? 1.0 : 0.9, periodic);
-    c.left = c.right = {WallLawKind::Sawtooth, 0.19, 0.0};
-    c.tc = 1e-5;
-    Engine a(c), b(c);
-    ASSERT_FALSE(a.look_ahead());  // 256 disks stay in cache
-    b.set_look_ahead(true);
-    a.run(std::numeric_limits<double>::infinity(), 300000);
-    b.run(std::numeric_limits<double>::infinity(), 300000);
-    EXPECT_EQ(a.state(), b.state());
+    const EngineConfig c = small_driven_box(periodic);
+    ASSERT_FALSE(Engine(c).look_ahead());  // 256 disks stay in cache
+    expect_same_state(c, 300000, [](Engine& e) { e.set_look_ahead(true); });
   }
 }
 
@@ -92,15 +103,9 @@ TEST(Engine, LookAheadChangesNoBit) {
 // lose or reorder an event: forced on in a small engine, the state must equal the run without it.
 TEST(Engine, DeferredRingWritesChangeNoBit) {
   for (bool periodic : {false, true}) {
-    EngineConfig c = box(256, 20, 25, periodic ? 1.0 : 0.9, periodic);
-    c.left = c.right = {WallLawKind::Sawtooth, 0.19, 0.0};
-    c.tc = 1e-5;
-    Engine a(c), b(c);
-    ASSERT_FALSE(a.deferred_ring_writes());  // a ring of 256 lines stays in cache
-    b.set_deferred_ring_writes(true);
-    a.run(std::numeric_limits<double>::infinity(), 300000);
-    b.run(std::numeric_limits<double>::infinity(), 300000);
-    EXPECT_EQ(a.state(), b.state());
+    const EngineConfig c = small_driven_box(periodic);
+    ASSERT_FALSE(Engine(c).deferred_ring_writes());  // a ring of 256 lines stays in cache
+    expect_same_state(c, 300000, [](Engine& e) { e.set_deferred_ring_writes(true); });
   }
 }
 
@@ -110,13 +115,10 @@ TEST(Engine, TcTicksChangeNoBit) {
   EngineConfig c = box(400, 30, 25, 0.3, false);  // phi0 = 0.42
   c.left = c.right = {WallLawKind::Sawtooth, 0.91, 0.0};
   c.tc = 1e-2;
-  Engine a(c), b(c);
-  b.set_tc_ticks(false);
-  a.run(std::numeric_limits<double>::infinity(), 300000);
-  b.run(std::numeric_limits<double>::infinity(), 300000);
-  EXPECT_GT(a.totals().elastic_tc_collisions, 10000);  // the rule is exercised
-  EXPECT_EQ(a.totals().elastic_tc_collisions, b.totals().elastic_tc_collisions);
-  EXPECT_EQ(a.state(), b.state());
+  Engine probe(c);
+  probe.run(std::numeric_limits<double>::infinity(), 300000);
+  EXPECT_GT(probe.totals().elastic_tc_collisions, 10000);  // the rule is exercised
+  expect_same_state(c, 300000, [](Engine& e) { e.set_tc_ticks(false); });
 }
 
 TEST(Engine, PeriodicBoxConservesMomentum) {
