@@ -39,11 +39,11 @@ void Engine::prefetch_ahead() const {
       if (d.partner >= 0) __builtin_prefetch(&d_[d.partner]);
       return;
     }
+    // The first and the last column of each row lie in the two 2 x 2 tiles (lines) the row spans.
     const Around cols = cols_[d.cx()], rows = rows_[d.cy()];
     for (int r = 0; r < rows.n; ++r) {
-      const int* row = members_.data() + static_cast<std::ptrdiff_t>(stride_) * rows.v[r];
-      __builtin_prefetch(row + stride_ * cols.v[0]);
-      __builtin_prefetch(row + stride_ * cols.v[cols.n - 1] + stride_ - 1);
+      __builtin_prefetch(cell(rows.v[r] + cols.v[0]));
+      __builtin_prefetch(cell(rows.v[r] + cols.v[cols.n - 1]));
     }
     if (type == kCollision) __builtin_prefetch(&d_[d.partner]);
   });
