@@ -17,8 +17,8 @@ namespace granflux {
 void Engine::insert_in_cell(int i) {
   Disk& d = d_[i];
   const double s = since_epoch();
-  d.set_cx(std::clamp(static_cast<int>((d.x + d.vx * s + cfg_.Lx / 2) / cell_w_), 0, ncx_ - 1));
-  d.set_cy(std::clamp(static_cast<int>((d.y + d.vy * s) / cell_h_), 0, ncy_ - 1));
+  set_cx(d, std::clamp(static_cast<int>((d.x + d.vx * s + cfg_.Lx / 2) / cell_w_), 0, ncx_ - 1));
+  set_cy(d, std::clamp(static_cast<int>((d.y + d.vy * s) / cell_h_), 0, ncy_ - 1));
   link(i);
 }
 
@@ -29,26 +29,32 @@ int Engine::cell_count(int c) const {
   return n;
 }
 
+int Engine::slot_of(int i, int c) const {
+  const int* m = cell(c);
+  int s = 0;
+  while (m[s] != i) ++s;  // i is a member
+  return s;
+}
+
 void Engine::link(int i) {
-  Disk& p = d_[i];
-  const int c = cell_index(p.cx(), p.cy()), count = cell_count(c);
+  const Disk& p = d_[i];
+  const int c = cell_index(cx_of(p), cy_of(p)), count = cell_count(c);
   if (count == stride_)
     throw ComputeError(
         fmt::format("cell ({}, {}) holds more than {} disks: overlapping disks at t = {:.9g}",
-                    p.cx(), p.cy(), stride_, now_));
-  p.set_slot(count);
+                    cx_of(p), cy_of(p), stride_, now_));
   cell(c)[count] = i;
 }
 
+// The last member takes the place of the one leaving, so that the slots stay filled from the first.
+// The slot is found by search (the cell is one block), which spares a slot field in the record and
+// a write to the moved member's.
 void Engine::remove_from_cell(int i) {
-  Disk& p = d_[i];
-  const int c = cell_index(p.cx(), p.cy()), last_slot = cell_count(c) - 1;
+  const Disk& p = d_[i];
+  const int c = cell_index(cx_of(p), cy_of(p)), last_slot = cell_count(c) - 1;
   int* m = cell(c);
-  const int last = m[last_slot];
-  m[p.slot()] = last;
-  d_[last].set_slot(p.slot());
+  m[slot_of(i, c)] = m[last_slot];
   m[last_slot] = -1;
-  p.set_slot(kNoSlot);
 }
 
 // A dense cell is copied as one block and its count read from the sign bits of its slots (members

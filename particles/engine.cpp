@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <type_traits>
@@ -44,26 +45,30 @@ Engine::Engine(const EngineConfig& cfg) : cfg_(cfg), rng_(cfg.seed) {
   };
   ncx_ = cells_along(cfg.Lx, cfg.periodic_x);
   ncy_ = cells_along(cfg.Ly, true);
-  // The disk record packs cy in 24 bits and cx in 29.
-  if (ncy_ >= (1 << 24) || ncx_ >= (1 << 29))
+  // The disk record packs column and row in 29 bits.
+  const int cx_bits =
+      std::max(1, static_cast<int>(std::bit_width(static_cast<unsigned>(ncx_ - 1))));
+  const int cy_bits = static_cast<int>(std::bit_width(static_cast<unsigned>(ncy_ - 1)));
+  if (cx_bits + cy_bits > 29)
     throw InputError(
         fmt::format("simulation: a box of {} x {} cells (system.Lx = {}, system.Ly = {}) "
-                    "exceeds the grid limits ({} columns, {} rows)",
-                    ncx_, ncy_, cfg.Lx, cfg.Ly, (1 << 29) - 1, (1 << 24) - 1));
+                    "exceeds the grid limit (column and row numbers of 29 bits together)",
+                    ncx_, ncy_, cfg.Lx, cfg.Ly));
+  cx_mask_ = (1u << cx_bits) - 1;
+  cy_shift_ = 3 + cx_bits;
   // Narrower boxes (fewer than 4 cells of one diameter) test every pair at all three images.
   few_images_ = ncy_ < 4 || (cfg.periodic_x && ncx_ < 4);
   cell_w_ = cfg.Lx / ncx_;
   cell_h_ = cfg.Ly / ncy_;
   const size_t n = static_cast<size_t>(cfg.N);
   d_.assign(n, Disk{});
-  if (cfg.tc > 0) t_last_.assign(n, -std::numeric_limits<double>::infinity()), inv_tc_ = 1 / cfg.tc;
   // Cell members in fixed slots. At most 4 centres at distance >= 1 fit in a square of side <
   // sqrt(2) (5 need side sqrt(2)), so dense grids take 4 slots; larger cells at most 1.155 (w +
   // 1)(h + 1) (hexagonal packing of the disks in the cell grown by a radius).
   const bool small_cells = cell_w_ < std::sqrt(2.0) && cell_h_ < std::sqrt(2.0);
   const double most = 1.155 * (cell_w_ + 1) * (cell_h_ + 1);
   stride_ = small_cells ? 4 : 4 * (static_cast<int>(most) / 4 + 1);
-  if (stride_ >= kNoSlot)
+  if (stride_ > kMaxStride)
     throw InputError(
         fmt::format("simulation: cells of {:.3g} x {:.3g} diameters would hold up to {} "
                     "disks (at most 252); use a box with more cells",
@@ -127,8 +132,8 @@ double Engine::boundary_event(int i, uint8_t& type) const {
   const Disk& d = d_[i];
   const double s = since_epoch(), vx = d.vx, vy = d.vy, x = d.x + vx * s, y = d.y + vy * s;
   const bool right = vx > 0, up = vy > 0;
-  const int cx = d.cx();
-  const double left_edge = -cfg_.Lx / 2 + cx * cell_w_, bottom = d.cy() * cell_h_;
+  const int cx = cx_of(d);
+  const double left_edge = -cfg_.Lx / 2 + cx * cell_w_, bottom = cy_of(d) * cell_h_;
   // Arithmetic rather than selects: compilers turn those into branches, and the signs are random.
   double ex = left_edge + cell_w_ * static_cast<double>(right);
   uint8_t xtype = kCellX;
@@ -228,7 +233,7 @@ void Engine::schedule(int i) {
   double tc = kInf;
   int partner = -1;
   int* cand = candidates_.data();
-  scan<kWalls>(i, cand, gather_around(d_[i].cx(), d_[i].cy(), cand), tc, partner);
+  scan<kWalls>(i, cand, gather_around(cx_of(d_[i]), cy_of(d_[i]), cand), tc, partner);
   commit_event(i, tb, type, tc, partner);
 }
 
@@ -248,7 +253,7 @@ void Engine::schedule_after_crossing(int i, uint8_t type, int step) {
   if (partner0 >= 0) scan<kWalls>(i, &partner0, 1, tc, partner);
   int* cand = candidates_.data();
   int count = 0, cells[3];
-  const int n = leading_cells(d_[i].cx(), d_[i].cy(), type, step, cells);
+  const int n = leading_cells(cx_of(d_[i]), cy_of(d_[i]), type, step, cells);
   for (int k = 0; k < n; ++k) count = gather_cell(cells[k], cand, count);
   scan<kWalls>(i, cand, count, tc, partner);
   commit_event(i, tb, btype, tc, partner);
@@ -266,17 +271,11 @@ void Engine::collide(int i, int j) {
   const double gn = (a.vx - b.vx) * nx + (a.vy - b.vy) * ny;
   double alpha = cfg_.alpha;
   if constexpr (kTC) {
-    // The exact last-collision times (an array the caches rarely hold) are read only when the
-    // ticks in the disk records cannot rule the TC rule out.
-    const bool ticks = tc_ticks_hold(now_);
-    const uint32_t tick = tc_tick_of(now_);
-    const bool near_i = !ticks || tick - a.tc_tick <= 2u, near_j = !ticks || tick - b.tc_tick <= 2u;
-    if ((near_i && now_ - t_last_[i] < cfg_.tc) || (near_j && now_ - t_last_[j] < cfg_.tc)) {
+    if (now_ - a.t_last < cfg_.tc || now_ - b.t_last < cfg_.tc) {
       alpha = 1.0;
       ++totals_.elastic_tc_collisions;
     }
-    t_last_[i] = t_last_[j] = now_;
-    a.tc_tick = b.tc_tick = tick;
+    a.t_last = b.t_last = now_;
   }
   const double dv = 0.5 * (1.0 + alpha) * gn;
   const double loss = 0.25 * (1.0 - alpha * alpha) * gn * gn;
@@ -327,22 +326,22 @@ void Engine::cross(int i, EventType type) {
   // On the edge now, in the coordinates of the new cell (wrapped on periodic sides).
   if (type == kCellX) {
     if (p.vx > 0) {
-      const int cx = p.cx() + 1 == ncx_ ? 0 : p.cx() + 1;  // wraps only when x is periodic
-      p.set_cx(cx);
+      const int cx = cx_of(p) + 1 == ncx_ ? 0 : cx_of(p) + 1;  // wraps only when x is periodic
+      set_cx(p, cx);
       p.x = -cfg_.Lx / 2 + cx * cell_w_ - p.vx * s;
     } else {
-      const int cx = p.cx() == 0 ? ncx_ - 1 : p.cx() - 1;
-      p.set_cx(cx);
+      const int cx = cx_of(p) == 0 ? ncx_ - 1 : cx_of(p) - 1;
+      set_cx(p, cx);
       p.x = -cfg_.Lx / 2 + (cx + 1) * cell_w_ - p.vx * s;
     }
   } else {
     if (p.vy > 0) {
-      const int cy = p.cy() + 1 == ncy_ ? 0 : p.cy() + 1;
-      p.set_cy(cy);
+      const int cy = cy_of(p) + 1 == ncy_ ? 0 : cy_of(p) + 1;
+      set_cy(p, cy);
       p.y = cy * cell_h_ - p.vy * s;
     } else {
-      const int cy = p.cy() == 0 ? ncy_ - 1 : p.cy() - 1;
-      p.set_cy(cy);
+      const int cy = cy_of(p) == 0 ? ncy_ - 1 : cy_of(p) - 1;
+      set_cy(p, cy);
       p.y = (cy + 1) * cell_h_ - p.vy * s;
     }
   }

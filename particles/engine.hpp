@@ -63,9 +63,6 @@ class Engine {
   // Likewise the calendar's deferred ring writes (on by itself for rings beyond 1 MiB).
   void set_deferred_ring_writes(bool on) { calendar_.set_deferred_writes(on); }
   bool deferred_ring_writes() const { return calendar_.deferred_writes(); }
-  // The TC rule reads the exact last-collision times only when the ticks cannot rule it out; off,
-  // it reads them at every collision. For tests: it never changes the dynamics.
-  void set_tc_ticks(bool on) { tc_ticks_ = on; }
 
   double time() const { return now_; }
   long size() const { return cfg_.N; }
@@ -149,6 +146,7 @@ class Engine {
   int* cell(int c) { return &members_[static_cast<size_t>(c) * stride_]; }
   const int* cell(int c) const { return &members_[static_cast<size_t>(c) * stride_]; }
   int cell_count(int c) const;
+  int slot_of(int i, int c) const;  // disk i's slot in its cell c
   void insert_in_cell(int i);
   void link(int i);
   void remove_from_cell(int i);
@@ -168,44 +166,38 @@ class Engine {
   bool few_images_ = false;  // a periodic direction of fewer than 4 cells
   bool look_ahead_ = false;  // prefetching pays only for engines beyond the caches (4 MiB)
   // Everything an event reads of a disk, in one cache line: position at the epoch and velocity, its
-  // scheduled event (time and type), the counter that invalidates predictions, its predicted
-  // partner, its cell and slot there, and the TC clock's tick.
+  // scheduled event (time and type), its last collision (TC model), the counter that invalidates
+  // predictions, its predicted partner, and its cell.
   struct alignas(64) Disk {
-    double x = 0, y = 0, vx = 0, vy = 0;                    // x(t) = x + vx (t - epoch_)
-    double ev_t = std::numeric_limits<double>::infinity();  // scheduled event
-    uint32_t ctr = 0;                                       // velocity changes so far
+    double x = 0, y = 0, vx = 0, vy = 0;                       // x(t) = x + vx (t - epoch_)
+    double ev_t = std::numeric_limits<double>::infinity();     // scheduled event
+    double t_last = -std::numeric_limits<double>::infinity();  // last collision (TC model only)
+    uint32_t ctr = 0;                                          // velocity changes so far
     int32_t partner = -1;      // of the earliest predicted collision (kept across cell crossings)
     uint32_t partner_ctr = 0;  // the partner's ctr at prediction
-    uint32_t tc_tick = 0;      // TC model: tc_tick_of(its last collision time), see collide()
-    // Packed, so that boxes of any shape fit: cx and the event type (3 bits) in one word, cy and
-    // the slot in the cell (8 bits) in another.
-    uint32_t cx_type = kNone;
-    uint32_t cy_slot = kNoSlot;
-    int cx() const { return static_cast<int>(cx_type >> 3); }
-    uint8_t type() const { return static_cast<uint8_t>(cx_type & 7u); }
-    int cy() const { return static_cast<int>(cy_slot >> 8); }
-    int slot() const { return static_cast<int>(cy_slot & 255u); }
-    void set_cx(int v) { cx_type = (static_cast<uint32_t>(v) << 3) | (cx_type & 7u); }
-    void set_type(uint8_t v) { cx_type = (cx_type & ~7u) | v; }
-    void set_cy(int v) { cy_slot = (static_cast<uint32_t>(v) << 8) | (cy_slot & 255u); }
-    void set_slot(int v) { cy_slot = (cy_slot & ~255u) | static_cast<uint32_t>(v); }
+    // The event type in the low 3 bits, then the cell's column and row (see cx_of()).
+    uint32_t place = kNone;
+    uint8_t type() const { return static_cast<uint8_t>(place & 7u); }
+    void set_type(uint8_t v) { place = (place & ~7u) | v; }
   };
-  static constexpr uint8_t kNoSlot = 255;
+  // Column and row share the place word's upper 29 bits: the column the fewest bits that number
+  // every column, the row the rest.
+  int cx_of(const Disk& d) const { return static_cast<int>((d.place >> 3) & cx_mask_); }
+  int cy_of(const Disk& d) const { return static_cast<int>(d.place >> cy_shift_); }
+  void set_cx(Disk& d, int v) const {
+    d.place = (d.place & ~(cx_mask_ << 3)) | (static_cast<uint32_t>(v) << 3);
+  }
+  void set_cy(Disk& d, int v) const {
+    d.place = (d.place & ((1u << cy_shift_) - 1)) | (static_cast<uint32_t>(v) << cy_shift_);
+  }
+  uint32_t cx_mask_ = 1;
+  int cy_shift_ = 4;
   std::vector<Disk> d_;
   double epoch_ = 0.0;
   long epoch_events_ = 0;  // events since the epoch moved
-  // Held only where the scene calls for it: the last collision of each disk (TC model) and the
-  // time up to which an observer has seen its flight (from the first attached observer on).
-  std::vector<double> t_last_, t_seen_;
-  // TC ticks: t / tc rounded down, modulo 2^32, for |t| < 2^48 tc, where the rounding of t / tc is
-  // below 0.07 (beyond, 0 and unused). Ticks 3 or more apart are then more than 1.8 tc apart.
-  double inv_tc_ = 0.0;
-  bool tc_ticks_ = true;
-  bool tc_ticks_hold(double t) const { return tc_ticks_ && std::abs(t * inv_tc_) < 0x1p48; }
-  uint32_t tc_tick_of(double t) const {
-    return tc_ticks_hold(t) ? static_cast<uint32_t>(static_cast<int64_t>(std::floor(t * inv_tc_)))
-                            : 0u;
-  }
+  // Held only once an observer is attached: the time up to which it has seen each disk's flight.
+  std::vector<double> t_seen_;
+  static constexpr int kMaxStride = 252;
   int stride_ = 8;
   std::vector<int, LineAligned<int>> members_;
   mutable std::vector<int> candidates_;  // scratch of one scan: up to nine cells' slots

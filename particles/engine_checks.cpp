@@ -31,7 +31,7 @@ void Engine::momentum(double& px, double& py) const {
 // (O(N)).
 void Engine::check_invariants(int i) const {
   int* near = candidates_.data();  // free between a collision and the next prediction
-  const int count = gather_around(d_[i].cx(), d_[i].cy(), near);
+  const int count = gather_around(cx_of(d_[i]), cy_of(d_[i]), near);
   for (int k = 0; k < count; ++k) {
     const int j = near[k];
     if (j == i) continue;
@@ -63,8 +63,8 @@ void Engine::check_invariants(int i) const {
 
 size_t Engine::memory_bytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  return bytes(d_) + bytes(t_last_) + bytes(t_seen_) + bytes(members_) + bytes(candidates_) +
-         bytes(meetings_) + bytes(cols_) + bytes(rows_) + calendar_.memory_bytes();
+  return bytes(d_) + bytes(t_seen_) + bytes(members_) + bytes(candidates_) + bytes(meetings_) +
+         bytes(cols_) + bytes(rows_) + calendar_.memory_bytes();
 }
 
 double Engine::min_distance() const {

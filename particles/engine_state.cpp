@@ -96,17 +96,18 @@ void Engine::serialize(Archive& a) {
   rng_.set_state(rs);
   // Per-disk fields as columns; the calendar is not state (it is rebuilt).
   const size_t n = d_.size();
-  const bool tc = !t_last_.empty();
   std::vector<double> disks(5 * n), times(n);
   std::vector<uint32_t> counters(2 * n);
   std::vector<int> place(4 * n), partners(n);
   for (size_t i = 0; i < n; ++i) {
     const Disk& d = d_[i];
     double* r = &disks[5 * i];
-    r[0] = d.x, r[1] = d.y, r[2] = d.vx, r[3] = d.vy, r[4] = tc ? t_last_[i] : -kInfinity;
+    r[0] = d.x, r[1] = d.y, r[2] = d.vx, r[3] = d.vy, r[4] = d.t_last;
     times[i] = d.ev_t;
     counters[2 * i] = d.ctr, counters[2 * i + 1] = d.partner_ctr;
-    place[4 * i] = d.cx(), place[4 * i + 1] = d.cy(), place[4 * i + 2] = d.slot(),
+    // The slot is kept in the format (it is found again from the cells).
+    place[4 * i] = cx_of(d), place[4 * i + 1] = cy_of(d),
+              place[4 * i + 2] = slot_of(static_cast<int>(i), cell_index(cx_of(d), cy_of(d))),
               place[4 * i + 3] = d.type();
     partners[i] = d.partner;
   }
@@ -115,10 +116,10 @@ void Engine::serialize(Archive& a) {
     Disk& d = d_[i];
     const double* r = &disks[5 * i];
     d.x = r[0], d.y = r[1], d.vx = r[2], d.vy = r[3];
-    if (tc) t_last_[i] = r[4], d.tc_tick = std::isfinite(r[4]) ? tc_tick_of(r[4]) : 0u;
+    d.t_last = r[4];
     d.ev_t = times[i];
     d.ctr = counters[2 * i], d.partner_ctr = counters[2 * i + 1];
-    d.set_cx(place[4 * i]), d.set_cy(place[4 * i + 1]), d.set_slot(place[4 * i + 2]);
+    set_cx(d, place[4 * i]), set_cy(d, place[4 * i + 1]);
     d.set_type(static_cast<uint8_t>(place[4 * i + 3]));
     d.partner = partners[i];
   }

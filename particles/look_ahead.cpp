@@ -11,7 +11,7 @@ namespace granflux {
 // The leading cells (see leading_cells) of the crossing that disk i has scheduled.
 int Engine::crossing_cells(int i, uint8_t type, int* out) const {
   const Disk& d = d_[i];
-  int cx = d.cx(), cy = d.cy();
+  int cx = cx_of(d), cy = cy_of(d);
   const int step = (type == kCellX ? d.vx : d.vy) > 0 ? 1 : -1;
   if (type == kCellX)
     cx = (cx + step + ncx_) % ncx_;
@@ -40,7 +40,7 @@ void Engine::prefetch_ahead() const {
       return;
     }
     // The first and the last column of each row lie in the two 2 x 2 tiles (lines) the row spans.
-    const Around cols = cols_[d.cx()], rows = rows_[d.cy()];
+    const Around cols = cols_[cx_of(d)], rows = rows_[cy_of(d)];
     for (int r = 0; r < rows.n; ++r) {
       __builtin_prefetch(cell(rows.v[r] + cols.v[0]));
       __builtin_prefetch(cell(rows.v[r] + cols.v[cols.n - 1]));
@@ -57,7 +57,7 @@ void Engine::prefetch_ahead() const {
       const int m = crossing_cells(e.i, type, cells);
       for (int k = 0; k < m; ++k) n = gather_cell(cells[k], cand, n);
     } else {
-      n = gather_around(p.cx(), p.cy(), cand);
+      n = gather_around(cx_of(p), cy_of(p), cand);
     }
     for (int k = 0; k < n; ++k) __builtin_prefetch(&d_[cand[k]]);
   });

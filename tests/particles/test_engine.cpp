@@ -109,16 +109,26 @@ TEST(Engine, DeferredRingWritesChangeNoBit) {
   }
 }
 
-// The TC rule's ticks only skip reading exact times that cannot matter: in a dense, strongly
-// inelastic gas where the rule acts often, the state must equal the run that reads them always.
-TEST(Engine, TcTicksChangeNoBit) {
-  EngineConfig c = box(400, 30, 25, 0.3, false);  // phi0 = 0.42
+// The TC rule: a collision within tc of either disk's last one is elastic. With tc beyond the run
+// only collisions of two disks that never collided before are inelastic, so at most N / 2; with tc
+// far below every flight of a dilute gas none is elastic.
+TEST(Engine, TcRuleMakesRepeatCollisionsElastic) {
+  EngineConfig c = box(400, 30, 25, 0.5, false);  // phi0 = 0.42, driven: flights stay ~0.05
   c.left = c.right = {WallLawKind::Sawtooth, 0.91, 0.0};
-  c.tc = 1e-2;
-  Engine probe(c);
-  probe.run(std::numeric_limits<double>::infinity(), 300000);
-  EXPECT_GT(probe.totals().elastic_tc_collisions, 10000);  // the rule is exercised
-  expect_same_state(c, 300000, [](Engine& e) { e.set_tc_ticks(false); });
+  c.tc = 1e9;
+  Engine e(c);
+  e.run(std::numeric_limits<double>::infinity(), 100000);
+  const long inelastic = e.totals().collisions - e.totals().elastic_tc_collisions;
+  EXPECT_GE(inelastic, 1);
+  EXPECT_LE(inelastic, 200);
+  // A dilute, weakly inelastic driven gas: no disk meets two others within 1e-12.
+  c = box(100, 30, 25, 0.9, false);  // phi0 = 0.10
+  c.left = c.right = {WallLawKind::Sawtooth, 0.91, 0.0};
+  c.tc = 1e-12;
+  Engine f(c);
+  f.run(std::numeric_limits<double>::infinity(), 100000);
+  EXPECT_EQ(f.totals().collisions, 100000);
+  EXPECT_EQ(f.totals().elastic_tc_collisions, 0);
 }
 
 TEST(Engine, PeriodicBoxConservesMomentum) {
@@ -315,16 +325,16 @@ TEST(Engine, RestoredStateContinuesBitForBit) {
   }
 }
 
-// The disk record packs the cell row in 24 bits: a box with more rows is refused by name. (Only
-// the grid is built before the check, so the test is cheap.)
+// The disk record packs cell column and row in 29 bits: a box with more rows is refused by name.
+// (Only the grid is built before the check, so the test is cheap.)
 TEST(Engine, TooManyCellRowsIsAClearError) {
   try {
-    Engine e(box(3000000, 1.5, 1.7e7, 1.0, false));
-    FAIL() << "built an engine of 1.7e7 cell rows";
+    Engine e(box(50000000, 1.5, 3e8, 1.0, false));
+    FAIL() << "built an engine of 3e8 cell rows";
   } catch (const InputError& err) {
     const std::string m = err.what();
-    EXPECT_NE(m.find("system.Ly = 17000000"), std::string::npos) << m;
-    EXPECT_NE(m.find("16777215 rows"), std::string::npos) << m;
+    EXPECT_NE(m.find("system.Ly = 300000000"), std::string::npos) << m;
+    EXPECT_NE(m.find("29 bits"), std::string::npos) << m;
   }
 }
 
