@@ -183,7 +183,7 @@ void Engine::scan(int i, const int* cand, int count, double& best, int& partner)
   for (int k = 0; k < hits; ++k) {
     const Meeting& m = meet[k];
     const double t = now_ + contact_delay(m.b, m.c, m.disc);
-    const bool earlier = t < best;
+    const bool earlier = (t < best) & !changes_course_before(m.j, t);
     best = earlier ? t : best;
     partner = earlier ? m.j : partner;
   }
@@ -209,7 +209,7 @@ void Engine::scan_images(int i, const int* cand, int count, double& best, int& p
         const double disc = b * b - u2 * c;
         if (b < 0 && disc >= 0) {
           const double t = now_ + contact_delay(b, c, disc);
-          if (t < best) best = t, partner = j;
+          if (t < best && !changes_course_before(j, t)) best = t, partner = j;
         }
       }
   }
@@ -239,7 +239,8 @@ void Engine::schedule(int i) {
 
 // After a cell crossing the trajectory is unchanged: the collision found before still holds if its
 // partner has not changed course (its time is found again from that one pair), and only the three
-// cells that came into the neighbourhood are new.
+// cells that came into the neighbourhood are new. The old neighbours meet i later than the partner
+// (or are left to themselves, see changes_course_before), so while the partner holds they wait.
 template <bool kWalls>
 void Engine::schedule_after_crossing(int i, uint8_t type, int step) {
   // On narrow grids the leading cells may already be neighbours: predict afresh.
@@ -250,7 +251,12 @@ void Engine::schedule_after_crossing(int i, uint8_t type, int step) {
   const double tb = boundary_event<kWalls>(i, btype);
   double tc = kInf;
   int partner = -1;
-  if (partner0 >= 0) scan<kWalls>(i, &partner0, 1, tc, partner);
+  if (partner0 >= 0) {
+    scan<kWalls>(i, &partner0, 1, tc, partner);
+    // The other old neighbours meet i later than the partner, or not before they change course
+    // themselves: without the partner (now left to it, or lost to rounding) predict afresh.
+    if (partner < 0) return schedule<kWalls>(i);
+  }
   int* cand = candidates_.data();
   int count = 0, cells[3];
   const int n = leading_cells(cx_of(d_[i]), cy_of(d_[i]), type, step, cells);

@@ -63,6 +63,10 @@ class Engine {
   // Likewise the calendar's deferred ring writes (on by itself for rings beyond 1 MiB).
   void set_deferred_ring_writes(bool on) { calendar_.set_deferred_writes(on); }
   bool deferred_ring_writes() const { return calendar_.deferred_writes(); }
+  // Predictions leave a pair to the partner whose own event changes its course first (see
+  // changes_course_before()); off, every prediction takes every meeting pair. For tests: the
+  // collisions are the same, their times equal up to rounding.
+  void set_leave_to_partner(bool on) { leave_to_partner_ = on; }
 
   double time() const { return now_; }
   long size() const { return cfg_.N; }
@@ -109,6 +113,13 @@ class Engine {
   template <bool kWalls>
   void scan(int i, const int* cand, int count, double& best, int& partner) const;
   void scan_images(int i, const int* cand, int count, double& best, int& partner) const;
+  // Whether disk j's scheduled event changes its course (a collision, valid or not, or a wall)
+  // before time t. A pair meeting at t is then left to j: at that event j predicts afresh from
+  // all its neighbours, so the pair is found again if it still meets.
+  bool changes_course_before(int j, double t) const {  // without branches: it is random
+    return leave_to_partner_ & (d_[j].ev_t < t) & (d_[j].type() < kCellX);
+  }
+  bool leave_to_partner_ = true;
   void commit_event(int i, double t_boundary, uint8_t boundary_type, double t_coll, int partner);
   template <bool kWalls>
   void schedule(int i);

@@ -2,6 +2,7 @@
 // state, reproducibility, and the inelastic-collapse guard.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.hpp"
@@ -106,6 +107,39 @@ TEST(Engine, DeferredRingWritesChangeNoBit) {
     const EngineConfig c = small_driven_box(periodic);
     ASSERT_FALSE(Engine(c).deferred_ring_writes());  // a ring of 256 lines stays in cache
     expect_same_state(c, 300000, [](Engine& e) { e.set_deferred_ring_writes(true); });
+  }
+}
+
+// Leaving a pair to the partner that changes course first (see Engine::changes_course_before) only
+// saves predictions: against the engine that predicts every pair, the same collisions happen at the
+// same times, so positions agree to the rounding that the gas's chaos amplifies (1e-13 to 1e-9 at
+// the times below; a missed or spurious collision moves disks by a fraction of a diameter). Walled
+// and periodic, dilute (cells of several diameters) and dense.
+TEST(Engine, LeavingPairsToPartnersKeepsEveryCollision) {
+  struct Case {
+    EngineConfig c;
+    double t;
+  };
+  EngineConfig dilute = box(2000, 400, 100, 0.99, false);  // n = 0.05
+  dilute.left = dilute.right = {WallLawKind::Sawtooth, 0.19, 0.0};
+  dilute.temperature = 0.01;
+  EngineConfig dense = box(400, 30, 25, 0.5, false);
+  dense.left = dense.right = {WallLawKind::Sawtooth, 0.91, 0.0};
+  dense.tc = 1e-3;
+  for (const Case& k : {Case{small_driven_box(false), 4.0}, Case{small_driven_box(true), 3.0},
+                        Case{dilute, 100.0}, Case{dense, 3.0}}) {
+    Engine a(k.c), b(k.c);
+    b.set_leave_to_partner(false);
+    a.run(k.t, 1L << 40);
+    b.run(k.t, 1L << 40);
+    EXPECT_GT(a.totals().collisions, 200);
+    EXPECT_LT(a.totals().events, b.totals().events);  // the rule saved predictions
+    EXPECT_EQ(a.totals().collisions, b.totals().collisions);
+    double worst = 0;
+    for (long i = 0; i < a.size(); ++i)
+      worst = std::max({worst, std::abs(a.x(i) - b.x(i)), std::abs(a.y(i) - b.y(i)),
+                        std::abs(a.vx(i) - b.vx(i)), std::abs(a.vy(i) - b.vy(i))});
+    EXPECT_LT(worst, 1e-6) << "N = " << k.c.N;
   }
 }
 
