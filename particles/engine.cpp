@@ -247,8 +247,6 @@ void Engine::schedule_after_crossing(int i, uint8_t type, int step) {
   if (few_images_) return schedule<kWalls>(i);
   const int partner0 = d_[i].partner;
   if (partner0 >= 0 && d_[partner0].ctr != d_[i].partner_ctr) return schedule<kWalls>(i);
-  uint8_t btype;
-  const double tb = boundary_event<kWalls>(i, btype);
   double tc = kInf;
   int partner = -1;
   if (partner0 >= 0) {
@@ -257,6 +255,8 @@ void Engine::schedule_after_crossing(int i, uint8_t type, int step) {
     // themselves: without the partner (now left to it, or lost to rounding) predict afresh.
     if (partner < 0) return schedule<kWalls>(i);
   }
+  uint8_t btype;
+  const double tb = boundary_event<kWalls>(i, btype);
   int* cand = candidates_.data();
   int count = 0, cells[3];
   const int n = leading_cells(cx_of(d_[i]), cy_of(d_[i]), type, step, cells);

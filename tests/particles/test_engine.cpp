@@ -147,7 +147,7 @@ TEST(Engine, LeavingPairsToPartnersKeepsEveryCollision) {
 // only collisions of two disks that never collided before are inelastic, so at most N / 2; with tc
 // far below every flight of a dilute gas none is elastic.
 TEST(Engine, TcRuleMakesRepeatCollisionsElastic) {
-  EngineConfig c = box(400, 30, 25, 0.5, false);  // phi0 = 0.42, driven: flights stay ~0.05
+  EngineConfig c = box(400, 30, 25, 0.5, false);  // phi0 = 0.42, driven
   c.left = c.right = {WallLawKind::Sawtooth, 0.91, 0.0};
   c.tc = 1e9;
   Engine e(c);
