@@ -5,7 +5,7 @@
 // same state (a box grown in both directions changes the physics: long boxes cluster) and the
 // scaling is the engine's. Last, the look-ahead prefetch and the calendar's deferred ring writes,
 // each against none, at N = 65536, and with --large also at N = 524288 (100 MB, memory-bound; the
-// warm-up takes about a minute).
+// warm-up takes about a minute); and the AVX2 pair test against the scalar loop.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -150,8 +150,9 @@ void scaling(bool periodic) {
   }
 }
 
-// The same engine with and without one way of hiding cache misses, interleaved rounds, medians.
-void hiding_cost(const char* what, long N, int rounds, void (*set)(Engine&, bool)) {
+// The same engine with a switch off and on (one that never changes the dynamics), interleaved
+// rounds, medians.
+void switch_cost(const char* what, long N, int rounds, void (*set)(Engine&, bool)) {
   std::vector<Case> cases;
   for (bool on : {false, true}) {
     cases.emplace_back(scene(N, false), 0.0, Observe::None);
@@ -165,11 +166,15 @@ void hiding_cost(const char* what, long N, int rounds, void (*set)(Engine&, bool
   std::fflush(stdout);
 }
 void look_ahead_cost(long N, int rounds) {
-  hiding_cost("look-ahead prefetch", N, rounds, [](Engine& e, bool on) { e.set_look_ahead(on); });
+  switch_cost("look-ahead prefetch", N, rounds, [](Engine& e, bool on) { e.set_look_ahead(on); });
 }
 void deferred_writes_cost(long N, int rounds) {
-  hiding_cost("deferred ring writes", N, rounds,
+  switch_cost("deferred ring writes", N, rounds,
               [](Engine& e, bool on) { e.set_deferred_ring_writes(on); });
+}
+void simd_pair_test_cost(long N, int rounds) {
+  switch_cost("pair test 4 at a time (AVX2)", N, rounds,
+              [](Engine& e, bool on) { e.set_simd_pair_test(on); });
 }
 
 int main(int argc, char** argv) {
@@ -199,6 +204,10 @@ int main(int argc, char** argv) {
   look_ahead_cost(65536, 7);
   deferred_writes_cost(65536, 7);
   if (large) look_ahead_cost(524288, 3), deferred_writes_cost(524288, 3);
+  if (Engine::simd_available()) {
+    fmt::print("\nthe pair test four candidates at a time against the scalar loop, sawtooth:\n");
+    for (long N : {256L, 4096L, 65536L}) simd_pair_test_cost(N, 7);
+  }
   // Optional effects and observers at N = 4096 between sawtooth walls, same seed, interleaved
   // rounds.
   const long N = 4096, n = 1000000;

@@ -58,6 +58,7 @@ Engine::Engine(const EngineConfig& cfg) : cfg_(cfg), rng_(cfg.seed) {
   cy_shift_ = 3 + cx_bits;
   // Narrower boxes (fewer than 4 cells of one diameter) test every pair at all three images.
   few_images_ = ncy_ < 4 || (cfg.periodic_x && ncx_ < 4);
+  simd_ = simd_available();
   cell_w_ = cfg.Lx / ncx_;
   cell_h_ = cfg.Ly / ncy_;
   const size_t n = static_cast<size_t>(cfg.N);
@@ -164,6 +165,9 @@ inline double contact_delay(double b, double c, double disc) {
 template <bool kWalls>
 void Engine::scan(int i, const int* cand, int count, double& best, int& partner) const {
   if (few_images_) return scan_images(i, cand, count, best, partner);
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (simd_) return scan_simd<kWalls>(i, cand, count, best, partner);
+#endif
   const double s = since_epoch(), vx = d_[i].vx, vy = d_[i].vy;
   const double x = d_[i].x + vx * s, y = d_[i].y + vy * s;
   Meeting* meet = meetings_.data();

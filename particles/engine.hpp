@@ -67,6 +67,11 @@ class Engine {
   // changes_course_before()); off, every prediction takes every meeting pair. For tests: the
   // collisions are the same, their times equal up to rounding.
   void set_leave_to_partner(bool on) { leave_to_partner_ = on; }
+  // The pair test four candidates at a time (AVX2), on by itself where the processor has it; off,
+  // the scalar loop. The same operations in the same order, so the same bits either way.
+  void set_simd_pair_test(bool on) { simd_ = on && simd_available(); }
+  bool simd_pair_test() const { return simd_; }
+  static bool simd_available();
 
   double time() const { return now_; }
   long size() const { return cfg_.N; }
@@ -113,6 +118,9 @@ class Engine {
   template <bool kWalls>
   void scan(int i, const int* cand, int count, double& best, int& partner) const;
   void scan_images(int i, const int* cand, int count, double& best, int& partner) const;
+  template <bool kWalls>
+  void scan_simd(int i, const int* cand, int count, double& best, int& partner) const;
+  bool simd_ = false;
   // Whether disk j's scheduled event changes its course (a collision, valid or not, or a wall)
   // before time t. A pair meeting at t is then left to j: at that event j predicts afresh from
   // all its neighbours, so the pair is found again if it still meets.

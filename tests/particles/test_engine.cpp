@@ -110,6 +110,23 @@ TEST(Engine, DeferredRingWritesChangeNoBit) {
   }
 }
 
+// The pair test four candidates at a time (AVX2) does the scalar loop's operations in the same
+// order, so with it off the state must be the same bits: walled and periodic, dense (candidate
+// lists of several blocks, TC collisions) and dilute (cells of several diameters, lists of a few).
+TEST(Engine, SimdPairTestChangesNoBit) {
+  if (!Engine::simd_available()) GTEST_SKIP() << "the processor has no AVX2";
+  EngineConfig dilute = box(2000, 400, 100, 0.99, false);  // n = 0.05
+  dilute.left = dilute.right = {WallLawKind::Sawtooth, 0.19, 0.0};
+  dilute.temperature = 0.01;
+  EngineConfig dense = box(400, 30, 25, 0.5, false);
+  dense.left = dense.right = {WallLawKind::Sawtooth, 0.91, 0.0};
+  dense.tc = 1e-3;
+  for (const EngineConfig& c : {small_driven_box(false), small_driven_box(true), dilute, dense}) {
+    ASSERT_TRUE(Engine(c).simd_pair_test());
+    expect_same_state(c, 300000, [](Engine& e) { e.set_simd_pair_test(false); });
+  }
+}
+
 // Leaving a pair to the partner that changes course first (see Engine::changes_course_before) only
 // saves predictions: against the engine that predicts every pair, the same collisions happen at the
 // same times, so positions agree to the rounding that the gas's chaos amplifies (1e-13 to 1e-9 at
