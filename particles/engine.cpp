@@ -166,7 +166,8 @@ template <bool kWalls>
 void Engine::scan(int i, const int* cand, int count, double& best, int& partner) const {
   if (few_images_) return scan_images(i, cand, count, best, partner);
 #if defined(__x86_64__) && defined(__GNUC__)
-  if (simd_) return scan_simd<kWalls>(i, cand, count, best, partner);
+  // A single pair (the kept partner after a crossing) is cheaper in the scalar loop.
+  if (simd_ && count > 1) return scan_simd<kWalls>(i, cand, count, best, partner);
 #endif
   const double s = since_epoch(), vx = d_[i].vx, vy = d_[i].vy;
   const double x = d_[i].x + vx * s, y = d_[i].y + vy * s;
