@@ -11,6 +11,9 @@ option(GRANFLUX_BENCH "Build benchmarks" ON)
 option(GRANFLUX_MPI "Sweeps over MPI ranks (OpenMPI)" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# No fused multiply-adds, whatever the target flags: the engine's vector and scalar pair tests must
+# round alike (test Engine.SimdPairTestChangesNoBit), and results must not depend on -march.
+add_compile_options(-ffp-contract=off)
 if(GRANFLUX_WERROR)
   add_compile_options(-Werror)
 endif()
