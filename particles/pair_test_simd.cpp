@@ -75,9 +75,17 @@ template <bool kWalls>
     const __m256d t =
         _mm256_add_pd(now, _mm256_blendv_pd(delay, zero, _mm256_cmp_pd(c, zero, _CMP_LE_OQ)));
     // Pairs left to partners that change course first (see changes_course_before()).
-    const __m256d their = _mm256_setr_pd(d[j[0]].ev_t, d[j[1]].ev_t, d[j[2]].ev_t, d[j[3]].ev_t);
-    const int course = (d[j[0]].type() < kCellX) | (d[j[1]].type() < kCellX) << 1 |
-                       (d[j[2]].type() < kCellX) << 2 | (d[j[3]].type() < kCellX) << 3;
+    // The records' second halves: (ev_t, t_last, ctr | partner, partner_ctr | place).
+    const __m256d b0 = _mm256_load_pd(&d[j[0]].ev_t), b1 = _mm256_load_pd(&d[j[1]].ev_t);
+    const __m256d b2 = _mm256_load_pd(&d[j[2]].ev_t), b3 = _mm256_load_pd(&d[j[3]].ev_t);
+    const __m256d elo01 = _mm256_unpacklo_pd(b0, b1), ehi01 = _mm256_unpackhi_pd(b0, b1);
+    const __m256d elo23 = _mm256_unpacklo_pd(b2, b3), ehi23 = _mm256_unpackhi_pd(b2, b3);
+    const __m256d their = _mm256_permute2f128_pd(elo01, elo23, 0x20);
+    const __m256i types = _mm256_and_si256(
+        _mm256_srli_epi64(_mm256_castpd_si256(_mm256_permute2f128_pd(ehi01, ehi23, 0x31)), 32),
+        _mm256_set1_epi64x(7));
+    const int course = _mm256_movemask_pd(
+        _mm256_castsi256_pd(_mm256_cmpgt_epi64(_mm256_set1_epi64x(kCellX), types)));
     const int left = _mm256_movemask_pd(_mm256_cmp_pd(their, t, _CMP_LT_OQ)) & course & leave;
     const int eligible = hits & ~left;
     // The earliest eligible time, first lane on ties (as the scalar fold with < finds it).
