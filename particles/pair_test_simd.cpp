@@ -1,6 +1,7 @@
 // The pair test of Engine::scan four candidates at a time with AVX2: the same IEEE operations in
 // the same order as the scalar loop (no fused multiply-add; sqrt and division are correctly rounded
 // in both), so the predictions are the same bits (test Engine.SimdPairTestChangesNoBit).
+#include <cstddef>
 #include <limits>
 
 #include "core/units.hpp"
@@ -31,6 +32,8 @@ namespace {
 template <bool kWalls>
 [[gnu::target("avx2")]] void Engine::scan_simd(int i, const int* cand, int count, double& best,
                                                int& partner) const {
+  static_assert(offsetof(Disk, vx) == 16 && offsetof(Disk, vy) == 24 &&
+                offsetof(Disk, ev_t) == 32 && offsetof(Disk, place) == 60);
   const Disk* d = d_.data();
   const double s = since_epoch(), vx = d[i].vx, vy = d[i].vy;
   const double x = d[i].x + vx * s, y = d[i].y + vy * s;
