@@ -161,8 +161,8 @@ TEST(Engine, LeavingPairsToPartnersKeepsEveryCollision) {
 }
 
 // The TC rule: a collision within tc of either disk's last one is elastic. With tc beyond the run
-// only collisions of two disks that never collided before are inelastic, so at most N / 2; with tc
-// far below every flight of a dilute gas none is elastic.
+// only collisions of two disks that never collided before are inelastic, so at most N / 2, and
+// exactly one among three disks; with tc far below every flight of a dilute gas none is elastic.
 TEST(Engine, TcRuleMakesRepeatCollisionsElastic) {
   EngineConfig c = box(400, 30, 25, 0.5, false);  // phi0 = 0.42, driven
   c.left = c.right = {WallLawKind::Sawtooth, 0.91, 0.0};
@@ -172,6 +172,19 @@ TEST(Engine, TcRuleMakesRepeatCollisionsElastic) {
   const long inelastic = e.totals().collisions - e.totals().elastic_tc_collisions;
   EXPECT_GE(inelastic, 1);
   EXPECT_LE(inelastic, 200);
+  // Three disks in a periodic box, tc beyond the run: after the first collision every one involves
+  // a disk that has collided, so exactly one is inelastic. Checking only one disk's clock makes
+  // the third disk's first collision inelastic whenever that disk is the one whose event it is,
+  // which a few seeds find.
+  for (uint64_t seed = 1; seed <= 8; ++seed) {
+    EngineConfig three = box(3, 4, 4, 0.5, true);
+    three.tc = 1e9;
+    three.seed = seed;
+    Engine g(three);
+    g.run(std::numeric_limits<double>::infinity(), 200);
+    EXPECT_EQ(g.totals().collisions, 200);
+    EXPECT_EQ(g.totals().collisions - g.totals().elastic_tc_collisions, 1) << "seed " << seed;
+  }
   // A dilute, weakly inelastic driven gas: no disk meets two others within 1e-12.
   c = box(100, 30, 25, 0.9, false);  // phi0 = 0.10
   c.left = c.right = {WallLawKind::Sawtooth, 0.91, 0.0};
