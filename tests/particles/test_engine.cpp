@@ -91,6 +91,19 @@ EngineConfig small_driven_box(bool periodic) {
   c.tc = 1e-5;
   return c;
 }
+// Cells of several diameters (n = 0.05), and a dense, strongly inelastic gas with TC collisions.
+EngineConfig dilute_driven_box() {
+  EngineConfig c = box(2000, 400, 100, 0.99, false);
+  c.left = c.right = {WallLawKind::Sawtooth, 0.19, 0.0};
+  c.temperature = 0.01;
+  return c;
+}
+EngineConfig dense_driven_box() {
+  EngineConfig c = box(400, 30, 25, 0.5, false);
+  c.left = c.right = {WallLawKind::Sawtooth, 0.91, 0.0};
+  c.tc = 1e-3;
+  return c;
+}
 
 TEST(Engine, LookAheadChangesNoBit) {
   for (bool periodic : {false, true}) {
@@ -115,12 +128,7 @@ TEST(Engine, DeferredRingWritesChangeNoBit) {
 // lists of several blocks, TC collisions) and dilute (cells of several diameters, lists of a few).
 TEST(Engine, SimdPairTestChangesNoBit) {
   if (!Engine::simd_available()) GTEST_SKIP() << "the processor has no AVX2";
-  EngineConfig dilute = box(2000, 400, 100, 0.99, false);  // n = 0.05
-  dilute.left = dilute.right = {WallLawKind::Sawtooth, 0.19, 0.0};
-  dilute.temperature = 0.01;
-  EngineConfig dense = box(400, 30, 25, 0.5, false);
-  dense.left = dense.right = {WallLawKind::Sawtooth, 0.91, 0.0};
-  dense.tc = 1e-3;
+  const EngineConfig dilute = dilute_driven_box(), dense = dense_driven_box();
   for (const EngineConfig& c : {small_driven_box(false), small_driven_box(true), dilute, dense}) {
     ASSERT_TRUE(Engine(c).simd_pair_test());
     expect_same_state(c, 300000, [](Engine& e) { e.set_simd_pair_test(false); });
@@ -137,12 +145,7 @@ TEST(Engine, LeavingPairsToPartnersKeepsEveryCollision) {
     EngineConfig c;
     double t;
   };
-  EngineConfig dilute = box(2000, 400, 100, 0.99, false);  // n = 0.05
-  dilute.left = dilute.right = {WallLawKind::Sawtooth, 0.19, 0.0};
-  dilute.temperature = 0.01;
-  EngineConfig dense = box(400, 30, 25, 0.5, false);
-  dense.left = dense.right = {WallLawKind::Sawtooth, 0.91, 0.0};
-  dense.tc = 1e-3;
+  const EngineConfig dilute = dilute_driven_box(), dense = dense_driven_box();
   for (const Case& k : {Case{small_driven_box(false), 4.0}, Case{small_driven_box(true), 3.0},
                         Case{dilute, 100.0}, Case{dense, 3.0}}) {
     Engine a(k.c), b(k.c);
