@@ -165,7 +165,7 @@ inline double contact_delay(double b, double c, double disc) {
 template <bool kWalls>
 void Engine::scan(int i, const int* cand, int count, double& best, int& partner) const {
   if (few_images_) return scan_images(i, cand, count, best, partner);
-#if defined(__x86_64__) && defined(__GNUC__)
+#ifdef GRANFLUX_SIMD_PAIR_TEST
   // A single pair (the kept partner after a crossing) is cheaper in the scalar loop.
   if (simd_ && count > 1) return scan_simd<kWalls>(i, cand, count, best, partner);
 #endif

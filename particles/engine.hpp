@@ -16,6 +16,10 @@
 #include "particles/rng.hpp"
 #include "particles/wall_law.hpp"
 
+#if defined(__x86_64__) && defined(__GNUC__)
+#define GRANFLUX_SIMD_PAIR_TEST 1  // the AVX2 pair test (pair_test_simd.cpp) is built
+#endif
+
 namespace granflux {
 
 struct EngineConfig {

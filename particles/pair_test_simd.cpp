@@ -7,9 +7,8 @@
 #include "core/units.hpp"
 #include "particles/engine.hpp"
 
-#if defined(__x86_64__) && defined(__GNUC__)
+#ifdef GRANFLUX_SIMD_PAIR_TEST
 #include <immintrin.h>
-#define GRANFLUX_SIMD_PAIR_TEST 1
 #endif
 
 namespace granflux {
