@@ -1,6 +1,8 @@
 // The pair test of Engine::scan four candidates at a time with AVX2: the same IEEE operations in
-// the same order as the scalar loop (no fused multiply-add; sqrt and division are correctly rounded
-// in both), so the predictions are the same bits (test Engine.SimdPairTestChangesNoBit).
+// the same order as the scalar loop (no fused multiply-add: the build says -ffp-contract=off; sqrt
+// and division are correctly rounded in both), and the earliest pair by a vector minimum that keeps
+// the first of equal times, so the predictions are the same bits (test
+// Engine.SimdPairTestChangesNoBit).
 #include <cstddef>
 #include <limits>
 
