@@ -200,8 +200,9 @@ class Engine {
     uint32_t partner_ctr = 0;  // the partner's ctr at prediction
     // The event type in the low 3 bits, then the cell's column and row (see cx_of()).
     uint32_t place = kNone;
-    uint8_t type() const { return static_cast<uint8_t>(place & 7u); }
-    void set_type(uint8_t v) { place = (place & ~7u) | v; }
+    static constexpr uint32_t kTypeMask = 7;
+    uint8_t type() const { return static_cast<uint8_t>(place & kTypeMask); }
+    void set_type(uint8_t v) { place = (place & ~kTypeMask) | v; }
   };
   // Column and row share the place word's upper 29 bits: the column the fewest bits that number
   // every column, the row the rest.

@@ -87,7 +87,7 @@ template <bool kWalls>
     const __m256d their = _mm256_permute2f128_pd(elo01, elo23, 0x20);
     const __m256i types = _mm256_and_si256(
         _mm256_srli_epi64(_mm256_castpd_si256(_mm256_permute2f128_pd(ehi01, ehi23, 0x31)), 32),
-        _mm256_set1_epi64x(7));
+        _mm256_set1_epi64x(Disk::kTypeMask));
     const int course = _mm256_movemask_pd(
         _mm256_castsi256_pd(_mm256_cmpgt_epi64(_mm256_set1_epi64x(kCellX), types)));
     const int left = _mm256_movemask_pd(_mm256_cmp_pd(their, t, _CMP_LT_OQ)) & course & leave;
