@@ -1,11 +1,13 @@
 // Collisions per second of the event-driven engine on one core (no measurement attached): N = 256,
 // 4096, 65536 at phi0 = 0.4, alpha = 0.9, between sawtooth walls (v_drive = eps), and in an elastic
 // periodic box; then what each optional effect costs (TC, a thermal wall, a short diagnostics
-// interval). The box keeps the Fig. 2 width Lx = 20 and grows in y, so that every N simulates the
-// same state (a box grown in both directions changes the physics: long boxes cluster) and the
-// scaling is the engine's. Last, the look-ahead prefetch and the calendar's deferred ring writes,
-// each against none, at N = 65536, and with --large also at N = 524288 (100 MB, memory-bound; the
-// warm-up takes about a minute); and the AVX2 pair test against the scalar loop.
+// interval). The box (throughput_scene.hpp) keeps the Fig. 2 width Lx = 20 and grows in y, so that
+// every N simulates the same state (a box grown in both directions changes the physics: long boxes
+// cluster) and the scaling is the engine's. Then the cost from N = 4096 to 131072 beside the host's
+// random-access latency over each engine's size. Last, the look-ahead prefetch and the calendar's
+// deferred ring writes, each against none, at N = 65536, and with --large also at N = 524288 (100
+// MB, memory-bound; the warm-up takes about a minute); and the AVX2 pair test against the scalar
+// loop.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -22,24 +24,11 @@
 
 #include "particles/engine.hpp"
 #include "particles/measurement.hpp"
+#include "throughput_scene.hpp"
 
 using namespace granflux;
 
 namespace {
-EngineConfig scene(long N, bool periodic) {
-  EngineConfig c;
-  c.N = N;
-  c.Lx = 20.0;
-  c.Ly = N * 3.141592653589793 / (4 * 0.4) / c.Lx;  // 25.1 at N = 256: the Fig. 2 box
-  // A periodic box has no energy input: it is run elastic (alpha = 1) to stay stationary.
-  c.alpha = periodic ? 1.0 : 0.9;
-  c.periodic_x = periodic;
-  c.left = c.right = {WallLawKind::Sawtooth, 1 - 0.81, 0.0};
-  c.temperature = 0.005;
-  c.tc = 1e-6;
-  c.seed = 11;
-  return c;
-}
 enum class Observe { None, Paper, All };
 // One configuration, warmed up, timed chunk by chunk: `interval` > 0 runs in pieces of that many
 // mean free times (a diagnostics sample, or a measurement block when observing).
@@ -116,7 +105,7 @@ void scaling(bool periodic) {
   constexpr int kRounds = 5;
   std::vector<std::unique_ptr<Engine>> engines;
   for (long N : sizes) {
-    engines.push_back(std::make_unique<Engine>(scene(N, periodic)));
+    engines.push_back(std::make_unique<Engine>(throughput_scene(N, periodic)));
     engines.back()->run(std::numeric_limits<double>::infinity(), 100 * N);
   }
   std::vector<std::vector<double>> ns(engines.size());
@@ -150,12 +139,48 @@ void scaling(bool periodic) {
   }
 }
 
+// Cost against the engine's size, sawtooth, N = 4096 ... 131072 (one engine each, interleaved
+// rounds), next to the random-access latency over a buffer of the engine's own size, read before
+// each round: the work per collision is the same at every N (callgrind, engine_instructions.sh), so
+// what grows is what the host's caches leave to this process.
+void size_and_latency() {
+  const long sizes[] = {4096, 16384, 32768, 65536, 131072};
+  constexpr int kRounds = 5;
+  std::vector<std::unique_ptr<Engine>> engines;
+  for (long N : sizes) {
+    engines.push_back(std::make_unique<Engine>(throughput_scene(N, false)));
+    engines.back()->run(std::numeric_limits<double>::infinity(), 100 * N);
+  }
+  std::vector<std::vector<double>> ns(engines.size()), lat(engines.size());
+  for (int round = 0; round < kRounds; ++round)
+    for (size_t k = 0; k < engines.size(); ++k) {
+      Engine& e = *engines[k];
+      lat[k].push_back(chase_ns(e.memory_bytes()));
+      const long start = e.totals().collisions, collisions = 1000000;
+      const std::clock_t t0 = std::clock();
+      e.run(std::numeric_limits<double>::infinity(), start + collisions);
+      ns[k].push_back(1e9 * static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC /
+                      static_cast<double>(e.totals().collisions - start));
+    }
+  for (size_t k = 0; k < engines.size(); ++k) {
+    std::sort(ns[k].begin(), ns[k].end());
+    std::sort(lat[k].begin(), lat[k].end());
+    fmt::print(
+        "  N = {:<7} ({:5.1f} MB)  {:7.1f} ns/collision (median), {:6.1f} best, "
+        "{:9.3e} collisions/s;  latency over {:5.1f} MB {:6.1f} ns (median)\n",
+        sizes[k], static_cast<double>(engines[k]->memory_bytes()) / 1e6, ns[k][kRounds / 2],
+        ns[k].front(), 1e9 / ns[k].front(), static_cast<double>(engines[k]->memory_bytes()) / 1e6,
+        lat[k][kRounds / 2]);
+    std::fflush(stdout);
+  }
+}
+
 // The same engine with a switch off and on (one that never changes the dynamics), interleaved
 // rounds, medians.
 void switch_cost(const char* what, long N, int rounds, void (*set)(Engine&, bool)) {
   std::vector<Case> cases;
   for (bool on : {false, true}) {
-    cases.emplace_back(scene(N, false), 0.0, Observe::None);
+    cases.emplace_back(throughput_scene(N, false), 0.0, Observe::None);
     set(*cases.back().e, on);
   }
   const std::vector<double> t = medians(cases, rounds, std::max(1000000L, 4 * N));
@@ -200,6 +225,8 @@ int main(int argc, char** argv) {
   scaling(false);
   scaling(true);
   probe("after");
+  fmt::print("\ncost against the engine's size, sawtooth, 5 interleaved rounds:\n");
+  size_and_latency();
   fmt::print("\nhiding cache misses, sawtooth, median of interleaved rounds:\n");
   look_ahead_cost(65536, 7);
   deferred_writes_cost(65536, 7);
@@ -212,10 +239,10 @@ int main(int argc, char** argv) {
   // rounds.
   const long N = 4096, n = 1000000;
   constexpr int kRounds = 7;
-  EngineConfig off = scene(N, false);
+  EngineConfig off = throughput_scene(N, false);
   off.tc = 0.0;
-  const EngineConfig on = scene(N, false);
-  EngineConfig thermal = scene(N, false);
+  const EngineConfig on = throughput_scene(N, false);
+  EngineConfig thermal = throughput_scene(N, false);
   thermal.right = {WallLawKind::Thermal, 0.0, 0.01};
   std::vector<Case> effects;
   effects.emplace_back(off, 0.0, Observe::None);
