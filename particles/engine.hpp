@@ -93,6 +93,9 @@ class Engine {
   double vy(long i) const { return d_[i].vy; }
   // Smallest centre distance among all pairs (O(N) with the grid); for tests and --check.
   double min_distance() const;
+  // Whether, around every cell, the lines the look-ahead prefetches hold the start of each cell an
+  // event there reads (a whole cell in dense grids, whose cells are 16 bytes); for tests.
+  bool look_ahead_covers_neighbourhoods() const;
   // The complete dynamic state as numbers (integers are exact in a double below 2^53), for
   // checkpoints: restoring it into an engine built from the same configuration continues the run
   // bit for bit.
@@ -108,6 +111,21 @@ class Engine {
   void run_impl(double t_stop, long max_collisions);
   // Prefetches what the events of the next buckets will read (see run_impl).
   void prefetch_ahead() const;
+  // The lines that start the 3 x 3 cells around (cx, cy), passed to f. Cells of up to 8 slots lie
+  // two to a line in 2 x 2 tiles, so per row the first and the last column's lines hold all three,
+  // but for the last column of an odd periodic grid, whose neighbours wrap around to a third tile;
+  // larger cells (dilute gases) start a line of their own each.
+  template <class F>
+  void for_each_line_around(int cx, int cy, F f) const {
+    const Around cols = cols_[cx], rows = rows_[cy];
+    const bool middle = cols.n == 3 && (stride_ > 8 || ((cols.v[1] >> 2) != (cols.v[0] >> 2) &&
+                                                        (cols.v[1] >> 2) != (cols.v[2] >> 2)));
+    for (int r = 0; r < rows.n; ++r) {
+      f(cell(rows.v[r] + cols.v[0]));
+      f(cell(rows.v[r] + cols.v[cols.n - 1]));
+      if (middle) f(cell(rows.v[r] + cols.v[1]));
+    }
+  }
   // The cells that come into the 3 x 3 neighbourhood of cell (cx, cy) when a disk has entered it
   // by a crossing of this type and direction: one column or row further on, none beyond a wall.
   int leading_cells(int cx, int cy, uint8_t type, int step, int* out) const;

@@ -1,10 +1,13 @@
 // Diagnostics of the engine: kinetic energy and momentum recomputed from the velocities, the
 // --check invariants (no overlap up to the clock's resolution; E - E0 = wall input - collisional
-// loss), the smallest pair distance and the memory held.
+// loss), the smallest pair distance, the look-ahead's reach and the memory held.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <vector>
 
 #include "core/error.hpp"
 #include "particles/engine.hpp"
@@ -59,6 +62,22 @@ void Engine::check_invariants(int i) const {
           fmt::format("--check: energy bookkeeping off by {:.3e} (relative) at t = {:.9g}",
                       (e - books) / scale, now_));
   }
+}
+
+bool Engine::look_ahead_covers_neighbourhoods() const {
+  const auto line = [](const int* p) { return reinterpret_cast<uintptr_t>(p) / 64; };
+  for (int cx = 0; cx < ncx_; ++cx)
+    for (int cy = 0; cy < ncy_; ++cy) {
+      std::vector<uintptr_t> fetched;
+      for_each_line_around(cx, cy, [&](const int* p) { fetched.push_back(line(p)); });
+      const Around cols = cols_[cx], rows = rows_[cy];
+      for (int r = 0; r < rows.n; ++r)
+        for (int c = 0; c < cols.n; ++c) {
+          const uintptr_t l = line(cell(rows.v[r] + cols.v[c]));
+          if (std::find(fetched.begin(), fetched.end(), l) == fetched.end()) return false;
+        }
+    }
+  return true;
 }
 
 size_t Engine::memory_bytes() const {

@@ -39,12 +39,7 @@ void Engine::prefetch_ahead() const {
       if (d.partner >= 0) __builtin_prefetch(&d_[d.partner]);
       return;
     }
-    // The first and the last column of each row lie in the two 2 x 2 tiles (lines) the row spans.
-    const Around cols = cols_[cx_of(d)], rows = rows_[cy_of(d)];
-    for (int r = 0; r < rows.n; ++r) {
-      __builtin_prefetch(cell(rows.v[r] + cols.v[0]));
-      __builtin_prefetch(cell(rows.v[r] + cols.v[cols.n - 1]));
-    }
+    for_each_line_around(cx_of(d), cy_of(d), [](const int* line) { __builtin_prefetch(line); });
     if (type == kCollision) __builtin_prefetch(&d_[d.partner]);
   });
   calendar_.for_each_front([this](const EventCalendar::Entry& e) {

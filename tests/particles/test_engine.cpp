@@ -113,6 +113,22 @@ TEST(Engine, LookAheadChangesNoBit) {
   }
 }
 
+// The look-ahead prefetches, per row of the 3 x 3 cells around a disk, the lines of its first and
+// last column, which hold the middle one in dense grids (2 x 2 tiles) but not where an odd periodic
+// grid wraps around, nor in dilute grids, whose cells start a line each. Every grid shape must have
+// each cell an event reads on a prefetched line: odd and even, periodic and walled, cells of one
+// diameter and of several.
+TEST(Engine, LookAheadReachesEveryCellAnEventReads) {
+  for (bool periodic : {false, true})
+    for (double Lx : {20.0, 21.0, 9.0, 4.0})
+      for (double Ly : {25.0, 23.0, 5.0}) {
+        const long N = std::lround(0.3 * Lx * Ly);
+        EXPECT_TRUE(Engine(box(N, Lx, Ly, 0.9, periodic)).look_ahead_covers_neighbourhoods())
+            << "Lx = " << Lx << ", Ly = " << Ly << (periodic ? ", periodic" : ", walled");
+      }
+  EXPECT_TRUE(Engine(dilute_driven_box()).look_ahead_covers_neighbourhoods());
+}
+
 // Deferring the calendar's ring writes (on by itself beyond 1 MiB) may only delay a ticket, never
 // lose or reorder an event: forced on in a small engine, the state must equal the run without it.
 TEST(Engine, DeferredRingWritesChangeNoBit) {
