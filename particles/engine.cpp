@@ -79,7 +79,7 @@ Engine::Engine(const EngineConfig& cfg) : cfg_(cfg), rng_(cfg.seed) {
   ntx_ = (ncx_ + 1) / 2;
   members_.assign(static_cast<size_t>(ntx_) * ((ncy_ + 1) / 2) * 4 * stride_, -1);
   auto around = [](int c, int n, bool periodic, auto part) {
-    Around a{{0, 0, 0}, 0};
+    Around a{{0, 0, 0}, 0, 0};
     for (int d = -1; d <= 1; ++d) {
       int u = c + d;
       if (u < 0 || u >= n) {
@@ -91,6 +91,13 @@ Engine::Engine(const EngineConfig& cfg) : cfg_(cfg), rng_(cfg.seed) {
     return a;
   };
   for (int cx = 0; cx < ncx_; ++cx) cols_.push_back(around(cx, ncx_, cfg.periodic_x, col_part));
+  // Cells of up to 8 slots lie two to a line in 2 x 2 tiles, so that the first and the last of
+  // three columns hold the middle one, but for the last column of an odd periodic grid, whose
+  // neighbours wrap around to a third tile; larger cells (dilute gases) start a line each.
+  for (Around& a : cols_) {
+    const auto tile = [&a](int k) { return a.v[k] >> 2; };
+    a.middle_line = a.n == 3 && (stride_ > 8 || (tile(1) != tile(0) && tile(1) != tile(2)));
+  }
   const auto row = [this](int cy) { return row_part(cy); };
   for (int cy = 0; cy < ncy_; ++cy) rows_.push_back(around(cy, ncy_, true, row));
   place_initial(rng_);

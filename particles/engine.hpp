@@ -111,20 +111,17 @@ class Engine {
   void run_impl(double t_stop, long max_collisions);
   // Prefetches what the events of the next buckets will read (see run_impl).
   void prefetch_ahead() const;
-  // The lines that start the 3 x 3 cells around (cx, cy), passed to f. Cells of up to 8 slots lie
-  // two to a line in 2 x 2 tiles, so per row the first and the last column's lines hold all three,
-  // but for the last column of an odd periodic grid, whose neighbours wrap around to a third tile;
-  // larger cells (dilute gases) start a line of their own each.
+  // The lines that start the 3 x 3 cells around (cx, cy), passed to f: per row those of the first
+  // and the last column, and of the middle one where it has a line of its own.
   template <class F>
-  void for_each_line_around(int cx, int cy, F f) const {
+  [[gnu::always_inline]] void for_each_line_around(int cx, int cy, F f) const {
     const Around cols = cols_[cx], rows = rows_[cy];
-    const bool middle = cols.n == 3 && (stride_ > 8 || ((cols.v[1] >> 2) != (cols.v[0] >> 2) &&
-                                                        (cols.v[1] >> 2) != (cols.v[2] >> 2)));
     for (int r = 0; r < rows.n; ++r) {
       f(cell(rows.v[r] + cols.v[0]));
       f(cell(rows.v[r] + cols.v[cols.n - 1]));
-      if (middle) f(cell(rows.v[r] + cols.v[1]));
     }
+    if (cols.middle_line)
+      for (int r = 0; r < rows.n; ++r) f(cell(rows.v[r] + cols.v[1]));
   }
   // The cells that come into the 3 x 3 neighbourhood of cell (cx, cy) when a disk has entered it
   // by a crossing of this type and direction: one column or row further on, none beyond a wall.
@@ -253,7 +250,10 @@ class Engine {
   // cells repeat nothing.
   struct Around {
     int v[3];
-    int n;
+    int16_t n;
+    // Columns only: the middle column starts a line that the first and the last do not (see
+    // for_each_line_around).
+    int16_t middle_line;
   };
   std::vector<Around> cols_, rows_;
   EventCalendar calendar_;
