@@ -112,7 +112,8 @@ class Engine {
   // Prefetches what the events of the next buckets will read (see run_impl).
   void prefetch_ahead() const;
   // The lines that start the 3 x 3 cells around (cx, cy), passed to f: per row those of the first
-  // and the last column, and of the middle one where it has a line of its own.
+  // and the last column, and of the middle one where it has a line of its own. Forced inline:
+  // without it GCC shaped prefetch_ahead() otherwise, and N = 65536 ran 6-10 % slower.
   template <class F>
   [[gnu::always_inline]] void for_each_line_around(int cx, int cy, F f) const {
     const Around cols = cols_[cx], rows = rows_[cy];
