@@ -1,6 +1,7 @@
 // Cell membership: each cell's disks fill the first of its fixed slots (-1 after them), so a dense
 // cell of 4 slots is one 16-byte block whose count is read from the sign bits; the 3 x 3 cells
-// around a disk are gathered row by row into one candidate list for the pair test.
+// around a disk are gathered row by row into one candidate list for the pair test, from tables of
+// each column's and row's neighbours.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -97,6 +98,31 @@ int Engine::gather_around(int cx, int cy, int* __restrict out) const {
     for (int k = 0; k < cols.n; ++k) pos = append_block(row + 4 * cols.v[k], out, pos);
   }
   return pos;
+}
+
+void Engine::build_neighbour_tables() {
+  auto around = [](int c, int n, bool periodic, auto part) {
+    Around a{{0, 0, 0}, 0, 0};
+    for (int d = -1; d <= 1; ++d) {
+      int u = c + d;
+      if (u < 0 || u >= n) {
+        if (!periodic) continue;
+        u = (u + n) % n;
+      }
+      if (std::find(a.v, a.v + a.n, part(u)) == a.v + a.n) a.v[a.n++] = part(u);
+    }
+    return a;
+  };
+  for (int cx = 0; cx < ncx_; ++cx) cols_.push_back(around(cx, ncx_, cfg_.periodic_x, col_part));
+  // Cells of up to 8 slots lie two to a line in 2 x 2 tiles, so that the first and the last of
+  // three columns hold the middle one, but for the last column of an odd periodic grid, whose
+  // neighbours wrap around to a third tile; larger cells (dilute gases) start a line each.
+  for (Around& a : cols_) {
+    const auto tile = [&a](int k) { return a.v[k] >> 2; };
+    a.middle_line = a.n == 3 && (stride_ > 8 || (tile(1) != tile(0) && tile(1) != tile(2)));
+  }
+  const auto row = [this](int cy) { return row_part(cy); };
+  for (int cy = 0; cy < ncy_; ++cy) rows_.push_back(around(cy, ncy_, true, row));
 }
 
 }  // namespace granflux

@@ -78,28 +78,7 @@ Engine::Engine(const EngineConfig& cfg) : cfg_(cfg), rng_(cfg.seed) {
   meetings_.resize(candidates_.size());
   ntx_ = (ncx_ + 1) / 2;
   members_.assign(static_cast<size_t>(ntx_) * ((ncy_ + 1) / 2) * 4 * stride_, -1);
-  auto around = [](int c, int n, bool periodic, auto part) {
-    Around a{{0, 0, 0}, 0, 0};
-    for (int d = -1; d <= 1; ++d) {
-      int u = c + d;
-      if (u < 0 || u >= n) {
-        if (!periodic) continue;
-        u = (u + n) % n;
-      }
-      if (std::find(a.v, a.v + a.n, part(u)) == a.v + a.n) a.v[a.n++] = part(u);
-    }
-    return a;
-  };
-  for (int cx = 0; cx < ncx_; ++cx) cols_.push_back(around(cx, ncx_, cfg.periodic_x, col_part));
-  // Cells of up to 8 slots lie two to a line in 2 x 2 tiles, so that the first and the last of
-  // three columns hold the middle one, but for the last column of an odd periodic grid, whose
-  // neighbours wrap around to a third tile; larger cells (dilute gases) start a line each.
-  for (Around& a : cols_) {
-    const auto tile = [&a](int k) { return a.v[k] >> 2; };
-    a.middle_line = a.n == 3 && (stride_ > 8 || (tile(1) != tile(0) && tile(1) != tile(2)));
-  }
-  const auto row = [this](int cy) { return row_part(cy); };
-  for (int cy = 0; cy < ncy_; ++cy) rows_.push_back(around(cy, ncy_, true, row));
+  build_neighbour_tables();
   place_initial(rng_);
   kinetic0_ = kinetic_ = recomputed_kinetic_energy();
   for (long i = 0; i < cfg.N; ++i) vxx_ += d_[i].vx * d_[i].vx;

@@ -257,6 +257,7 @@ class Engine {
     int16_t middle_line;
   };
   std::vector<Around> cols_, rows_;
+  void build_neighbour_tables();  // cols_ and rows_, from the grid
   EventCalendar calendar_;
   double kinetic_ = 0.0, kinetic0_ = 0.0, mean_free_time_ = 0.0;
   double vxx_ = 0.0;  // sum_i v_x,i^2, kept with the events
