@@ -98,16 +98,22 @@ double chase_ns(size_t bytes) {
   return p == size_t(-1) ? 0.0 : ns;  // p is used, so the chase is not optimised away
 }
 
-// One engine per N, warmed up for 100 collisions per disk (heat crosses the box), then timed in
-// interleaved rounds, so that all N see the same machine; best and median of the rounds.
-void scaling(bool periodic) {
-  const long sizes[] = {256, 4096, 65536};
-  constexpr int kRounds = 5;
+// One engine per N, each warmed up for 100 collisions per disk (heat crosses the box).
+std::vector<std::unique_ptr<Engine>> warmed_engines(const std::vector<long>& sizes, bool periodic) {
   std::vector<std::unique_ptr<Engine>> engines;
   for (long N : sizes) {
     engines.push_back(std::make_unique<Engine>(throughput_scene(N, periodic)));
     engines.back()->run(std::numeric_limits<double>::infinity(), 100 * N);
   }
+  return engines;
+}
+
+// One engine per N, timed in interleaved rounds, so that all N see the same machine; best and
+// median of the rounds.
+void scaling(bool periodic) {
+  const std::vector<long> sizes = {256, 4096, 65536};
+  constexpr int kRounds = 5;
+  const std::vector<std::unique_ptr<Engine>> engines = warmed_engines(sizes, periodic);
   std::vector<std::vector<double>> ns(engines.size());
   std::vector<double> events(engines.size()), stale(engines.size());
   for (int round = 0; round < kRounds; ++round)
@@ -142,15 +148,11 @@ void scaling(bool periodic) {
 // Cost against the engine's size, sawtooth, N = 4096 ... 131072 (one engine each, interleaved
 // rounds), next to the random-access latency over a buffer of the engine's own size, read before
 // each round: the work per collision is the same at every N (callgrind, engine_instructions.sh), so
-// what grows is what the host's caches leave to this process.
+// what grows is the time of the lines that leave the caches.
 void size_and_latency() {
-  const long sizes[] = {4096, 16384, 32768, 65536, 131072};
+  const std::vector<long> sizes = {4096, 16384, 32768, 65536, 131072};
   constexpr int kRounds = 5;
-  std::vector<std::unique_ptr<Engine>> engines;
-  for (long N : sizes) {
-    engines.push_back(std::make_unique<Engine>(throughput_scene(N, false)));
-    engines.back()->run(std::numeric_limits<double>::infinity(), 100 * N);
-  }
+  const std::vector<std::unique_ptr<Engine>> engines = warmed_engines(sizes, false);
   std::vector<std::vector<double>> ns(engines.size()), lat(engines.size());
   for (int round = 0; round < kRounds; ++round)
     for (size_t k = 0; k < engines.size(); ++k) {
