@@ -5,7 +5,7 @@
 # last-level cache of 2, 4, 8 and 16 MB, i.e. how much cache the engine needs before its cost stops
 # depending on the memory's latency; last N = 65536 without the look-ahead prefetch (its
 # instructions are the price of hiding misses). Scene of bench_engine_throughput.
-# usage: bench/engine_instructions.sh [COLLISIONS]   (needs the release build and valgrind; ~8 min)
+# usage: bench/engine_instructions.sh [COLLISIONS]   (needs the release build and valgrind; ~6 min)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bin="$root/build/release/bench/bench_engine_instructions"
