@@ -1,14 +1,12 @@
 // Would another neighbour structure read fewer cache lines per collision than the engine's cell
 // grid (cells of width 1, a crossing event at each cell edge)? Two are counted on the benchmark's
-// sawtooth scene, sampled every 1/50 mean free time:
-// - neighbour lists (Donev, Torquato & Stillinger, J. Comput. Phys. 202, 737 (2005)): each disk
-// owns
-//   a box of half-width 1/2 + delta around its centre when its list was built; the list holds the
-//   disks whose boxes overlap (centres closer than 1 + 2 delta in x and in y); leaving the box (the
-//   centre more than delta from the box's) is an event that rebuilds the list. No cell crossings.
-// - cells of width 1 + 2h that a disk may overrun by h before it crosses (fewer back-and-forth
-//   crossings, more candidates); h = 0 is the engine's grid and checks the sampling against the
-//   engine's own crossing count.
+// sawtooth scene, sampled every 1/50 mean free time. Neighbour lists (Donev, Torquato & Stillinger,
+// J. Comput. Phys. 202, 737 (2005)): each disk owns a box of half-width 1/2 + delta around its
+// centre when its list was built, the list holds the disks whose boxes overlap (centres closer than
+// 1 + 2 delta in x and in y), and leaving the box (the centre more than delta from the box's) is an
+// event that rebuilds the list; there are no cell crossings. Cells of width 1 + 2h that a disk may
+// overrun by h before it crosses: fewer back-and-forth crossings, more candidates; h = 0 is the
+// engine's grid and checks the sampling against the engine's own crossing count.
 // A sampled exit or crossing is counted once the centre is seen beyond the edge, so both are lower
 // bounds. Lines per collision leave out the event disks' own records and the calendar; wherever
 // there is a choice they take the cheapest case for the alternatives (4 grid lines per rebuild
@@ -19,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <exception>
 #include <limits>
 #include <string>
 #include <vector>
@@ -67,31 +66,24 @@ Neighbours count_neighbours(const std::vector<Point>& p, double w, double Lx, do
   const double n = static_cast<double>(p.size());
   return {static_cast<double>(overlapping) / n, static_cast<double>(in_bins) / n};
 }
-long positive(int argc, char** argv, int k, long fallback, const char* name) {
+long positive(int argc, char** argv, int k, long fallback, long most, const char* name) {
   if (k >= argc) return fallback;
   char* end = nullptr;
   const long v = std::strtol(argv[k], &end, 10);
-  if (*end != '\0' || v <= 0) {
+  if (*end != '\0' || v <= 0 || v > most) {
     fmt::print(
         stderr,
-        "bench_neighbour_list_estimate: {} = '{}' is not allowed (a positive integer; usage: "
+        "bench_neighbour_list_estimate: {} = '{}' is not allowed (an integer from 1 to {}; usage: "
         "bench_neighbour_list_estimate [N] [MEAN_FREE_TIMES])\n",
-        name, argv[k]);
+        name, argv[k], most);
     std::exit(2);
   }
   return v;
 }
 }  // namespace
 
-int main(int argc, char** argv) {
-  const long N = positive(argc, argv, 1, 4096, "N"),
-             span = positive(argc, argv, 2, 40, "MEAN_FREE_TIMES");
-  if (argc > 3) {
-    fmt::print(stderr,
-               "bench_neighbour_list_estimate: '{}' is not allowed (at most two arguments)\n",
-               argv[3]);
-    return 2;
-  }
+// Samples the scene and prints the three tables.
+int estimate(long N, long span) {
   const EngineConfig c = throughput_scene(N, false);
   Engine e(c);
   e.run(std::numeric_limits<double>::infinity(), 100 * N);
@@ -191,4 +183,21 @@ int main(int argc, char** argv) {
                2 * (4 + Ch) + Xh * (2 + Ch / 3));
   }
   return 0;
+}
+
+int main(int argc, char** argv) {
+  const long N = positive(argc, argv, 1, 4096, 1L << 22, "N"),
+             span = positive(argc, argv, 2, 40, 10000, "MEAN_FREE_TIMES");
+  if (argc > 3) {
+    fmt::print(stderr,
+               "bench_neighbour_list_estimate: '{}' is not allowed (at most two arguments)\n",
+               argv[3]);
+    return 2;
+  }
+  try {
+    return estimate(N, span);
+  } catch (const std::exception& ex) {
+    fmt::print(stderr, "bench_neighbour_list_estimate: {}\n", ex.what());
+    return 1;
+  }
 }
