@@ -96,7 +96,6 @@ int estimate(long N, long span) {
   std::vector<std::vector<Point>> centre(deltas.size(), positions());
   std::vector<long> exits(deltas.size(), 0);
   std::vector<double> listed(deltas.size(), 0), rebuild_candidates(deltas.size(), 0);
-  double grid_candidates = 0;
   // Cells of width 1 + 2h whose members may stray h beyond them before they cross (h = 0: the
   // engine's grid, which checks the sampling against the engine's own crossing count).
   const std::vector<double> margins = {0.0, 0.05, 0.1, 0.2};
@@ -143,7 +142,6 @@ int estimate(long N, long span) {
     ++counted;
     for (size_t k = 0; k < margins.size(); ++k)
       margin_candidates[k] += count_neighbours(p, 1 + 2 * margins[k], c.Lx, c.Ly).in_bins;
-    grid_candidates += count_neighbours(p, 1.0, c.Lx, c.Ly).in_bins;
     for (size_t k = 0; k < deltas.size(); ++k) {
       const Neighbours nb = count_neighbours(centre[k], 1 + 2 * deltas[k], c.Lx, c.Ly);
       listed[k] += nb.overlapping;
@@ -156,17 +154,19 @@ int estimate(long N, long span) {
       static_cast<double>((t.events - t0.events) - (t.stale_events - t0.stale_events) -
                           (t.wall_hits[0] - t0.wall_hits[0]) - (t.wall_hits[1] - t0.wall_hits[1])) -
       coll;
-  const double X = crossings / coll, cg = grid_candidates / counted;
-  // Lines per collision, event disks' own records and the calendar left out on both sides. Cell
-  // grid: two predictions of 4 grid lines and cg records, a crossing 2 grid lines and a third of
-  // the candidates. Lists: two predictions of 1 list line and k records; an exit rebuilds from 4
-  // grid lines and its candidates and writes its list (the lists it enters and leaves not counted).
+  // Cell grid and margin cells alike: two predictions of 4 grid lines and C records, a crossing 2
+  // grid lines and a third of the candidates. The grid's candidates are those of margin h = 0.
+  const auto grid_lines = [](double C, double X) { return 2 * (4 + C) + X * (2 + C / 3); };
+  const double X = crossings / coll, cg = margin_candidates[0] / counted;
+  // Lines per collision, event disks' own records and the calendar left out on both sides. Lists:
+  // two predictions of 1 list line and k records; an exit rebuilds from 4 grid lines and its
+  // candidates and writes its list (the lists it enters and leaves not counted).
   fmt::print("# N = {}, {} mean free times after 100 collisions per disk: {:.0f} collisions\n", N,
              span, coll);
   fmt::print(
       "# cell grid: {:.3f} crossings and {:.2f} candidates per prediction -> {:.1f} lines per "
       "collision\n",
-      X, cg, 2 * (4 + cg) + X * (2 + cg / 3));
+      X, cg, grid_lines(cg, X));
   fmt::print("{:>6} {:>14} {:>12} {:>18} {:>16}\n", "delta", "exits/coll", "list length",
              "rebuild candidates", "lines/coll");
   for (size_t k = 0; k < deltas.size(); ++k) {
@@ -179,8 +179,7 @@ int estimate(long N, long span) {
              "lines/coll");
   for (size_t k = 0; k < margins.size(); ++k) {
     const double Xh = static_cast<double>(crossed[k]) / coll, Ch = margin_candidates[k] / counted;
-    fmt::print("{:6.2f} {:14.3f} {:12.2f} {:16.1f}\n", margins[k], Xh, Ch,
-               2 * (4 + Ch) + Xh * (2 + Ch / 3));
+    fmt::print("{:6.2f} {:14.3f} {:12.2f} {:16.1f}\n", margins[k], Xh, Ch, grid_lines(Ch, Xh));
   }
   return 0;
 }
