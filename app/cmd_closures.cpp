@@ -1,12 +1,38 @@
-// `granflux closures`: the registered closures with their status labels.
+// `granflux closures`: the registered closures with their status labels; with --against RUN...,
+// ranked by their bulk chi^2/dof against measured runs (coupling/closure_ranking.hpp).
 #include <fmt/format.h>
 
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
 #include "continuum/closure_registry.hpp"
+#include "coupling/closure_ranking.hpp"
 
 namespace granflux::app {
+
+namespace {
+
+int print_ranking(const std::vector<std::string>& runs, double wall_layer, bool json) {
+  const std::vector<ClosureRank> rows = rank_closures(runs, wall_layer);
+  if (json) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& r : rows)
+      out.push_back({{"closure", r.name}, {"status", r.status}, {"chi2_dof_bulk", r.chi2_dof_bulk},
+                     {"worst_z_bulk", r.worst_z_bulk}, {"error", r.error}});
+    fmt::print("{}\n", out.dump(2));
+    return 0;
+  }
+  fmt::print("{:<16} {:>14} {:>14}  {}\n", "closure", "chi2/dof bulk", "worst |z|", "status");
+  for (const auto& r : rows) {
+    if (r.error.empty()) fmt::print("{:<16} {:>14.4g} {:>14.3g}  [{}]\n", r.name, r.chi2_dof_bulk, r.worst_z_bulk, r.status);
+    else fmt::print("{:<16} {:>14} {:>14}  [{}] {}\n", r.name, "-", "-", r.status, r.error);
+  }
+  fmt::print("(T, n, q_x in the bulk, wall layer {} diameters, averaged over {} run(s); best first)\n", wall_layer,
+             runs.size());
+  return 0;
+}
+
+}  // namespace
 
 std::function<int()> add_closures(CLI::App& app) {
   auto* cmd = app.add_subcommand("closures", "List the registered constitutive closures and their status labels");
@@ -16,10 +42,11 @@ std::function<int()> add_closures(CLI::App& app) {
   cmd->add_flag("--json", *json, "Print the list as JSON on stdout");
   cmd->add_option("--against", *against, "Rank the closures by their bulk chi^2/dof against these runs");
   cmd->add_option("--wall-layer", *layer, "With --against: diameters next to each wall left out (default 2)");
+  cmd->footer("Examples:\n  granflux closures\n  granflux closures --against fig2_run.h5");
   return [cmd, json, against, layer]() -> int {
     if (!cmd->parsed()) return -1;
-    if (!against->empty()) return rank_closures(*against, *layer, *json);
-    auto list = registered_closures();
+    if (!against->empty()) return print_ranking(*against, *layer, *json);
+    const auto list = registered_closures();
     if (*json) {
       nlohmann::json out = nlohmann::json::array();
       for (const auto& c : list) out.push_back({{"name", c.name}, {"status", c.status}, {"description", c.description}});

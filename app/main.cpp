@@ -2,20 +2,24 @@
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <filesystem>
 
 #include "app/commands.hpp"
 #include "core/error.hpp"
 #include "granflux/version.hpp"
 
+std::string granflux::app::default_output(const std::string& input, const std::string& suffix) {
+  return std::filesystem::path(input).stem().string() + suffix;
+}
+
 int main(int argc, char** argv) {
+  using namespace granflux::app;
   CLI::App app{"granflux: wall-driven granular gases -- particles, continuum, coupling"};
   app.set_version_flag("--version", std::string(granflux::kVersion));
   app.require_subcommand(1);
-  std::vector<std::function<int()>> actions = {granflux::app::add_solve(app), granflux::app::add_closures(app),
-                                                granflux::app::add_simulate(app),
-                                                granflux::app::add_compare(app),    granflux::app::add_fit(app),
-                                                granflux::app::add_optimise_bc(app), granflux::app::add_design(app),
-                                                granflux::app::add_sweep(app)};
+  std::vector<std::function<int()>> actions = {add_solve(app),    add_closures(app),    add_simulate(app),
+                                                add_compare(app),  add_fit(app),         add_optimise_bc(app),
+                                                add_design(app),   add_sweep(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -23,10 +27,7 @@ int main(int argc, char** argv) {
   }
   try {
     for (auto& a : actions)
-      if (a) {
-        int rc = a();
-        if (rc >= 0) return rc;
-      }
+      if (int rc = a(); rc >= 0) return rc;
   } catch (const granflux::InputError& e) {
     fmt::print(stderr, "granflux: error: {}\n", e.what());
     return 2;

@@ -11,7 +11,7 @@
 #include "coupling/bc_optimise.hpp"
 #include "coupling/compare.hpp"
 #include "coupling/drive_design.hpp"
-#include "coupling/run_setup.hpp"
+#include "coupling/simulation_run.hpp"
 #include "coupling/transport_fit.hpp"
 
 using namespace granflux;
@@ -30,7 +30,7 @@ double median_seconds(const std::function<void()>& f) {
 }  // namespace
 
 int main() {
-  const RunData run = simulate_in_memory(parse_scene(R"(
+  const RunData run = measure_in_memory(parse_scene(R"(
 [system]
 N = 256
 Lx = 20.0
@@ -42,15 +42,14 @@ observers = ["n", "T", "q_kin", "q_int", "zeta", "p_xx"]
                                                     "fig2"),
                                         1000, 20, 0, 4000000);
   const Observed obs = observed_from(run.profiles);
-  const SolveOptions opt = options_from(run.scene);
   fmt::print("Fig. 2 run: {} blocks\n", run.measurement->blocks().blocks());
   BcFit two, one;
-  const double t_compare = median_seconds([&] { compare_run(run.scene, obs, 2.0, opt); });
+  const double t_compare = median_seconds([&] { compare_run(run.scene, obs, 2.0); });
   const double t_fit = median_seconds([&] { fit_transport(run, "whole", 16); });
-  const double t_one = median_seconds([&] { one = optimise_bc(run.scene, obs, "flux-efficiency", 0.8, opt); });
-  const double t_two = median_seconds([&] { two = optimise_bc(run.scene, obs, "flux-efficiency", 0.8, opt, true); });
-  const double t_temp = median_seconds([&] { optimise_bc(run.scene, obs, "temperature", 0.8, opt, true); });
-  const double t_design = median_seconds([&] { design_drive(run.scene, "T0", 0.01, opt); });
+  const double t_one = median_seconds([&] { one = optimise_bc(run.scene, obs, BoundaryFamily::FluxEfficiency, 0.8); });
+  const double t_two = median_seconds([&] { two = optimise_bc(run.scene, obs, BoundaryFamily::FluxEfficiency, 0.8, true); });
+  const double t_temp = median_seconds([&] { optimise_bc(run.scene, obs, BoundaryFamily::Temperature, 0.8, true); });
+  const double t_design = median_seconds([&] { design_drive(run.scene, "T0", 0.01); });
   fmt::print("{:<52} {:>10}\n", "operation", "seconds");
   fmt::print("{:<52} {:>10.4f}\n", "compare (jenkins-richman, stripe averages)", t_compare);
   fmt::print("{:<52} {:>10.4f}\n", "fit kappa, mu (whole box, jackknife of 16 groups)", t_fit);

@@ -12,7 +12,7 @@
 
 #include "continuum/closure_registry.hpp"
 #include "continuum/diagnostics.hpp"
-#include "continuum/steady_solver.hpp"
+#include "continuum/steady_solution.hpp"
 
 using namespace granflux;
 
@@ -24,8 +24,7 @@ struct Summary {
   double P, Tc, Tw;
 };
 Summary summarise(const Scene& s, const SolveReport& r) {
-  auto c = make_closure(s);
-  Diagnostics d = diagnose(s, *c, r);
+  const Diagnostics d = SteadySolution(s, r).diagnostics();
   return {r.pressure, d.T_center, d.T_wall_left};
 }
 double rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
@@ -51,10 +50,10 @@ int main(int argc, char** argv) {
              "median_ms", "mesh");
   for (const Case& c : cases) {
     Scene s = scene(c.overrides);
-    SolveOptions ro = options_from(s);
-    ro.tol = std::max(1e-12, 1e-3 * *std::min_element(c.tols.begin(), c.tols.end()));
-    ro.max_intervals = 1000000;
-    SolveReport ref = solve_steady(s, ro);
+    s.solver.max_intervals = 1000000;
+    Scene sr = s;
+    sr.solver.tol = std::max(1e-12, 1e-3 * *std::min_element(c.tols.begin(), c.tols.end()));
+    SolveReport ref = solve_steady(sr);
     if (!ref.converged) {
       fmt::print("{}: reference solve failed: {}\n", c.name, ref.error);
       continue;
@@ -63,15 +62,14 @@ int main(int argc, char** argv) {
     // Every timed solve starts cold, as a user's first solve of a scene does.
     for (const std::string method : {"global", "shooting"})
       for (double tol : c.tols) {
-        SolveOptions o = options_from(s);
-        o.method = method;
-        o.tol = tol;
-        o.max_intervals = 1000000;
+        Scene o = s;
+        o.solver.method = parse_choice<SolverMethod>(method, "method");
+        o.solver.tol = tol;
         std::vector<double> times;
         SolveReport r;
         const int reps = method == "global" ? 15 : 3;
         for (int k = 0; k < reps; ++k) {
-          r = solve_steady(s, o);
+          r = solve_steady(o);
           times.push_back(r.solver_seconds);
           if (!r.converged || times.back() > 5.0) break;
         }
@@ -109,9 +107,7 @@ int main(int argc, char** argv) {
       for (int i = 0; i < 100; ++i) {
         const double a = 0.995 + (alpha_end - 0.995) * i / 99.0;
         Scene si = with_alpha(s, a);
-        SolveOptions o = options_from(si);
-        o.warm = warm.empty() ? nullptr : &warm;
-        SolveReport r = solve_steady(si, o);
+        SolveReport r = solve_steady(si, warm.empty() ? nullptr : &warm);
         if (r.converged) warm = r.guess;
         else ++failed;
       }

@@ -159,10 +159,10 @@ std::vector<double> local_deviation(const std::vector<Vec4>& coarse, const std::
 
 }  // namespace
 
-SolveReport solve_collocation(const EnergyBalance& model, const CollocationOptions& opt, const Guess* warm) {
+SolveReport solve_collocation(const EnergyBalance& model, const SolverSpec& opt, const Guess* warm) {
   const auto t0 = std::chrono::steady_clock::now();
   SolveReport rep;
-  rep.method = "global";
+  rep.method = SolverMethod::Global;
   std::vector<double> xi;
   for (int i = 0; i <= opt.initial_intervals; ++i) xi.push_back(static_cast<double>(i) / opt.initial_intervals);
   auto finish = [&](const std::string& err) {

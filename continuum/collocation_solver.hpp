@@ -6,13 +6,7 @@
 
 namespace granflux {
 
-struct CollocationOptions {
-  double tol = 1e-8;
-  int initial_intervals = 16;
-  int max_intervals = 40000;
-  int max_newton = 60;
-};
-
-SolveReport solve_collocation(const EnergyBalance& model, const CollocationOptions& opt, const Guess* warm);
+// Uses tol, initial_intervals, max_intervals and max_newton of the options.
+SolveReport solve_collocation(const EnergyBalance& model, const SolverSpec& opt, const Guess* warm);
 
 }  // namespace granflux

@@ -24,7 +24,7 @@ double homogeneous_estimate(double v, double alpha, double lambda, double phi0) 
 }
 
 
-Diagnostics diagnose(const Scene& scene, const Closure& closure, const SolveReport& rep) {
+Diagnostics diagnose(const Scene& scene, const EnergyBalance& model, const SolveReport& rep) {
   Diagnostics d;
   const Profiles& p = rep.profiles;
   if (!rep.converged || p.x.empty()) return d;
@@ -42,7 +42,6 @@ Diagnostics diagnose(const Scene& scene, const Closure& closure, const SolveRepo
     d.T0_paper_eq1 = paper_eq1_temperature(v, scene.alpha, scene.line_density(), scene.phi0());
     d.T0_homogeneous = homogeneous_estimate(v, scene.alpha, scene.line_density(), scene.phi0());
   }
-  EnergyBalance model(scene, closure);
   // Centre values from the cubic Hermite interpolant (4th order), not a linear one between nodes.
   const double xi_centre = (0.0 - scene.x_left()) / model.length();
   const LocalFields centre = model.fields(xi_centre, model.from_guess(rep.guess, {xi_centre})[0]);

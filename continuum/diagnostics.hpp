@@ -3,6 +3,7 @@
 // q(x_R) - q(x_L) - integral zeta dx (3-point Gauss on the cubic interpolant, independent of the scheme).
 #pragma once
 #include "continuum/closure.hpp"
+#include "continuum/energy_balance.hpp"
 #include "continuum/solution.hpp"
 
 namespace granflux {
@@ -20,6 +21,6 @@ struct Diagnostics {
 double paper_eq1_temperature(double v_drive, double alpha, double lambda, double phi0);
 double homogeneous_estimate(double v_drive, double alpha, double lambda, double phi0);
 
-Diagnostics diagnose(const Scene& scene, const Closure& closure, const SolveReport& rep);
+Diagnostics diagnose(const Scene& scene, const EnergyBalance& model, const SolveReport& rep);
 
 }  // namespace granflux

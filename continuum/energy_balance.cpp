@@ -30,10 +30,11 @@ EnergyBalance::EnergyBalance(const Scene& scene, const Closure& closure)
       lambda_(scene.line_density()) {
   if (scene.left.kind == WallKind::Periodic)
     throw InputError("continuum: walls.left.kind = periodic: the 1D energy balance needs walls on both x sides");
-  const bool temp_family = scene.bc.family == "temperature" || scene.bc.family == "temperature-jump";
+  const BoundaryFamily family = scene.bc.family;
+  const bool temp_family = family == BoundaryFamily::Temperature || family == BoundaryFamily::TemperatureJump;
   const Wall* walls[2] = {&scene.left, &scene.right};
-  const double eta[2] = {scene.bc.family == "flux-efficiency" ? scene.bc.eta_left : 1.0,
-                         scene.bc.family == "flux-efficiency" ? scene.bc.eta_right : 1.0};
+  const bool efficiency = family == BoundaryFamily::FluxEfficiency;
+  const double eta[2] = {efficiency ? scene.bc.eta_left : 1.0, efficiency ? scene.bc.eta_right : 1.0};
   const double Tw[2] = {scene.bc.T_left, scene.bc.T_right};
   const double jump[2] = {scene.bc.jump_left, scene.bc.jump_right};
   double Tsum = 0.0;
@@ -42,7 +43,7 @@ EnergyBalance::EnergyBalance(const Scene& scene, const Closure& closure)
   for (int k = 0; k < 2; ++k) {
     WallCondition& w = wall_[k];
     if (temp_family) {
-      w.kind = scene.bc.family == "temperature" ? WallCondition::Temperature : WallCondition::Jump;
+      w.kind = family == BoundaryFamily::Temperature ? WallCondition::Temperature : WallCondition::Jump;
       w.T_wall = Tw[k];
       w.jump = jump[k];
     } else if (walls[k]->kind == WallKind::Thermal) {

@@ -192,10 +192,11 @@ std::vector<Vec4> starts(const EnergyBalance& model, int K, const Guess* warm) {
 
 }  // namespace
 
-SolveReport solve_shooting(const EnergyBalance& model, const ShootingOptions& opt, const Guess* warm) {
+SolveReport solve_shooting(const EnergyBalance& model, const SolverSpec& opt, const Guess* warm) {
+  constexpr int kOutputPoints = 201;
   const auto t0 = std::chrono::steady_clock::now();
   SolveReport rep;
-  rep.method = "shooting";
+  rep.method = SolverMethod::Shooting;
   auto finish = [&](const std::string& err) {
     rep.error = err;
     rep.converged = err.empty();
@@ -216,8 +217,8 @@ SolveReport solve_shooting(const EnergyBalance& model, const ShootingOptions& op
   rep.segments = K;
   if (!sr.ok) return finish(sr.error);
 
-  std::vector<double> xo(opt.output_points);
-  for (int i = 0; i < opt.output_points; ++i) xo[i] = static_cast<double>(i) / (opt.output_points - 1);
+  std::vector<double> xo(kOutputPoints);
+  for (int i = 0; i < kOutputPoints; ++i) xo[i] = static_cast<double>(i) / (kOutputPoints - 1);
   std::vector<Vec4> coarse, fine;
   if (!sample(model, K, rtol, Y, xo, coarse)) return finish("CVODE failed while sampling the solution");
   // Re-solve at a 16x tighter integration tolerance: the difference estimates the coarser solve's

@@ -6,13 +6,7 @@
 
 namespace granflux {
 
-struct ShootingOptions {
-  double tol = 1e-8;
-  int segments = 0;  // 0: automatic (start at 4, double on failure)
-  int max_newton = 60;
-  int output_points = 201;
-};
-
-SolveReport solve_shooting(const EnergyBalance& model, const ShootingOptions& opt, const Guess* warm);
+// Uses tol, segments (0: automatic, from 16 doubled on failure) and max_newton of the options.
+SolveReport solve_shooting(const EnergyBalance& model, const SolverSpec& opt, const Guess* warm);
 
 }  // namespace granflux

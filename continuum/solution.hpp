@@ -19,7 +19,7 @@ struct ErrorEstimate {
 struct SolveReport {
   bool converged = false;
   std::string error;  // the named cause when not converged
-  std::string method;
+  SolverMethod method = SolverMethod::Global;
   double pressure = 0.0;
   Profiles profiles;
   ErrorEstimate error_estimate;

@@ -6,11 +6,10 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <set>
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "core/error.hpp"
+#include "core/toml_table.hpp"
 #include "core/units.hpp"
 
 namespace granflux {
@@ -40,126 +39,13 @@ double Scene::x_right() const { return (Lx - kDiameter) / 2.0; }
 std::string Scene::echo() const {
   std::string s = text;
   if (!overrides.empty()) {
-    s += "\n# --set overrides applied on top of the file:\n";
+    s += kOverrideMarker;
     for (const auto& [k, v] : overrides) s += fmt::format("# {} = {}\n", k, v);
   }
   return s;
 }
 
 namespace {
-
-// Reads one table, remembering the keys it consumed so that unknown keys can be rejected.
-class TableReader {
- public:
-  TableReader(const toml::table* t, std::string prefix) : t_(t), prefix_(std::move(prefix)) {}
-
-  std::string key(const std::string& k) const { return prefix_.empty() ? k : prefix_ + "." + k; }
-
-  const toml::node* get(const std::string& k) {
-    seen_.insert(k);
-    return t_ ? t_->get(k) : nullptr;
-  }
-
-  double real(const std::string& k, double def) {
-    const toml::node* n = get(k);
-    if (!n) return def;
-    if (auto v = n->value_exact<double>()) return check_finite(k, *v);
-    if (auto v = n->value_exact<int64_t>()) return static_cast<double>(*v);
-    throw InputError(fmt::format("scene: key '{}' must be a number, got {}", key(k), describe(*n)));
-  }
-  bool has(const std::string& k) const { return t_ && t_->contains(k); }
-
-  long integer(const std::string& k, long def) {
-    const toml::node* n = get(k);
-    if (!n) return def;
-    if (auto v = n->value_exact<int64_t>()) return static_cast<long>(*v);
-    throw InputError(fmt::format("scene: key '{}' must be an integer, got {}", key(k), describe(*n)));
-  }
-  bool boolean(const std::string& k, bool def) {
-    const toml::node* n = get(k);
-    if (!n) return def;
-    if (auto v = n->value_exact<bool>()) return *v;
-    throw InputError(fmt::format("scene: key '{}' must be true or false, got {}", key(k), describe(*n)));
-  }
-  std::string choice(const std::string& k, const std::string& def, const std::vector<std::string>& allowed) {
-    const toml::node* n = get(k);
-    if (!n) return def;
-    auto v = n->value_exact<std::string>();
-    if (!v) throw InputError(fmt::format("scene: key '{}' must be a string, got {}", key(k), describe(*n)));
-    for (const auto& a : allowed)
-      if (*v == a) return *v;
-    throw InputError(fmt::format("scene: key '{}' = \"{}\" is not allowed (allowed: {})", key(k), *v,
-                                 fmt::join(allowed, ", ")));
-  }
-  // A list of strings, or one string standing for a list ("paper", "all").
-  std::vector<std::string> strings(const std::string& k) {
-    const toml::node* n = get(k);
-    std::vector<std::string> out;
-    if (!n) return out;
-    if (auto v = n->value_exact<std::string>()) return {*v};
-    const toml::array* a = n->as_array();
-    if (!a) throw InputError(fmt::format("scene: key '{}' must be a list of strings, got {}", key(k), describe(*n)));
-    for (const auto& e : *a) {
-      auto v = e.value_exact<std::string>();
-      if (!v) throw InputError(fmt::format("scene: key '{}' must be a list of strings, got {}", key(k), describe(e)));
-      out.push_back(*v);
-    }
-    return out;
-  }
-  std::vector<long> integers(const std::string& k) {
-    const toml::node* n = get(k);
-    std::vector<long> out;
-    if (!n) return out;
-    const toml::array* a = n->as_array();
-    if (!a) throw InputError(fmt::format("scene: key '{}' must be a list of integers, got {}", key(k), describe(*n)));
-    for (const auto& e : *a) {
-      auto v = e.value_exact<int64_t>();
-      if (!v) throw InputError(fmt::format("scene: key '{}' must be a list of integers, got {}", key(k), describe(e)));
-      out.push_back(static_cast<long>(*v));
-    }
-    return out;
-  }
-  const toml::node* raw(const std::string& k) { return get(k); }
-  static std::string describe_node(const toml::node& n) { return describe(n); }
-  std::string string(const std::string& k, const std::string& def) {
-    const toml::node* n = get(k);
-    if (!n) return def;
-    auto v = n->value_exact<std::string>();
-    if (!v) throw InputError(fmt::format("scene: key '{}' must be a string, got {}", key(k), describe(*n)));
-    return *v;
-  }
-  const toml::table* table(const std::string& k) {
-    const toml::node* n = get(k);
-    if (!n) return nullptr;
-    if (!n->is_table())
-      throw InputError(fmt::format("scene: key '{}' must be a table, got {}", key(k), describe(*n)));
-    return n->as_table();
-  }
-  void reject_unknown() const {
-    if (!t_) return;
-    for (const auto& [k, v] : *t_) {
-      std::string name(k.str());
-      if (!seen_.count(name)) {
-        throw InputError(fmt::format("scene: unknown key '{}' (allowed here: {})", key(name),
-                                     fmt::join(seen_, ", ")));
-      }
-    }
-  }
-
- private:
-  double check_finite(const std::string& k, double v) const {
-    if (!std::isfinite(v)) throw InputError(fmt::format("scene: key '{}' = {} must be finite", key(k), v));
-    return v;
-  }
-  static std::string describe(const toml::node& n) {
-    std::ostringstream os;
-    n.visit([&](const auto& x) { os << x; });
-    return fmt::format("{} ({})", os.str(), toml::impl::node_type_friendly_names[static_cast<int>(n.type())]);
-  }
-  const toml::table* t_;
-  std::string prefix_;
-  std::set<std::string> seen_;
-};
 
 void require(bool ok, const std::string& key, double value, const std::string& allowed) {
   if (!ok) throw InputError(fmt::format("scene: key '{}' = {} is out of range (allowed: {})", key, value, allowed));
@@ -251,7 +137,7 @@ void read_measure(TableReader& top, Scene& s) {
       require(m.warmup >= 0, "measure.warmup", m.warmup, "a time >= 0, or \"auto\"");
     }
   }
-  m.target = r.choice("target", "none", {"none", "q_outer", "pressure", "temperature"});
+  m.target = r.choice<MeasureTarget>("target", m.target);
   m.target_rel_error = r.real("target_rel_error", 0.02);
   require(m.target_rel_error > 0 && m.target_rel_error < 1, "measure.target_rel_error", m.target_rel_error, "(0, 1)");
   const long nstripes = std::max(1L, std::lround(s.Lx / m.stripe_width));
@@ -265,7 +151,7 @@ void read_measure(TableReader& top, Scene& s) {
           static_cast<double>(m.histogram_bins), "[2, 10000]");
   m.histogram_vmax = r.real("histogram_vmax", 0.0);
   require(m.histogram_vmax >= 0, "measure.histogram_vmax", m.histogram_vmax, ">= 0 (0 = automatic)");
-  const bool needs_flux = m.target == "q_outer";
+  const bool needs_flux = m.target == MeasureTarget::QOuter;
   if (needs_flux && !(m.wants("q_kin") && m.wants("q_int")))
     throw InputError("scene: measure.target = \"q_outer\" needs the observers q_kin and q_int");
   if (needs_flux && s.left.kind == WallKind::Periodic)
@@ -339,15 +225,15 @@ Scene parse_scene(const std::string& text, const std::string& origin, const std:
   cl.reject_unknown();
 
   TableReader bc(top.table("boundary"), "boundary");
-  s.bc.family = bc.choice("family", s.bc.family, {"exact-flux", "flux-efficiency", "temperature", "temperature-jump"});
+  s.bc.family = bc.choice<BoundaryFamily>("family", s.bc.family);
   s.bc.eta_left = bc.real("eta_left", 1.0);
   s.bc.eta_right = bc.real("eta_right", 1.0);
   require(s.bc.eta_left > 0.0, "boundary.eta_left", s.bc.eta_left, "> 0");
   require(s.bc.eta_right > 0.0, "boundary.eta_right", s.bc.eta_right, "> 0");
-  bool needs_T = s.bc.family == "temperature" || s.bc.family == "temperature-jump";
+  const bool needs_T = s.bc.family == BoundaryFamily::Temperature || s.bc.family == BoundaryFamily::TemperatureJump;
   for (const char* k : {"T_left", "T_right"}) {
     if (needs_T && !bc.has(k))
-      throw InputError(fmt::format("scene: key 'boundary.{}' is required for family '{}' (> 0)", k, s.bc.family));
+      throw InputError(fmt::format("scene: key 'boundary.{}' is required for family '{}' (> 0)", k, to_string(s.bc.family)));
   }
   s.bc.T_left = bc.real("T_left", 0.0);
   s.bc.T_right = bc.real("T_right", 0.0);
@@ -362,7 +248,7 @@ Scene parse_scene(const std::string& text, const std::string& origin, const std:
   bc.reject_unknown();
 
   TableReader so(top.table("solver"), "solver");
-  s.solver.method = so.choice("method", s.solver.method, {"global", "shooting"});
+  s.solver.method = so.choice<SolverMethod>("method", s.solver.method);
   s.solver.tol = so.real("tol", s.solver.tol);
   require(s.solver.tol >= 1e-13 && s.solver.tol <= 1e-2, "solver.tol", s.solver.tol, "[1e-13, 1e-2]");
   s.solver.initial_intervals = static_cast<int>(so.integer("initial_intervals", s.solver.initial_intervals));

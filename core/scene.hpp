@@ -5,6 +5,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/choices.hpp"
+
 namespace granflux {
 
 enum class WallKind { Sawtooth, Elastic, Thermal, Periodic };
@@ -33,14 +35,15 @@ struct ClosureSpec {
 
 // Wall boundary-condition family of the continuum problem (DESIGN.md §5).
 struct BoundarySpec {
-  std::string family = "exact-flux";  // exact-flux | flux-efficiency | temperature | temperature-jump
+  BoundaryFamily family = BoundaryFamily::ExactFlux;
   double eta_left = 1.0, eta_right = 1.0;
   double T_left = 0.0, T_right = 0.0;
   double jump_left = 0.0, jump_right = 0.0;
 };
 
+// The solver's options, read from [solver] and used as they are by every solve.
 struct SolverSpec {
-  std::string method = "global";  // global | shooting
+  SolverMethod method = SolverMethod::Global;
   double tol = 1e-8;              // target relative error of T, n, q, P
   int initial_intervals = 16;
   int max_intervals = 40000;
@@ -68,7 +71,7 @@ struct MeasureSpec {
   double stripe_width = 1.0;           // adjusted so that a whole number of stripes covers Lx
   bool warmup_auto = true;             // detect the end of the transient by a drift test
   double warmup = 0.0;                 // or discard this much time
-  std::string target = "none";         // none | q_outer | pressure | temperature
+  MeasureTarget target = MeasureTarget::None;
   double target_rel_error = 0.02;
   std::vector<long> histogram_stripes;  // default: the first, the middle and the last stripe
   long histogram_bins = 64;
@@ -100,9 +103,10 @@ struct Scene {
   // Interval reached by disk centres: [-(Lx - a)/2, (Lx - a)/2].
   double x_left() const;
   double x_right() const;
-  // The scene as TOML: the verbatim text followed by the overrides applied to it.
+  // The scene as TOML: the verbatim text followed by the overrides applied to it, after kOverrideMarker.
   std::string echo() const;
 };
+inline constexpr const char* kOverrideMarker = "\n# --set overrides applied on top of the file:\n";
 
 // Reads and validates a scene. Throws InputError with one line naming key, value and allowed range.
 Scene load_scene(const std::string& path,

@@ -1,4 +1,5 @@
-add_library(granflux_coupling run_setup.cpp run_data.cpp theory_stripes.cpp compare.cpp transport_fit.cpp
-                              bc_optimise.cpp drive_design.cpp sweep.cpp)
+add_library(granflux_coupling run_setup.cpp run_file.cpp observables_file.cpp simulation_run.cpp simulation_result.cpp
+                              theory_stripes.cpp compare.cpp transport_fit.cpp bc_optimise.cpp drive_design.cpp
+                              closure_ranking.cpp result_files.cpp sweep.cpp sweep_point.cpp)
 find_package(GSL REQUIRED)
 target_link_libraries(granflux_coupling PUBLIC granflux_continuum granflux_particles GSL::gsl PRIVATE tomlplusplus::tomlplusplus)

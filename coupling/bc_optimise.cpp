@@ -20,10 +20,9 @@ namespace {
 struct Problem {
   Scene base;
   const Observed* obs;
-  std::string family;
+  BoundaryFamily family;
   bool shared;
   std::vector<int> stripes;  // bulk stripes used
-  SolveOptions opt;
   Guess warm;
   int solves = 0;
   std::string last_error;
@@ -33,12 +32,12 @@ struct Problem {
     Scene s = base;
     s.bc.family = family;
     auto val = [&](int i) { return std::exp(gsl_vector_get(u, i)); };
-    const int per = family == "temperature-jump" ? 2 : 1;
+    const int per = family == BoundaryFamily::TemperatureJump ? 2 : 1;
     for (int side = 0; side < 2; ++side) {
       const int o = shared ? 0 : side * per;
-      if (family == "flux-efficiency") (side ? s.bc.eta_right : s.bc.eta_left) = val(o);
-      if (family == "temperature") (side ? s.bc.T_right : s.bc.T_left) = val(o);
-      if (family == "temperature-jump") {
+      if (family == BoundaryFamily::FluxEfficiency) (side ? s.bc.eta_right : s.bc.eta_left) = val(o);
+      if (family == BoundaryFamily::Temperature) (side ? s.bc.T_right : s.bc.T_left) = val(o);
+      if (family == BoundaryFamily::TemperatureJump) {
         (side ? s.bc.T_right : s.bc.T_left) = val(o);
         (side ? s.bc.jump_right : s.bc.jump_left) = gsl_vector_get(u, o + 1);  // linear: may reach 0
       }
@@ -51,12 +50,10 @@ struct Problem {
 int residual_fn(const gsl_vector* u, void* data, gsl_vector* f) {
   Problem& p = *static_cast<Problem*>(data);
   const Scene s = p.scene_for(u);
-  SolveOptions opt = p.opt;
-  if (!p.warm.empty()) opt.warm = &p.warm;
   ++p.solves;
   try {
-    const TheoryStripes t = theory_on_stripes(s, p.obs->grid, opt);
-    p.warm = t.report.guess;
+    const TheoryStripes t = theory_on_stripes(s, p.obs->grid, p.warm.empty() ? nullptr : &p.warm);
+    p.warm = t.guess;
     for (size_t i = 0; i < p.stripes.size(); ++i) {
       const int k = p.stripes[i];
       gsl_vector_set(f, 3 * i, (t.T[k] - p.obs->T[k]) / p.obs->T_err[k]);
@@ -73,13 +70,10 @@ int residual_fn(const gsl_vector* u, void* data, gsl_vector* f) {
 
 }  // namespace
 
-std::vector<std::string> bc_families() { return {"flux-efficiency", "temperature", "temperature-jump"}; }
-
-BcFit optimise_bc(const Scene& scene, const Observed& obs, const std::string& family, double bulk,
-                  const SolveOptions& opt_in, bool per_wall) {
-  const auto fams = bc_families();
-  if (std::find(fams.begin(), fams.end(), family) == fams.end())
-    throw InputError(fmt::format("--family {}: not a fitted family (allowed: {})", family, fmt::join(fams, ", ")));
+BcFit optimise_bc(const Scene& scene, const Observed& obs, BoundaryFamily family, double bulk, bool per_wall) {
+  if (family == BoundaryFamily::ExactFlux)
+    throw InputError("--family exact-flux: not a fitted family, it has no parameters (allowed: flux-efficiency, "
+                     "temperature, temperature-jump)");
   if (!(bulk > 0 && bulk <= 1)) throw InputError(fmt::format("--bulk {}: must be in (0, 1]", bulk));
   if (obs.T.empty() || obs.n.empty() || obs.q.empty())
     throw InputError("optimise-bc: the run must have measured T, n and q_x (observers T, q_kin, q_int)");
@@ -89,8 +83,7 @@ BcFit optimise_bc(const Scene& scene, const Observed& obs, const std::string& fa
   p.obs = &obs;
   p.family = family;
   p.shared = symmetric_driving(scene) && !per_wall;
-  p.opt = opt_in;
-  p.opt.tol = std::min(p.opt.tol, 1e-10);  // finite-difference Jacobians need a quiet residual
+  p.base.solver.tol = std::min(p.base.solver.tol, 1e-10);  // finite-difference Jacobians need a quiet residual
   for (int k = 0; k < obs.grid.size(); ++k)
     if (obs.f[k] >= 1 && std::abs(obs.grid.centre(k)) <= bulk * scene.Lx / 2 && obs.T_err[k] > 0 &&
         obs.n_err[k] > 0 && obs.q_err[k] > 0)
@@ -106,9 +99,9 @@ BcFit optimise_bc(const Scene& scene, const Observed& obs, const std::string& fa
   std::vector<double> u0;
   for (int side = 0; side < (p.shared ? 1 : 2); ++side) {
     const std::string w = p.shared ? "" : (side ? "_right" : "_left");
-    if (family == "flux-efficiency") u0.push_back(0.0), p.names.push_back("eta" + w);
-    if (family == "temperature") u0.push_back(std::log(wall_T(side))), p.names.push_back("T" + w);
-    if (family == "temperature-jump") {
+    if (family == BoundaryFamily::FluxEfficiency) u0.push_back(0.0), p.names.push_back("eta" + w);
+    if (family == BoundaryFamily::Temperature) u0.push_back(std::log(wall_T(side))), p.names.push_back("T" + w);
+    if (family == BoundaryFamily::TemperatureJump) {
       u0.push_back(std::log(wall_T(side))), p.names.push_back("T" + w);
       u0.push_back(0.5), p.names.push_back("jump" + w);
     }
@@ -117,7 +110,7 @@ BcFit optimise_bc(const Scene& scene, const Observed& obs, const std::string& fa
   if (nr <= np)
     throw InputError(fmt::format("optimise-bc: {} data points in the bulk (--bulk {}) for {} parameters of '{}'; the "
                                  "family cannot be identified (widen --bulk or use narrower stripes)",
-                                 nr, bulk, np, family));
+                                 nr, bulk, np, to_string(family)));
   gsl_multifit_nlinear_fdf fdf;
   fdf.f = residual_fn;
   fdf.df = nullptr;  // forward differences
@@ -134,7 +127,7 @@ BcFit optimise_bc(const Scene& scene, const Observed& obs, const std::string& fa
   int info = 0;
   const int status = gsl_multifit_nlinear_driver(100, 1e-8, 1e-8, 1e-10, nullptr, nullptr, &info, work);
   BcFit r;
-  r.family = family;
+  r.family = to_string(family);
   r.names = p.names;
   r.iterations = static_cast<int>(gsl_multifit_nlinear_niter(work));
   const gsl_vector* best = gsl_multifit_nlinear_position(work);
@@ -169,19 +162,17 @@ BcFit optimise_bc(const Scene& scene, const Observed& obs, const std::string& fa
   if (!unidentified.empty())
     throw InputError(fmt::format("optimise-bc: family '{}' cannot be identified from the data: parameter {} does not "
                                  "change the bulk profiles",
-                                 family, unidentified));
+                                 to_string(family), unidentified));
   for (size_t j = 0; j < np; ++j)
     if (!std::isfinite(r.errors[j]) || r.errors[j] > 10.0 * std::max(std::abs(r.values[j]), 0.1 * (j % 2 ? 1.0 : 0.0)))
       throw InputError(fmt::format("optimise-bc: family '{}' cannot be identified from the data: {} is undetermined "
                                    "({:.4g} ± {:.3g})",
-                                   family, p.names[j], r.values[j], r.errors[j]));
+                                   to_string(family), p.names[j], r.values[j], r.errors[j]));
   r.points = static_cast<int>(nr);
   r.chi2_dof = chi2 / static_cast<double>(nr - np);
   r.solves = p.solves;
   // Residual profiles at the optimum.
-  SolveOptions opt = p.opt;
-  opt.warm = &p.warm;
-  const TheoryStripes t = theory_on_stripes(r.fitted, obs.grid, opt);
+  const TheoryStripes t = theory_on_stripes(r.fitted, obs.grid, &p.warm);
   for (int k : p.stripes) {
     r.x.push_back(obs.grid.centre(k));
     r.residual_T.push_back((obs.T[k] - t.T[k]) / obs.T_err[k]);

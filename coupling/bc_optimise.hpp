@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "continuum/steady_solver.hpp"
-#include "coupling/run_data.hpp"
+#include "coupling/run_file.hpp"
 
 namespace granflux {
 
@@ -23,12 +23,13 @@ struct BcFit {
   double seconds = 0;
   Scene fitted;  // the scene with the fitted boundary
   std::vector<double> x, residual_T, residual_n, residual_q;  // z per bulk stripe
+  ResultRecord record() const;            // `optimise-bc --json`
+  void save(const std::string& path) const;  // the fitted scene and /bc
 };
 
-std::vector<std::string> bc_families();
 // bulk: fraction of the box (centred) whose stripes enter the fit.
 // per_wall: separate parameters for each wall even under symmetric driving.
-BcFit optimise_bc(const Scene& scene, const Observed& obs, const std::string& family, double bulk,
-                  const SolveOptions& opt, bool per_wall = false);
+// The solves use the scene's solver options with tol at most 1e-10.
+BcFit optimise_bc(const Scene& scene, const Observed& obs, BoundaryFamily family, double bulk, bool per_wall = false);
 
 }  // namespace granflux

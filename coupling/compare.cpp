@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "continuum/closure_registry.hpp"
 
 namespace granflux {
 
@@ -15,11 +14,12 @@ std::vector<bool> bulk_stripes(const StripeGrid& g, double Lx, double wall_layer
   return b;
 }
 
-Comparison compare_run(const Scene& scene, const Observed& obs, double wall_layer, const SolveOptions& opt) {
+Comparison compare_run(const Scene& scene, const Observed& obs, double wall_layer) {
   Comparison c;
   c.closure = scene.closure.name;
-  c.closure_status = make_closure(scene)->status();
-  c.theory = theory_on_stripes(scene, obs.grid, opt);
+  const SteadySolution sol = SteadySolution::solve(scene);
+  c.closure_status = sol.closure().status();
+  c.theory = theory_on_stripes(sol, obs.grid);
   for (int k = 0; k < obs.grid.size(); ++k) c.x.push_back(obs.grid.centre(k));
   c.bulk = bulk_stripes(obs.grid, scene.Lx, wall_layer);
   double chi_all = 0, chi_bulk = 0;

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "coupling/run_data.hpp"
+#include "coupling/run_file.hpp"
 #include "coupling/theory_stripes.hpp"
 
 namespace granflux {
@@ -25,9 +25,14 @@ struct Comparison {
   double T0_measured = 0, T0_measured_err = 0, T0_theory = 0;
   double P_measured = 0, P_measured_err = 0, P_theory = 0;
   TheoryStripes theory;
+  ResultRecord record() const;  // the entry of `compare --json`
+  void write(H5File& f) const;  // /compare/<closure>
 };
+// The file of `granflux compare`: the run's scene, /compare/<closure> per comparison, and attributes.
+void save_comparisons(const std::string& path, const Scene& scene, const std::string& run_path, double wall_layer,
+                      const std::vector<Comparison>& comparisons);
 
 std::vector<bool> bulk_stripes(const StripeGrid& g, double Lx, double wall_layer);
-Comparison compare_run(const Scene& scene, const Observed& obs, double wall_layer, const SolveOptions& opt);
+Comparison compare_run(const Scene& scene, const Observed& obs, double wall_layer);
 
 }  // namespace granflux

@@ -7,11 +7,11 @@
 #include <cmath>
 
 #include "core/error.hpp"
-#include "coupling/theory_stripes.hpp"
+#include "continuum/steady_solution.hpp"
 
 namespace granflux {
 
-DriveDesign design_drive(const Scene& scene, const std::string& quantity, double target, const SolveOptions& opt) {
+DriveDesign design_drive(const Scene& scene, const std::string& quantity, double target) {
   if (quantity != "T0" && quantity != "P")
     throw InputError(fmt::format("--target {}=...: the quantity must be T0 or P", quantity));
   if (!(target > 0) || !std::isfinite(target))
@@ -27,14 +27,13 @@ DriveDesign design_drive(const Scene& scene, const std::string& quantity, double
     Scene s = scene;
     s.left.v_drive = s.right.v_drive = v;
     s.left.v_drive_given = s.right.v_drive_given = true;
-    SolveOptions o = opt;
-    if (!warm.empty()) o.warm = &warm;
-    const SolveReport rep = solve_steady(s, o);
+    const SteadySolution sol = SteadySolution::solve(s, warm.empty() ? nullptr : &warm);
     ++d.solves;
-    if (!rep.converged) throw ComputeError(fmt::format("design: no steady state at v_drive = {:.6g}: {}", v, rep.error));
-    warm = rep.guess;
+    if (!sol.converged())
+      throw ComputeError(fmt::format("design: no steady state at v_drive = {:.6g}: {}", v, sol.cause()));
+    warm = sol.guess();
     d.scene = s;
-    return quantity == "P" ? rep.pressure : theory_mean_temperature(s, rep);
+    return quantity == "P" ? sol.pressure() : sol.mean_temperature();
   };
   double v0 = 0.5 * (scene.v_left() + scene.v_right()), q0 = evaluate(v0);
   double v1 = v0 * std::sqrt(target / q0), q1 = evaluate(v1);

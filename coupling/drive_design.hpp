@@ -5,6 +5,7 @@
 #include <string>
 
 #include "continuum/steady_solver.hpp"
+#include "core/result_record.hpp"
 
 namespace granflux {
 
@@ -14,8 +15,9 @@ struct DriveDesign {
   int solves = 0;
   double seconds = 0;
   Scene scene;  // with the designed drive
+  ResultRecord record() const;  // `design --json`
 };
 
-DriveDesign design_drive(const Scene& scene, const std::string& quantity, double target, const SolveOptions& opt);
+DriveDesign design_drive(const Scene& scene, const std::string& quantity, double target);
 
 }  // namespace granflux

@@ -3,11 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "continuum/diagnostics.hpp"
 #include "core/units.hpp"
-#include "coupling/run_data.hpp"
 
 namespace granflux {
 
@@ -40,24 +38,6 @@ EngineConfig engine_config(const Scene& s, bool check) {
   const double tau = 1.0 / (2.0 * n * std::sqrt(kPi * c.temperature));  // dilute mean free time
   c.tc = s.simulation.tc >= 0 ? s.simulation.tc : (s.alpha < 1 ? 1e-4 * tau : 0.0);
   return c;
-}
-
-RunData simulate_in_memory(const Scene& s, double warmup, double block, int blocks, long min_collisions) {
-  RunData r;
-  r.scene = s;
-  Engine e(engine_config(s, false));
-  r.measurement = std::make_shared<Measurement>(measurement_config(s));
-  const double tau = e.mean_free_time();
-  e.run(warmup * tau, std::numeric_limits<long>::max());
-  r.measurement->start(e);
-  e.set_observer(r.measurement.get());
-  for (int b = 0; b < blocks || e.totals().collisions < min_collisions; ++b) {
-    e.run(e.time() + block * tau, std::numeric_limits<long>::max());
-    r.measurement->end_block(e);
-  }
-  e.set_observer(nullptr);
-  r.profiles = analyse_measurement(*r.measurement, {symmetric_driving(s), false, true});
-  return r;
 }
 
 bool symmetric_driving(const Scene& s) {

@@ -11,6 +11,7 @@
 #include <toml++/toml.h>
 
 #include "core/error.hpp"
+#include "core/toml_table.hpp"
 
 namespace granflux {
 
@@ -49,40 +50,37 @@ SweepSpec load_sweep(const std::string& path) {
   } catch (const toml::parse_error& e) {
     throw InputError(fmt::format("sweep {}: TOML error at line {}: {}", path, e.source().begin.line, e.description()));
   }
-  for (const auto& [k, v] : root)
-    if (k.str() != "sweep" && k.str() != "grid" && k.str() != "points")
-      throw InputError(fmt::format("sweep: unknown table '{}' (allowed: sweep, grid, points)", k.str()));
-  const toml::table* sw = root["sweep"].as_table();
+  TableReader top(&root, "", "sweep");
+  const toml::table* sw = top.table("sweep");
+  const toml::node* grid_node = top.raw("grid");
+  const toml::node* points_node = top.raw("points");
+  top.reject_unknown();
   if (!sw) throw InputError(fmt::format("sweep {}: a [sweep] table is required (scene, run)", path));
-  for (const auto& [k, v] : *sw)
-    if (k.str() != "scene" && k.str() != "run" && k.str() != "threads" && k.str() != "output" && k.str() != "workdir")
-      throw InputError(fmt::format("sweep: unknown key 'sweep.{}' (allowed: scene, run, threads, output, workdir)",
-                                   k.str()));
-  const auto scene = (*sw)["scene"].value<std::string>();
-  if (!scene) throw InputError("sweep: key 'sweep.scene' is required (the base scene file)");
+  TableReader r(sw, "sweep", "sweep");
+  if (!r.has("scene")) throw InputError("sweep: key 'sweep.scene' is required (the base scene file)");
   const fs::path dir = fs::path(path).parent_path();
-  s.scene_path = (dir / *scene).string();
-  if (const toml::array* run = (*sw)["run"].as_array()) {
-    for (const auto& r : *run) {
-      const auto v = r.value<std::string>();
-      if (v && *v == "simulate") s.simulate = true;
-      else if (v && *v == "solve") s.solve = true;
-      else throw InputError("sweep: 'sweep.run' entries must be \"simulate\" or \"solve\"");
-    }
+  s.scene_path = (dir / r.string("scene", "")).string();
+  for (const auto& v : r.strings("run")) {
+    if (v == "simulate") s.simulate = true;
+    else if (v == "solve") s.solve = true;
+    else throw InputError(fmt::format("sweep: key 'sweep.run' entry \"{}\" is not allowed (allowed: simulate, solve)", v));
   }
-  if (!s.simulate && !s.solve)
-    throw InputError("sweep: key 'sweep.run' must list \"simulate\" and/or \"solve\"");
-  const long threads = (*sw)["threads"].value_or(0L);
-  if (threads < 0 || threads > 1024) throw InputError(fmt::format("sweep: 'sweep.threads' = {}: allowed 0 to 1024", threads));
+  if (!s.simulate && !s.solve) throw InputError("sweep: key 'sweep.run' must list \"simulate\" and/or \"solve\"");
+  const long threads = r.integer("threads", 0);
+  if (threads < 0 || threads > 1024)
+    throw InputError(fmt::format("sweep: key 'sweep.threads' = {} is out of range (allowed: 0 to 1024)", threads));
   s.threads = static_cast<int>(threads);
   const std::string stem = fs::path(path).stem().string();
   // Relative paths are relative to the sweep file, like the scene.
-  s.output = (dir / (*sw)["output"].value_or(stem + ".h5")).string();
-  s.workdir = (*sw)["workdir"] ? (dir / *(*sw)["workdir"].value<std::string>()).string()
+  s.output = (dir / r.string("output", stem + ".h5")).string();
+  s.workdir = r.has("workdir") ? (dir / r.string("workdir", "")).string()
                                : fs::path(s.output).replace_extension(".d").string();
+  r.reject_unknown();
 
-  const toml::table* grid = root["grid"].as_table();
-  const toml::array* points = root["points"].as_array();
+  const toml::table* grid = grid_node ? grid_node->as_table() : nullptr;
+  const toml::array* points = points_node ? points_node->as_array() : nullptr;
+  if (grid_node && !grid) throw InputError("sweep: [grid] must be a table of KEY = [values]");
+  if (points_node && !points) throw InputError("sweep: [[points]] must be an array of tables");
   if (grid && points) throw InputError("sweep: give either [grid] or [[points]], not both");
   if (grid) {
     std::vector<std::vector<std::string>> values;

@@ -7,6 +7,8 @@
 #include <atomic>
 #include <functional>
 #include <map>
+#include <set>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -46,5 +48,24 @@ PointSummary read_done(const SweepSpec& s, int index);
 // when *stop becomes true. Returns the number of points run now.
 int run_on_pool(const SweepSpec& s, const PointRunner& run, int threads, const std::atomic<int>* stop,
                 const std::function<void(int done, int total)>& progress);
+
+// One point of a sweep: its scene solved into dir/solve.h5 and/or simulated into dir/run.h5 (with a
+// checkpoint beside it); the summary holds the numbers of `solve --json` ("theory.*") and `simulate
+// --json` ("sim.*"). A simulation that cannot go on is a finished point with sim.failed = 1 and its
+// cause in dir/error.txt. A stop request (stop != 0) ends the simulation at a sample boundary and
+// throws SweepInterrupted, so the point stays unfinished.
+struct SweepInterrupted : std::runtime_error {
+  SweepInterrupted() : std::runtime_error("interrupted") {}
+};
+PointSummary run_sweep_point(const SweepSpec& s, const SweepPoint& p, const std::string& dir,
+                             const std::atomic<int>* stop);
+
+// Gathers the finished points into s.output: /sweep (attributes), /points/point_NNNNN (each point's
+// /continuum, /observables, /simulation) and /summary (the swept values and every reported number).
+struct SweepTable {
+  std::set<std::string> columns;
+  std::vector<PointSummary> sums;  // one per point, in order
+};
+SweepTable gather_sweep(const SweepSpec& s);
 
 }  // namespace granflux

@@ -4,7 +4,7 @@
 #pragma once
 #include <vector>
 
-#include "continuum/steady_solver.hpp"
+#include "continuum/steady_solution.hpp"
 #include "core/scene.hpp"
 #include "particles/stripe_grid.hpp"
 
@@ -13,12 +13,12 @@ namespace granflux {
 struct TheoryStripes {
   std::vector<double> T, n, q, zeta, p;
   double P = 0, T0 = 0;  // pressure, and the mean temperature sum m v^2/2 / N
-  SolveReport report;
+  Guess guess;           // the solution, for warm starts of a neighbouring solve
 };
 
-// Throws ComputeError with the solver's named cause when the scene has no steady state.
-TheoryStripes theory_on_stripes(const Scene& scene, const StripeGrid& g, const SolveOptions& opt);
-// The density-weighted mean temperature of a solved scene.
-double theory_mean_temperature(const Scene& scene, const SolveReport& rep);
+// Throws ComputeError with the solver's named cause when the solution has not converged.
+TheoryStripes theory_on_stripes(const SteadySolution& solution, const StripeGrid& g);
+// Solves the scene (from `warm` if given) and averages it over the stripes.
+TheoryStripes theory_on_stripes(const Scene& scene, const StripeGrid& g, const Guess* warm = nullptr);
 
 }  // namespace granflux

@@ -8,7 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "coupling/run_data.hpp"
+#include "core/result_record.hpp"
+#include "coupling/run_file.hpp"
 
 namespace granflux {
 
@@ -36,5 +37,30 @@ TransportFit fit_transport(const GradientData& g, const std::string& region, dou
                            bool require_gradients = true);
 // The fit with a jackknife over `groups` groups of the run's blocks added.
 TransportFit fit_transport(const RunData& run, const std::string& region, int groups = 16);
+
+// Each closure (but `constant`) at the measured n(x), T(x) (kappa_loc, mu_loc; 0 where a stripe is not
+// fully reachable) and at phi0 with the measured T0 (kappa0, mu0).
+struct ClosureAtMeasured {
+  std::string name, status;
+  std::vector<double> kappa_loc, mu_loc;
+  double kappa0 = 0, mu0 = 0;
+};
+
+// `granflux fit RUN`: the fits of every region, the closures for comparison, and the command that
+// feeds the whole-box fit back as the constant closure.
+struct RunFit {
+  std::string run;
+  Scene scene;
+  int groups = 16;
+  double epsilon = 0, phi0 = 0, T0 = 0;
+  std::vector<double> x;  // stripe centres
+  std::vector<TransportFit> fits;
+  std::vector<ClosureAtMeasured> closures;
+  std::string feed_back;
+  ResultRecord record() const;               // `fit --json`
+  void save(const std::string& path) const;  // /fit
+};
+// Throws InputError for groups outside [4, 1024].
+RunFit fit_run(const RunData& run, int groups);
 
 }  // namespace granflux

@@ -48,11 +48,9 @@ TEST_P(HardCases, ConvergesOrNamesTheCause) {
                                 fmt::format("walls.right.v_drive={:.17g}", c.v_right_factor * (1 - c.alpha * c.alpha)),
                                 fmt::format("closure.chi=\"{}\"", c.chi)};
   Scene s = parse_scene("[system]\nLy = 25.0\n", "grid", o);
-  for (const char* method : {"global"}) {
-    SolveOptions opt = options_from(s);
-    opt.method = method;
-    opt.tol = 1e-6;
-    SolveReport r = solve_steady(s, opt);
+  {
+    s.solver.tol = 1e-6;
+    const SolveReport r = solve_steady(s);
     if (r.converged) {
       EXPECT_LE(r.error_estimate.max(), 1e-6);
       for (const auto* v : {&r.profiles.T, &r.profiles.n, &r.profiles.q, &r.profiles.zeta, &r.profiles.kappa_eff})

@@ -38,7 +38,7 @@ TEST(Scene, DefaultsFollowThePapersScaling) {
   EXPECT_DOUBLE_EQ(s.right.v_drive, 1 - 0.81);
   EXPECT_NEAR(s.phi0(), 256 * 3.141592653589793 / (4 * 20 * 25), 1e-15);
   EXPECT_EQ(s.closure.name, "jenkins-richman");
-  EXPECT_EQ(s.solver.method, "global");
+  EXPECT_EQ(s.solver.method, SolverMethod::Global);
 }
 
 TEST(Scene, RejectsOutOfRangeValues) {

@@ -66,19 +66,13 @@ kappa = 0.12
 mu_value = -0.002
 base = "jenkins-richman"
 )");
-  const SolveReport rep = solve_steady(s, options_from(s));
-  ASSERT_TRUE(rep.converged) << rep.error;
-  auto closure = make_closure(s);
-  const EnergyBalance model(s, *closure);
+  const SteadySolution sol = SteadySolution::solve(s);
+  ASSERT_TRUE(sol.converged()) << sol.cause();
   const StripeGrid g(s.Lx, 40, false);
-  std::vector<double> xi;
-  for (int k = 0; k < g.size(); ++k) xi.push_back(std::clamp((g.centre(k) - s.x_left()) / model.length(), 0.0, 1.0));
-  const auto y = model.from_guess(rep.guess, xi);
+  std::vector<double> x;
+  for (int k = 0; k < g.size(); ++k) x.push_back(g.centre(k));
   TheoryStripes t;
-  for (size_t k = 0; k < xi.size(); ++k) {
-    const LocalFields f = model.fields(xi[k], y[k]);
-    t.T.push_back(f.T), t.n.push_back(f.n), t.q.push_back(f.q);
-  }
+  for (const LocalFields& f : sol.at(x)) t.T.push_back(f.T), t.n.push_back(f.n), t.q.push_back(f.q);
   int pulls = 0;
   double chi2 = 0;
   for (unsigned seed = 1; seed <= 10; ++seed) {
@@ -99,19 +93,19 @@ base = "jenkins-richman"
 }
 
 TEST(BcOptimise, RecoversFluxEfficiencyAndWallTemperature) {
-  for (const char* family : {"flux-efficiency", "temperature"}) {
-    const std::string bc = std::string(family) == "flux-efficiency"
+  for (const BoundaryFamily family : {BoundaryFamily::FluxEfficiency, BoundaryFamily::Temperature}) {
+    const std::string bc = family == BoundaryFamily::FluxEfficiency
                                ? "[boundary]\nfamily = \"flux-efficiency\"\neta_left = 0.8\neta_right = 0.8\n"
                                : "[boundary]\nfamily = \"temperature\"\nT_left = 0.02\nT_right = 0.02\n";
-    const double truth = std::string(family) == "flux-efficiency" ? 0.8 : 0.02;
+    const double truth = family == BoundaryFamily::FluxEfficiency ? 0.8 : 0.02;
     const Scene s = fig2_scene(bc);
     const StripeGrid g(s.Lx, 20, false);
-    const TheoryStripes t = theory_on_stripes(s, g, options_from(s));
+    const TheoryStripes t = theory_on_stripes(s, g);
     for (unsigned seed = 1; seed <= 3; ++seed) {
       const Observed o = noisy(t, g, s, 0.003, seed);
-      const BcFit f = optimise_bc(fig2_scene(), o, family, 0.8, options_from(s));
+      const BcFit f = optimise_bc(fig2_scene(), o, family, 0.8);
       const double z = (f.values[0] - truth) / f.errors[0];
-      std::printf("%s seed %u: %.6f ± %.6f (z %.2f), chi2/dof %.2f, %d solves, %.3f s\n", family, seed, f.values[0],
+      std::printf("%s seed %u: %.6f ± %.6f (z %.2f), chi2/dof %.2f, %d solves, %.3f s\n", to_string(family), seed, f.values[0],
                   f.errors[0], z, f.chi2_dof, f.solves, f.seconds);
       EXPECT_LT(std::abs(z), 4.0);
       EXPECT_TRUE(chi2_plausible(f.chi2_dof, f.points - 1)) << f.chi2_dof;
@@ -122,21 +116,21 @@ TEST(BcOptimise, RecoversFluxEfficiencyAndWallTemperature) {
 TEST(BcOptimise, RejectsAFamilyTheDataCannotIdentify) {
   const Scene s = fig2_scene();
   const StripeGrid g(s.Lx, 20, false);
-  const Observed o = noisy(theory_on_stripes(s, g, options_from(s)), g, s, 0.003, 1);
-  EXPECT_THROW(optimise_bc(s, o, "flux-efficiency", 0.01, options_from(s)), InputError);  // no bulk stripes
-  EXPECT_THROW(optimise_bc(s, o, "robin", 0.8, options_from(s)), InputError);
+  const Observed o = noisy(theory_on_stripes(s, g), g, s, 0.003, 1);
+  EXPECT_THROW(optimise_bc(s, o, BoundaryFamily::FluxEfficiency, 0.01), InputError);  // no bulk stripes
+  EXPECT_THROW(optimise_bc(s, o, BoundaryFamily::ExactFlux, 0.8), InputError);        // nothing to fit
 }
 
 TEST(Compare, TheoryAgainstItselfGivesChiSquareOne) {
   const Scene s = fig2_scene();
   const StripeGrid g(s.Lx, 20, false);
-  const TheoryStripes t = theory_on_stripes(s, g, options_from(s));
+  const TheoryStripes t = theory_on_stripes(s, g);
   // Noise-free data with 1 % error bars: compare must evaluate the theory exactly as it was averaged.
   Observed exact = noisy(t, g, s, 0.01, 1);
   exact.T = t.T, exact.n = t.n, exact.q = t.q;
-  EXPECT_LT(compare_run(s, exact, 2.0, options_from(s)).chi2_dof_all, 1e-12);
+  EXPECT_LT(compare_run(s, exact, 2.0).chi2_dof_all, 1e-12);
   Observed o = noisy(t, g, s, 0.01, 2);
-  const Comparison c = compare_run(s, o, 2.0, options_from(s));
+  const Comparison c = compare_run(s, o, 2.0);
   EXPECT_TRUE(chi2_plausible(c.chi2_dof_all, 3 * 20)) << c.chi2_dof_all;
   EXPECT_NEAR(c.P_theory, t.P, 1e-12 * t.P);
 }
@@ -144,13 +138,13 @@ TEST(Compare, TheoryAgainstItselfGivesChiSquareOne) {
 // The exact-flux problem is homogeneous: T -> s^2 T, q -> s^3 q under v -> s v, so T0 and P scale as v^2.
 TEST(DriveDesign, FollowsTheExactVSquaredScaling) {
   const Scene s = fig2_scene();
-  const SolveReport rep = solve_steady(s, options_from(s));
-  ASSERT_TRUE(rep.converged);
-  const double v0 = s.v_left(), T0 = theory_mean_temperature(s, rep);
-  const DriveDesign d = design_drive(s, "T0", 3.0 * T0, options_from(s));
+  const SteadySolution sol = SteadySolution::solve(s);
+  ASSERT_TRUE(sol.converged());
+  const double v0 = s.v_left(), T0 = sol.mean_temperature();
+  const DriveDesign d = design_drive(s, "T0", 3.0 * T0);
   EXPECT_NEAR(d.v_drive, v0 * std::sqrt(3.0), 1e-7 * v0);
-  const DriveDesign p = design_drive(s, "P", 0.5 * rep.pressure, options_from(s));
+  const DriveDesign p = design_drive(s, "P", 0.5 * sol.pressure());
   EXPECT_NEAR(p.v_drive, v0 * std::sqrt(0.5), 1e-7 * v0);
-  EXPECT_THROW(design_drive(s, "T", 1.0, options_from(s)), InputError);
-  EXPECT_THROW(design_drive(s, "T0", -1.0, options_from(s)), InputError);
+  EXPECT_THROW(design_drive(s, "T", 1.0), InputError);
+  EXPECT_THROW(design_drive(s, "T0", -1.0), InputError);
 }

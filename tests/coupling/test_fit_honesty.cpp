@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <limits>
 
-#include "coupling/run_setup.hpp"
+#include "coupling/simulation_run.hpp"
 #include "coupling/transport_fit.hpp"
 
 using namespace granflux;
@@ -25,7 +25,7 @@ observers = ["n", "T", "q_kin", "q_int", "zeta"]
 )",
                         "honesty");
   s.simulation.seed = seed;
-  return simulate_in_memory(s, 2000, 20, 256);  // warm-up longer than the relaxation seen here
+  return measure_in_memory(s, 2000, 20, 256);  // warm-up longer than the relaxation seen here
 }
 // chi^2 with d dof, 99.9 % two-sided bounds (Wilson-Hilferty).
 void bounds(int d, double& lo, double& hi) {

@@ -1,12 +1,15 @@
-// Writer and table of the measured profiles (see observables_output.hpp).
-#include "app/observables_output.hpp"
-
+// /observables of the run file, and the run read back from it (see run_file.hpp).
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 
-namespace granflux::app {
+#include "core/error.hpp"
+#include "core/file_header.hpp"
+#include "coupling/run_file.hpp"
+#include "coupling/run_setup.hpp"
+
+namespace granflux {
 
 namespace {
 void write_value(H5File& f, const std::string& g, const MeasuredValue& v) {
@@ -38,7 +41,7 @@ std::vector<std::string> requested_profiles(const MeasureSpec& m) {
 }
 
 void write_observables(H5File& f, const MeasuredProfiles& p, const MeasureSpec& spec, const WarmupInfo& w) {
-  const std::string g = "/observables";
+  const std::string g = run_paths::kObservables;
   std::vector<double> edges, centres;
   for (int k = 0; k <= p.grid.size(); ++k) edges.push_back(p.grid.edge(k));
   for (int k = 0; k < p.grid.size(); ++k) centres.push_back(p.grid.centre(k));
@@ -84,13 +87,13 @@ void write_observables(H5File& f, const MeasuredProfiles& p, const MeasureSpec& 
   }
 }
 
-void print_measurement_table(const MeasuredProfiles& p, const WarmupInfo& w) {
-  fmt::print("measurement: {} stripes of dx = {:.4g}, {:.6g} time units in {} blocks ({} sample intervals each); "
+std::string measurement_table(const MeasuredProfiles& p, const WarmupInfo& w) {
+  std::string out = fmt::format("measurement: {} stripes of dx = {:.4g}, {:.6g} time units in {} blocks ({} sample intervals each); "
              "warm-up {:.6g} ({})\n",
              p.grid.size(), p.grid.width(), p.duration, p.blocks, p.fine_blocks_per_block, w.duration, w.method);
   auto row = [&](const char* label, const char* name) {
     if (const MeasuredValue* v = p.global(name))
-      fmt::print("  {:<24} {:>12.6g} ± {:.2g}\n", label, v->v[0].value, v->v[0].error);
+      out += fmt::format("  {:<24} {:>12.6g} ± {:.2g}\n", label, v->v[0].value, v->v[0].error);
   };
   row("T0", "T0");
   row("pressure p_xx", "pressure");
@@ -102,13 +105,68 @@ void print_measurement_table(const MeasuredProfiles& p, const WarmupInfo& w) {
   row("q_x, outer quarters", "q_outer");
   for (const auto& c : p.checks) {
     if (c.exact)
-      fmt::print("  check {:<22} relative residual {:.2e}  {}\n", c.name, c.relative, c.pass ? "PASS" : "FAIL");
+      out += fmt::format("  check {:<22} relative residual {:.2e}  {}\n", c.name, c.relative, c.pass ? "PASS" : "FAIL");
     else
-      fmt::print("  check {:<22} max|z| = {:5.2f}  chi2/dof = {:5.2f} ({} dof)  {}\n", c.name, c.max_abs_z,
+      out += fmt::format("  check {:<22} max|z| = {:5.2f}  chi2/dof = {:5.2f} ({} dof)  {}\n", c.name, c.max_abs_z,
                  c.chi2_per_dof, c.dof, c.pass ? "PASS" : "FAIL");
   }
   if (p.unconverged > 0)
-    fmt::print("  note: {} error bars found no plateau in the blocking analysis (run longer)\n", p.unconverged);
+    out += fmt::format("  note: {} error bars found no plateau in the blocking analysis (run longer)\n", p.unconverged);
+  return out;
 }
 
-}  // namespace granflux::app
+RunData load_run(const std::string& path, const std::vector<std::string>& extra) {
+  RunData r;
+  r.path = path;
+  H5File f(path, H5File::Mode::Read);
+  if (!f.exists(file_paths::kScene)) throw InputError(fmt::format("{}: not a granflux result file (no /scene)", path));
+  if (!f.exists(run_paths::kObservables))
+    throw InputError(fmt::format("{}: the run measured no profiles (no /observables); simulate a scene with a "
+                                 "[measure] table listing T, n, q_kin, q_int",
+                                 path));
+  if (!f.exists(run_paths::kMeasureState))
+    throw InputError(fmt::format("{}: the run holds no measurement blocks (/checkpoint/measure/state)", path));
+  for (const auto& o : extra) {
+    const std::string key = o.substr(0, o.find('='));
+    if (key.rfind("closure.", 0) != 0 && key.rfind("solver.", 0) != 0 && key.rfind("boundary.", 0) != 0)
+      throw InputError(fmt::format("--set {}: the scene would no longer be the one simulated in {} (only closure.*, "
+                                   "solver.* and boundary.* may differ)",
+                                   key, path));
+  }
+  r.scene = read_scene(f, path, extra);
+  if (!r.scene.measure.enabled)
+    throw InputError(fmt::format("{}: its scene has no [measure] table, so the stored blocks cannot be read", path));
+  r.measurement = std::make_shared<Measurement>(measurement_config(r.scene));
+  r.measurement->restore(f.read(run_paths::kMeasureState));
+  if (r.measurement->blocks().blocks() < 2)
+    throw InputError(fmt::format("{}: only {} measurement block(s); the run is too short for error bars", path,
+                                 r.measurement->blocks().blocks()));
+  r.profiles = analyse_measurement(*r.measurement, {symmetric_driving(r.scene), false, true});
+  return r;
+}
+
+Observed observed_from(const MeasuredProfiles& p) {
+  Observed o;
+  o.grid = p.grid;
+  o.f = p.accessible;
+  auto take = [&](const char* name, std::vector<double>& v, std::vector<double>& e) {
+    if (const MeasuredValue* m = p.profile(name))
+      for (const auto& x : m->v) v.push_back(x.value), e.push_back(x.error);
+  };
+  take("T", o.T, o.T_err);
+  take("n", o.n, o.n_err);
+  take("q_x", o.q, o.q_err);
+  take("zeta", o.zeta, o.zeta_err);
+  take("p_xx", o.p, o.p_err);
+  if (const MeasuredValue* m = p.global("T0")) o.T0 = m->v[0].value, o.T0_err = m->v[0].error;
+  if (const MeasuredValue* m = p.global("pressure")) o.P = m->v[0].value, o.P_err = m->v[0].error;
+  return o;
+}
+
+MeasuredProfiles profiles_without(const RunData& run, size_t b0, size_t b1) {
+  Measurement m = *run.measurement;
+  m.replace_blocks(run.measurement->blocks().without(b0, b1));
+  return analyse_measurement(m, {symmetric_driving(run.scene), false, false});
+}
+
+}  // namespace granflux

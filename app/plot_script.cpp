@@ -1,0 +1,48 @@
+// Plot scripts found relative to the executable (see plot_script.hpp).
+#include "app/plot_script.hpp"
+
+#include <fmt/format.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstring>
+#include <filesystem>
+
+#include "core/error.hpp"
+
+extern char** environ;
+
+namespace granflux::app {
+
+void run_plot_script(const std::string& script, const std::vector<std::string>& args) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  const fs::path path = exe.parent_path().parent_path() / "share" / "granflux" / script;
+  if (ec || !fs::exists(path))
+    throw ComputeError(fmt::format("the plot script {} is not installed beside the program ({})", script, path.string()));
+  std::vector<std::string> argv_s = {"python3", path.string()};
+  argv_s.insert(argv_s.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& s : argv_s) argv.push_back(s.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, STDERR_FILENO, STDOUT_FILENO);
+  pid_t pid = 0;
+  // Debian's interpreter first: the scripts need its python3-matplotlib and python3-h5py.
+  const bool debian = fs::exists("/usr/bin/python3");
+  const int rc = debian ? posix_spawn(&pid, "/usr/bin/python3", &actions, nullptr, argv.data(), environ)
+                        : posix_spawnp(&pid, "python3", &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) throw ComputeError(fmt::format("cannot start python3 for {}: {}", script, std::strerror(rc)));
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw ComputeError(fmt::format("the plot script {} failed (exit {})", script,
+                                   WIFEXITED(status) ? WEXITSTATUS(status) : -1));
+}
+
+}  // namespace granflux::app

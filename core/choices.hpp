@@ -1,0 +1,66 @@
+// The named choices of a scene as enums, each with its names in one table: the boundary family of the
+// continuum problem, the solver method and the measurement target. Parsing a name that is not in the
+// table throws an InputError listing the allowed names.
+#pragma once
+#include <fmt/format.h>
+
+#include <array>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/error.hpp"
+
+namespace granflux {
+
+enum class BoundaryFamily { ExactFlux, FluxEfficiency, Temperature, TemperatureJump };
+enum class SolverMethod { Global, Shooting };
+enum class MeasureTarget { None, QOuter, Pressure, Temperature };
+
+template <class E>
+struct ChoiceNames;
+template <>
+struct ChoiceNames<BoundaryFamily> {
+  static constexpr std::array<std::pair<BoundaryFamily, const char*>, 4> table{
+      {{BoundaryFamily::ExactFlux, "exact-flux"},
+       {BoundaryFamily::FluxEfficiency, "flux-efficiency"},
+       {BoundaryFamily::Temperature, "temperature"},
+       {BoundaryFamily::TemperatureJump, "temperature-jump"}}};
+};
+template <>
+struct ChoiceNames<SolverMethod> {
+  static constexpr std::array<std::pair<SolverMethod, const char*>, 2> table{
+      {{SolverMethod::Global, "global"}, {SolverMethod::Shooting, "shooting"}}};
+};
+template <>
+struct ChoiceNames<MeasureTarget> {
+  static constexpr std::array<std::pair<MeasureTarget, const char*>, 4> table{
+      {{MeasureTarget::None, "none"},
+       {MeasureTarget::QOuter, "q_outer"},
+       {MeasureTarget::Pressure, "pressure"},
+       {MeasureTarget::Temperature, "temperature"}}};
+};
+
+template <class E>
+const char* to_string(E e) {
+  for (const auto& [v, name] : ChoiceNames<E>::table)
+    if (v == e) return name;
+  return "?";
+}
+
+template <class E>
+std::vector<std::string> choice_names() {
+  std::vector<std::string> out;
+  for (const auto& [v, name] : ChoiceNames<E>::table) out.emplace_back(name);
+  return out;
+}
+
+// `what` names the key or option in the message: "scene: key 'solver.method'", "--family".
+template <class E>
+E parse_choice(const std::string& name, const std::string& what) {
+  for (const auto& [v, n] : ChoiceNames<E>::table)
+    if (name == n) return v;
+  throw InputError(fmt::format("{} = \"{}\" is not allowed (allowed: {})", what, name, fmt::join(choice_names<E>(), ", ")));
+}
+
+}  // namespace granflux

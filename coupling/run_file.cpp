@@ -1,0 +1,101 @@
+// /simulation and /checkpoint of the run file (see run_file.hpp).
+#include "coupling/run_file.hpp"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+
+#include "core/error.hpp"
+#include "core/file_header.hpp"
+
+namespace granflux {
+
+namespace {
+struct SeriesField {
+  const char* name;
+  std::vector<double> TimeSeries::*values;
+  const char* units;
+  const char* description;
+};
+constexpr SeriesField kSeriesFields[] = {
+    {"time", &TimeSeries::time, "a / v0", ""},
+    {"kinetic_energy_per_particle", &TimeSeries::ke, "m v0^2", ""},
+    {"collisions", &TimeSeries::collisions, "1", ""},
+    {"wall_energy_left", &TimeSeries::wall_left, "m v0^2", "energy delivered by the left wall so far"},
+    {"wall_energy_right", &TimeSeries::wall_right, "m v0^2", "energy delivered by the right wall so far"},
+    {"collisional_loss", &TimeSeries::loss, "m v0^2", "energy lost in collisions so far"},
+    {"momentum_x", &TimeSeries::px, "m v0", ""},
+    {"momentum_y", &TimeSeries::py, "m v0", ""},
+};
+}  // namespace
+
+void TimeSeries::sample(const Engine& e) {
+  const auto& t = e.totals();
+  double x, y;
+  e.momentum(x, y);
+  time.push_back(e.time());
+  ke.push_back(e.kinetic_energy() / e.size());
+  collisions.push_back(static_cast<double>(t.collisions));
+  wall_left.push_back(t.wall_energy[0]);
+  wall_right.push_back(t.wall_energy[1]);
+  loss.push_back(t.collision_loss);
+  px.push_back(x);
+  py.push_back(y);
+}
+
+void write_checkpoint(H5File& f, const Checkpoint& c) {
+  using namespace run_paths;
+  f.write(kEngineState, c.engine_state, "", "granflux engine state (see Engine::state)");
+  if (c.has_measure) {
+    const MeasureCheckpoint& m = c.measure;
+    f.write(kDriftHistory, m.drift_history);
+    f.write(kMeasureControl, {m.measuring ? 1.0 : 0.0, m.warmup_end, m.last_kinetic_integral, m.last_time});
+    f.attr(kMeasure, "warmup_method", m.warmup_method);
+    if (m.measuring) f.write(kMeasureState, m.state);
+  }
+  for (const auto& s : kSeriesFields) f.write(std::string(kCheckpointSeries) + "/" + s.name, c.series.*s.values);
+  f.attr(kCheckpoint, "time", c.time);
+  f.attr(kCheckpoint, "collisions", c.collisions);
+}
+
+Checkpoint read_checkpoint(const H5File& f, const std::string& origin) {
+  using namespace run_paths;
+  if (!f.exists(kEngineState))
+    throw InputError(fmt::format("--resume {}: the file holds no /checkpoint group", origin));
+  Checkpoint c;
+  c.engine_state = f.read(kEngineState);
+  for (const auto& s : kSeriesFields) c.series.*s.values = f.read(std::string(kCheckpointSeries) + "/" + s.name);
+  c.has_measure = f.exists(kMeasureControl);
+  if (c.has_measure) {
+    MeasureCheckpoint& m = c.measure;
+    const std::vector<double> ctl = f.read(kMeasureControl);
+    if (ctl.size() != 4)
+      throw InputError(fmt::format("--resume {}: {} holds {} values (expected 4)", origin, kMeasureControl, ctl.size()));
+    m.measuring = ctl[0] > 0, m.warmup_end = ctl[1], m.last_kinetic_integral = ctl[2], m.last_time = ctl[3];
+    m.warmup_method = f.read_attr_string(kMeasure, "warmup_method");
+    m.drift_history = f.read(kDriftHistory);
+    if (m.measuring) m.state = f.read(kMeasureState);
+  }
+  return c;
+}
+
+void write_checkpoint_file(const std::string& path, const Scene& scene, const Checkpoint& c) {
+  const std::string tmp = path + ".tmp";
+  {
+    H5File f(tmp, H5File::Mode::Create);
+    write_scene_and_program(f, scene);
+    write_checkpoint(f, c);
+  }
+  std::filesystem::rename(tmp, path);  // atomic: a crash never leaves a half-written checkpoint
+}
+
+void write_simulation(H5File& f, const ResultRecord& summary, const TimeSeries& series) {
+  using namespace run_paths;
+  for (const auto& s : kSeriesFields)
+    f.write(std::string(kTimeseries) + "/" + s.name, series.*s.values, s.units, s.description);
+  f.group(kSimulation);
+  f.attr(kSimulation, "summary", summary.json().dump());
+  summary.write_attributes(f, kSimulation);
+}
+
+}  // namespace granflux

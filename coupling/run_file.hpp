@@ -1,0 +1,97 @@
+// The run file of `granflux simulate` (HDF5), written and read in one place: /scene and /program
+// (core/file_header.hpp), /simulation (summary attributes, time series), /observables (measured
+// profiles with error bars, design notes "Run file") and /checkpoint (everything a resumed run needs).
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/h5file.hpp"
+#include "core/result_record.hpp"
+#include "core/scene.hpp"
+#include "particles/engine.hpp"
+#include "particles/measurement.hpp"
+#include "particles/profiles.hpp"
+
+namespace granflux {
+
+namespace run_paths {
+inline constexpr const char* kSimulation = "/simulation";
+inline constexpr const char* kTimeseries = "/simulation/timeseries";
+inline constexpr const char* kObservables = "/observables";
+inline constexpr const char* kCheckpoint = "/checkpoint";
+inline constexpr const char* kEngineState = "/checkpoint/engine_state";
+inline constexpr const char* kCheckpointSeries = "/checkpoint/series";
+inline constexpr const char* kMeasure = "/checkpoint/measure";
+inline constexpr const char* kMeasureControl = "/checkpoint/measure/control";
+inline constexpr const char* kMeasureState = "/checkpoint/measure/state";
+inline constexpr const char* kDriftHistory = "/checkpoint/measure/drift_history";
+}  // namespace run_paths
+
+// Global diagnostics sampled at every sample boundary.
+struct TimeSeries {
+  std::vector<double> time, ke, collisions, wall_left, wall_right, loss, px, py;
+  void sample(const Engine& e);
+};
+
+struct WarmupInfo {
+  std::string method;  // "given", "drift test", "not detected (forced at half the budget)"
+  double duration = 0;
+};
+
+// The measurement side of a checkpoint.
+struct MeasureCheckpoint {
+  bool measuring = false;
+  double warmup_end = 0, last_kinetic_integral = 0, last_time = 0;
+  std::string warmup_method;
+  std::vector<double> drift_history, state;  // state: the measurement's blocks, when measuring
+};
+
+struct Checkpoint {
+  std::vector<double> engine_state;
+  TimeSeries series;
+  bool has_measure = false;
+  MeasureCheckpoint measure;
+  double time = 0;
+  long collisions = 0;
+};
+
+void write_checkpoint(H5File& f, const Checkpoint& c);
+// Throws InputError naming `origin` when the file holds no /checkpoint group.
+Checkpoint read_checkpoint(const H5File& f, const std::string& origin);
+// A checkpoint file of its own, written to path.tmp and renamed into place.
+void write_checkpoint_file(const std::string& path, const Scene& scene, const Checkpoint& c);
+
+// /simulation: the summary as attributes (and as one JSON string, "summary") and the time series.
+void write_simulation(H5File& f, const ResultRecord& summary, const TimeSeries& series);
+// Profile names written for the observers a scene lists.
+std::vector<std::string> requested_profiles(const MeasureSpec& m);
+void write_observables(H5File& f, const MeasuredProfiles& p, const MeasureSpec& spec, const WarmupInfo& w);
+// The measured values as a short text table (globals ± errors, the balance checks).
+std::string measurement_table(const MeasuredProfiles& p, const WarmupInfo& w);
+
+// A measured run read back: the scene (verbatim text plus its --set overrides), the measurement
+// rebuilt from the stored blocks, and the profiles analysed from them.
+struct RunData {
+  std::string path;
+  Scene scene;
+  std::shared_ptr<Measurement> measurement;
+  MeasuredProfiles profiles;
+};
+
+// extra_overrides may only touch what does not change the simulated system (closure.*, solver.*,
+// boundary.*); anything else is a mismatched scene and an InputError naming the key.
+RunData load_run(const std::string& path, const std::vector<std::string>& extra_overrides = {});
+
+// The measured profiles the coupling uses, per stripe, with their error bars (empty when not measured).
+struct Observed {
+  StripeGrid grid;
+  std::vector<double> f;  // reachable fraction of each stripe
+  std::vector<double> T, T_err, n, n_err, q, q_err, zeta, zeta_err, p, p_err;
+  double T0 = 0, T0_err = 0, P = 0, P_err = 0;
+};
+Observed observed_from(const MeasuredProfiles& p);
+// Profiles of the run with blocks [b0, b1) left out (values only), for jackknife errors.
+MeasuredProfiles profiles_without(const RunData& run, size_t b0, size_t b1);
+
+}  // namespace granflux

@@ -1,0 +1,102 @@
+// What a simulation reports: the summary record of `simulate --json` (global diagnostics from the
+// engine totals, the measurement's target and checks) and the run file.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "core/file_header.hpp"
+#include "coupling/run_setup.hpp"
+#include "coupling/simulation_run.hpp"
+
+namespace granflux {
+
+SimulationResult SimulationRun::result() {
+  SimulationResult r;
+  r.stopped = stopped_.empty() ? "finished" : stopped_;
+  const double cpu = started_ ? static_cast<double>(std::clock() - c0_) / CLOCKS_PER_SEC : 0.0;
+  const Engine& e = *engine_;
+  const auto& t = e.totals();
+  const double T = e.time() > 0 ? e.time() : 1.0, Ly = scene_.Ly;
+  const double NT = t.kinetic_time_integral / T;
+  const double pressure = config_.periodic_x
+                              ? (NT + t.virial / (2.0 * T)) / (scene_.Lx * Ly)
+                              : (t.vxx_time_integral / T + t.virial_xx / T) / ((scene_.Lx - 1.0) * Ly);
+  const double E0 = e.initial_kinetic_energy(), gained = E0 + t.wall_energy[0] + t.wall_energy[1];
+  const double residual =
+      (e.recomputed_kinetic_energy() - (gained - t.collision_loss)) / (gained + t.collision_loss);
+  ResultRecord& s = r.summary;
+  s.add("stopped", r.stopped, "", "stopped");
+  s.add("collisions", t.collisions, "", "collisions");
+  s.add("cpu_seconds", cpu, "s", "CPU time");
+  s.add("collisions_per_second", cpu > 0 ? (t.collisions - coll0_) / cpu : 0.0, "1/s", "collisions per CPU second");
+  s.add("time", e.time(), "a / v0", "time");
+  s.add("kinetic_energy_per_particle", e.kinetic_energy() / scene_.N, "m v0^2", "T now");
+  s.add("mean_kinetic_energy_per_particle", NT / scene_.N, "m v0^2", "T, run mean");
+  s.add("wall_power_left", t.wall_energy[0] / (T * Ly), "m v0^3 / a^2", "wall power left, per length");
+  s.add("wall_power_right", t.wall_energy[1] / (T * Ly), "m v0^3 / a^2", "wall power right, per length");
+  s.add("wall_pressure_left", t.wall_momentum[0] / (T * Ly), "m v0^2 / a^2", "wall pressure left");
+  s.add("wall_pressure_right", t.wall_momentum[1] / (T * Ly), "m v0^2 / a^2", "wall pressure right");
+  s.add("collisional_loss_rate", t.collision_loss / (T * Ly), "m v0^3 / a^2", "collisional loss per length");
+  s.add("pressure", pressure, "m v0^2 / a^2", "pressure (virial)");
+  s.add("energy_bookkeeping_residual", residual, "1", "energy bookkeeping (relative)");
+  s.add("tc", config_.tc, "a / v0", "TC model duration");
+  s.add("tc_elastic_collisions", t.elastic_tc_collisions, "", "collisions made elastic by the TC model");
+  s.add("seed", static_cast<long>(config_.seed), "", "seed");
+  if (!mc_) return r;
+  Control& mc = *mc_;
+  r.warnings = mc.warnings;
+  mc.info.duration = mc.warmup_end;
+  r.warmup = mc.info;
+  if (mc.measuring && mc.m->blocks().blocks() > 0)
+    r.profiles = analyse_measurement(*mc.m, {symmetric_driving(scene_), true});
+  else
+    r.warnings.push_back(fmt::format("the run ended before the measurement began (warm-up {}); no /observables written",
+                                     mc.measuring ? "done, no complete block" : "not finished"));
+  const MeasureSpec& spec = scene_.measure;
+  if (spec.target != MeasureTarget::None) {
+    if (r.profiles) mc.target = target_estimate(*mc.m, to_string(spec.target));
+    const double rel = mc.target.error / std::max(std::abs(mc.target.value), 1e-300);
+    s.add("target", std::string(to_string(spec.target)), "", "target");
+    s.add("target_rel_error", spec.target_rel_error, "1", "  relative error asked");
+    s.add("target_value", mc.target.value, "", "  value");
+    s.add("target_error", mc.target.error, "", "  error");
+    s.add("reached_rel_error", rel, "1", "  relative error reached");
+    s.add("target_reached", mc.target_reached, "", "  reached");
+  }
+  if (r.profiles) {
+    s.add("measure_blocks", static_cast<long>(r.profiles->blocks), "", "measurement blocks");
+    s.add("warmup", r.warmup.method, "", "warm-up");
+    s.add("warmup_duration", r.warmup.duration, "a / v0", "warm-up duration");
+    for (const auto& c : r.profiles->checks) {
+      s.add(fmt::format("checks.{}.pass", c.name), c.pass).in_text = false;
+      s.add(fmt::format("checks.{}.max_abs_z", c.name), c.max_abs_z).in_text = false;
+    }
+  }
+  return r;
+}
+
+void SimulationRun::write(const std::string& path, const SimulationResult& r) const {
+  {
+    H5File f(path, H5File::Mode::Create);
+    write_scene_and_program(f, scene_);
+    write_simulation(f, r.summary, series_);
+    if (r.profiles) write_observables(f, *r.profiles, scene_.measure, r.warmup);
+    write_checkpoint(f, checkpoint());
+  }
+  std::error_code ec;
+  if (!checkpoint_path_.empty()) std::filesystem::remove(checkpoint_path_, ec);  // the file holds the final one
+}
+
+RunData measure_in_memory(const Scene& s, double warmup, double sample, int blocks, long min_collisions) {
+  SimulationRun run(s);
+  run.plan_in_mean_free_times(warmup, sample, blocks, min_collisions);
+  run.run();
+  RunData r;
+  r.scene = s;
+  r.measurement = std::make_shared<Measurement>(*run.measurement());
+  r.profiles = analyse_measurement(*r.measurement, {symmetric_driving(s), false, true});
+  return r;
+}
+
+}  // namespace granflux

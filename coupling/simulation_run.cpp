@@ -1,0 +1,186 @@
+// SimulationRun (see simulation_run.hpp). Pressure: in a periodic box the isotropic virial pressure
+// P A = N T + sum r.J / (2 t); between walls the normal component over the region the centres reach,
+// p_xx A' = <sum m v_x^2> + sum x_ij J_x / t, which equals the wall pressure in a steady state.
+#include "coupling/simulation_run.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <filesystem>
+#include <limits>
+
+#include "core/error.hpp"
+#include "core/file_header.hpp"
+#include "coupling/run_setup.hpp"
+
+namespace granflux {
+
+namespace {
+double wall_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
+SimulationRun::SimulationRun(const Scene& scene, bool check)
+    : scene_(scene), config_(engine_config(scene, check)), engine_(std::make_unique<Engine>(config_)) {
+  if (scene_.measure.enabled) {
+    mc_ = std::make_unique<Control>();
+    mc_->m = std::make_unique<Measurement>(measurement_config(scene_));
+    // Drift-test windows of at least 500 mean free times (the scene fixes them, so a resume agrees).
+    const double sample = scene_.simulation.sample_interval > 0 ? scene_.simulation.sample_interval
+                                                                : 20.0 * engine_->mean_free_time();
+    mc_->drift = DriftTest(std::max(10, static_cast<int>(std::ceil(500.0 * engine_->mean_free_time() / sample))));
+    mc_->last_time = engine_->time();
+  }
+  series_.sample(*engine_);
+}
+
+SimulationRun::~SimulationRun() = default;
+
+const Measurement* SimulationRun::measurement() const { return mc_ ? mc_->m.get() : nullptr; }
+
+void SimulationRun::resume(const std::string& path) {
+  const H5File in(path, H5File::Mode::Read);
+  const Checkpoint c = read_checkpoint(in, path);
+  engine_->restore(c.engine_state);
+  series_ = c.series;
+  if (mc_) {
+    if (!c.has_measure)
+      throw InputError(fmt::format("--resume {}: the run measured nothing, but the scene has [measure]", path));
+    const MeasureCheckpoint& m = c.measure;
+    mc_->measuring = m.measuring, mc_->warmup_end = m.warmup_end;
+    mc_->last_kinetic_integral = m.last_kinetic_integral, mc_->last_time = m.last_time;
+    mc_->info.method = m.warmup_method;
+    mc_->drift.restore(m.drift_history);
+    if (mc_->measuring) {
+      mc_->m->restore(m.state);
+      engine_->set_observer(mc_->m.get());
+    }
+  } else if (c.has_measure) {
+    throw InputError(fmt::format("--resume {}: the run measured profiles, but the scene has no [measure]", path));
+  }
+}
+
+void SimulationRun::plan_in_mean_free_times(double warmup, double sample, int blocks, long min_collisions) {
+  if (!mc_) throw InputError("plan_in_mean_free_times: the scene has no [measure] table");
+  const double tau = engine_->mean_free_time();
+  scene_.measure.warmup_auto = false;
+  scene_.measure.warmup = warmup * tau;
+  scene_.simulation.sample_interval = sample * tau;
+  scene_.simulation.collisions = std::numeric_limits<long>::max();
+  scene_.simulation.time = 0.0;
+  block_limit_ = std::max(1, blocks);
+  min_collisions_ = min_collisions;
+}
+
+double SimulationRun::sample_interval() const {
+  // Measurements use shorter sample intervals: each is one block of the error analysis.
+  return scene_.simulation.sample_interval > 0 ? scene_.simulation.sample_interval
+                                               : (mc_ ? 20.0 : 100.0) * engine_->mean_free_time();
+}
+
+RunProgress SimulationRun::progress() const {
+  RunProgress p;
+  p.collisions = engine_->totals().collisions;
+  p.collision_budget = scene_.simulation.collisions;
+  p.time = engine_->time();
+  p.time_end = scene_.simulation.time > 0 ? scene_.simulation.time : std::numeric_limits<double>::infinity();
+  const double el = started_ ? wall_seconds() - wall0_ : 0.0;
+  p.collisions_per_second = (p.collisions - coll0_) / std::max(el, 1e-9);
+  return p;
+}
+
+bool SimulationRun::ended() const {
+  const RunProgress p = progress();
+  if (!stopped_.empty() || p.collisions >= p.collision_budget || p.time >= p.time_end) return true;
+  return block_limit_ > 0 && mc_->m->blocks().blocks() >= static_cast<size_t>(block_limit_) &&
+         p.collisions >= min_collisions_;
+}
+
+bool SimulationRun::step() {
+  if (ended()) return false;
+  if (!started_) started_ = true, c0_ = std::clock(), coll0_ = engine_->totals().collisions, wall0_ = wall_seconds();
+  ++chunk_;
+  const RunProgress p = progress();
+  double t_next = std::min(p.time_end, engine_->time() + sample_interval());
+  if (mc_ && !mc_->measuring && !scene_.measure.warmup_auto && engine_->time() < scene_.measure.warmup)
+    t_next = std::min(t_next, scene_.measure.warmup);
+  engine_->run(t_next, std::numeric_limits<long>::max());
+  series_.sample(*engine_);
+  if (mc_ && !step_measurement()) stopped_ = "target accuracy reached";
+  if (!checkpoint_path_.empty() && chunk_ % scene_.simulation.checkpoint_every == 0)
+    write_checkpoint_file(checkpoint_path_, scene_, checkpoint());
+  return !ended();
+}
+
+void SimulationRun::run(const std::atomic<int>* stop, const std::function<void(const RunProgress&)>& progress_fn) {
+  while (step()) {
+    if (stop && *stop) {
+      stopped_ = *stop == SIGINT ? "interrupted (SIGINT)" : *stop == SIGTERM ? "terminated (SIGTERM)" : "stopped";
+      break;
+    }
+    if (progress_fn) progress_fn(progress());
+  }
+}
+
+// One sample interval of the measurement: warm-up test or a new block, and the accuracy target. Returns
+// false when the target accuracy has been reached.
+bool SimulationRun::step_measurement() {
+  Control& mc = *mc_;
+  const MeasureSpec& spec = scene_.measure;
+  Engine& engine = *engine_;
+  if (!mc.measuring) {
+    const double integral = engine.totals().kinetic_time_integral, dt = engine.time() - mc.last_time;
+    const double mean = dt > 0 ? (integral - mc.last_kinetic_integral) / (dt * engine.size()) : 0.0;
+    mc.last_kinetic_integral = integral, mc.last_time = engine.time();
+    bool begin = false;
+    if (!spec.warmup_auto) {
+      begin = engine.time() >= spec.warmup;
+      mc.info.method = "given";
+    } else if (mc.drift.add(mean)) {
+      begin = true;
+      mc.info.method = "drift test";
+    } else if (2 * engine.totals().collisions >= scene_.simulation.collisions || 2 * engine.time() >= progress().time_end) {
+      begin = true;
+      mc.info.method = "not detected (forced at half the budget)";
+      mc.warnings.push_back(fmt::format("no stationary state detected by the drift test in half the budget; "
+                                        "measuring from t = {:.6g} anyway",
+                                        engine.time()));
+    }
+    if (begin) {
+      mc.measuring = true;
+      mc.warmup_end = engine.time();
+      mc.m->start(engine);
+      engine.set_observer(mc.m.get());
+    }
+    return true;
+  }
+  mc.m->end_block(engine);
+  if (spec.target != MeasureTarget::None && mc.m->blocks().blocks() >= 32 && chunk_ % 8 == 0) {
+    mc.target = target_estimate(*mc.m, to_string(spec.target));
+    const double rel = mc.target.error / std::max(std::abs(mc.target.value), 1e-300);
+    if (mc.target.converged && rel < spec.target_rel_error) {
+      mc.target_reached = true;
+      return false;
+    }
+  }
+  return true;
+}
+
+Checkpoint SimulationRun::checkpoint() const {
+  Checkpoint c;
+  c.engine_state = engine_->state();
+  c.series = series_;
+  c.time = engine_->time();
+  c.collisions = engine_->totals().collisions;
+  c.has_measure = mc_ != nullptr;
+  if (mc_) {
+    c.measure = {mc_->measuring, mc_->warmup_end, mc_->last_kinetic_integral, mc_->last_time, mc_->info.method,
+                 mc_->drift.history(), mc_->measuring ? mc_->m->state() : std::vector<double>{}};
+  }
+  return c;
+}
+
+}  // namespace granflux

@@ -1,0 +1,103 @@
+// One simulation of a scene as a library object: it owns the engine, the observers the scene's
+// [measure] table asks for, the warm-up and measurement control, the time series and the checkpoints.
+// It runs in sample intervals; a stop request is taken at a sample boundary, so that a resumed run
+// follows the same intervals as an uninterrupted one and continues bit for bit.
+#pragma once
+#include <atomic>
+#include <ctime>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/block_average.hpp"
+#include "core/result_record.hpp"
+#include "coupling/run_file.hpp"
+#include "particles/warmup.hpp"
+
+namespace granflux {
+
+struct RunProgress {
+  long collisions = 0, collision_budget = 0;
+  double time = 0, time_end = 0;       // time_end: infinity without a time limit
+  double collisions_per_second = 0;   // wall clock, since this process started the run
+  double fraction() const { return collision_budget > 0 ? static_cast<double>(collisions) / collision_budget : 0; }
+};
+
+struct SimulationResult {
+  std::string stopped;  // finished | target accuracy reached | interrupted (SIGINT) | terminated (SIGTERM)
+  ResultRecord summary;  // the numbers of `simulate --json`
+  std::optional<MeasuredProfiles> profiles;  // when a measurement with at least one block was made
+  WarmupInfo warmup;
+  std::vector<std::string> warnings;  // one line each
+};
+
+class SimulationRun {
+ public:
+  // check: overlap and bookkeeping checks after every event (also simulation.check).
+  explicit SimulationRun(const Scene& scene, bool check = false);
+  ~SimulationRun();
+  SimulationRun(const SimulationRun&) = delete;
+  SimulationRun& operator=(const SimulationRun&) = delete;
+
+  // Continues the run saved in `path` (its /checkpoint). Throws InputError when it does not fit.
+  void resume(const std::string& path);
+  // Writes a checkpoint file there every simulation.checkpoint_every samples; removed by write().
+  void set_checkpoint_path(std::string path) { checkpoint_path_ = std::move(path); }
+  // Measures after `warmup` mean free times in sample intervals of `sample` mean free times and ends
+  // after `blocks` blocks and at least `min_collisions` collisions (tests, benchmarks).
+  void plan_in_mean_free_times(double warmup, double sample, int blocks, long min_collisions = 0);
+
+  // One sample interval; false once the run has ended (budget, time limit, target accuracy).
+  bool step();
+  // Steps until the end or until *stop is non-zero (a signal number: SIGINT, SIGTERM), checked at every
+  // sample boundary; progress is called after every sample.
+  void run(const std::atomic<int>* stop = nullptr, const std::function<void(const RunProgress&)>& progress = {});
+  bool ended() const;
+  RunProgress progress() const;
+
+  // Analyses the measurement and collects the summary.
+  SimulationResult result();
+  // The run file: header, /simulation, /observables (if measured) and the final /checkpoint.
+  void write(const std::string& path, const SimulationResult& r) const;
+
+  const Scene& scene() const { return scene_; }
+  const Engine& engine() const { return *engine_; }
+  const Measurement* measurement() const;
+  const TimeSeries& series() const { return series_; }
+
+ private:
+  // The measurement side of a run: warm-up (given or detected), then observers attached and one block per
+  // sample interval, optionally until a target accuracy is reached.
+    struct Control {
+    std::unique_ptr<Measurement> m;
+    DriftTest drift;
+    bool measuring = false;
+    double warmup_end = 0, last_kinetic_integral = 0, last_time = 0;
+    WarmupInfo info;
+    BlockEstimate target;
+    bool target_reached = false;
+    std::vector<std::string> warnings;
+  };
+  bool step_measurement();
+  Checkpoint checkpoint() const;
+  double sample_interval() const;
+
+  Scene scene_;
+  EngineConfig config_;
+  std::unique_ptr<Engine> engine_;
+  std::unique_ptr<Control> mc_;  // null without [measure]
+  TimeSeries series_;
+  std::string checkpoint_path_, stopped_;
+  long chunk_ = 0, coll0_ = 0, min_collisions_ = 0;
+  int block_limit_ = 0;
+  bool started_ = false;
+  std::clock_t c0_ = 0;
+  double wall0_ = 0;
+};
+
+// A run made in memory and read like a run file (tests, benchmarks): see plan_in_mean_free_times.
+RunData measure_in_memory(const Scene& s, double warmup, double sample, int blocks, long min_collisions = 0);
+
+}  // namespace granflux
