@@ -45,6 +45,8 @@ foreach(script ${GRANFLUX_PLOT_SCRIPTS})
   configure_file(${script} ${CMAKE_BINARY_DIR}/share/granflux/${name} COPYONLY)
 endforeach()
 
+include(cmake/install.cmake)
+
 enable_testing()
 add_subdirectory(tests)
 if(GRANFLUX_BENCH)
