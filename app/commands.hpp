@@ -1,5 +1,5 @@
-// Subcommands of the granflux program; each registers its options on a CLI11 app and returns the
-// action to run if it was selected (-1: not selected).
+// Subcommands of the granflux program (listed in commands.def); each registers its options on a CLI11
+// app and returns the action to run if it was selected (-1: not selected).
 #pragma once
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -11,14 +11,9 @@
 
 namespace granflux::app {
 
-std::function<int()> add_solve(CLI::App& app);
-std::function<int()> add_closures(CLI::App& app);
-std::function<int()> add_simulate(CLI::App& app);
-std::function<int()> add_compare(CLI::App& app);
-std::function<int()> add_fit(CLI::App& app);
-std::function<int()> add_optimise_bc(CLI::App& app);
-std::function<int()> add_design(CLI::App& app);
-std::function<int()> add_sweep(CLI::App& app);
+#define GRANFLUX_COMMAND(name) std::function<int()> add_##name(CLI::App& app);
+#include "app/commands.def"
+#undef GRANFLUX_COMMAND
 
 // The default output name: the input's stem with a suffix, in the working directory.
 std::string default_output(const std::string& input, const std::string& suffix);

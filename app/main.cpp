@@ -17,9 +17,10 @@ int main(int argc, char** argv) {
   CLI::App app{"granflux: wall-driven granular gases -- particles, continuum, coupling"};
   app.set_version_flag("--version", std::string(granflux::kVersion));
   app.require_subcommand(1);
-  std::vector<std::function<int()>> actions = {add_solve(app),    add_closures(app),    add_simulate(app),
-                                                add_compare(app),  add_fit(app),         add_optimise_bc(app),
-                                                add_design(app),   add_sweep(app)};
+  std::vector<std::function<int()>> actions;
+#define GRANFLUX_COMMAND(name) actions.push_back(add_##name(app));
+#include "app/commands.def"
+#undef GRANFLUX_COMMAND
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -53,7 +53,6 @@ void write_checkpoint(H5File& f, const Checkpoint& c) {
     f.attr(kMeasure, "warmup_method", m.warmup_method);
     if (m.measuring) f.write(kMeasureState, m.state);
   }
-  for (const auto& s : kSeriesFields) f.write(std::string(kCheckpointSeries) + "/" + s.name, c.series.*s.values);
   f.attr(kCheckpoint, "time", c.time);
   f.attr(kCheckpoint, "collisions", c.collisions);
 }
@@ -64,7 +63,6 @@ Checkpoint read_checkpoint(const H5File& f, const std::string& origin) {
     throw InputError(fmt::format("--resume {}: the file holds no /checkpoint group", origin));
   Checkpoint c;
   c.engine_state = f.read(kEngineState);
-  for (const auto& s : kSeriesFields) c.series.*s.values = f.read(std::string(kCheckpointSeries) + "/" + s.name);
   c.has_measure = f.exists(kMeasureControl);
   if (c.has_measure) {
     MeasureCheckpoint& m = c.measure;
@@ -79,20 +77,29 @@ Checkpoint read_checkpoint(const H5File& f, const std::string& origin) {
   return c;
 }
 
-void write_checkpoint_file(const std::string& path, const Scene& scene, const Checkpoint& c) {
+void write_checkpoint_file(const std::string& path, const Scene& scene, const std::function<void(H5File&)>& body) {
   const std::string tmp = path + ".tmp";
   {
     H5File f(tmp, H5File::Mode::Create);
     write_scene_and_program(f, scene);
-    write_checkpoint(f, c);
+    body(f);
   }
   std::filesystem::rename(tmp, path);  // atomic: a crash never leaves a half-written checkpoint
 }
 
-void write_simulation(H5File& f, const ResultRecord& summary, const TimeSeries& series) {
-  using namespace run_paths;
+void write_series(H5File& f, const std::string& group, const TimeSeries& series, bool with_units) {
   for (const auto& s : kSeriesFields)
-    f.write(std::string(kTimeseries) + "/" + s.name, series.*s.values, s.units, s.description);
+    f.write(group + "/" + s.name, series.*s.values, with_units ? s.units : "", with_units ? s.description : "");
+}
+
+TimeSeries read_series(const H5File& f, const std::string& group) {
+  TimeSeries series;
+  for (const auto& s : kSeriesFields) series.*s.values = f.read(group + "/" + s.name);
+  return series;
+}
+
+void write_simulation(H5File& f, const ResultRecord& summary) {
+  using namespace run_paths;
   f.group(kSimulation);
   f.attr(kSimulation, "summary", summary.json().dump());
   summary.write_attributes(f, kSimulation);

@@ -2,6 +2,7 @@
 // (core/file_header.hpp), /simulation (summary attributes, time series), /observables (measured
 // profiles with error bars, design notes "Run file") and /checkpoint (everything a resumed run needs).
 #pragma once
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -47,9 +48,13 @@ struct MeasureCheckpoint {
   std::vector<double> drift_history, state;  // state: the measurement's blocks, when measuring
 };
 
+// The series under `group`; with_units: the units and descriptions of the result file.
+void write_series(H5File& f, const std::string& group, const TimeSeries& s, bool with_units);
+TimeSeries read_series(const H5File& f, const std::string& group);
+
+// The engine and measurement part of /checkpoint (run observers add theirs).
 struct Checkpoint {
   std::vector<double> engine_state;
-  TimeSeries series;
   bool has_measure = false;
   MeasureCheckpoint measure;
   double time = 0;
@@ -59,11 +64,11 @@ struct Checkpoint {
 void write_checkpoint(H5File& f, const Checkpoint& c);
 // Throws InputError naming `origin` when the file holds no /checkpoint group.
 Checkpoint read_checkpoint(const H5File& f, const std::string& origin);
-// A checkpoint file of its own, written to path.tmp and renamed into place.
-void write_checkpoint_file(const std::string& path, const Scene& scene, const Checkpoint& c);
+// A checkpoint file of its own (the header, then body), written to path.tmp and renamed into place.
+void write_checkpoint_file(const std::string& path, const Scene& scene, const std::function<void(H5File&)>& body);
 
-// /simulation: the summary as attributes (and as one JSON string, "summary") and the time series.
-void write_simulation(H5File& f, const ResultRecord& summary, const TimeSeries& series);
+// /simulation: the summary as attributes (and as one JSON string, "summary").
+void write_simulation(H5File& f, const ResultRecord& summary);
 // Profile names written for the observers a scene lists.
 std::vector<std::string> requested_profiles(const MeasureSpec& m);
 void write_observables(H5File& f, const MeasuredProfiles& p, const MeasureSpec& spec, const WarmupInfo& w);

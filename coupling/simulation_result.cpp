@@ -80,9 +80,10 @@ void SimulationRun::write(const std::string& path, const SimulationResult& r) co
   {
     H5File f(path, H5File::Mode::Create);
     write_scene_and_program(f, scene_);
-    write_simulation(f, r.summary, series_);
+    write_simulation(f, r.summary);
+    for (const auto& o : observers_) o->write(f);
     if (r.profiles) write_observables(f, *r.profiles, scene_.measure, r.warmup);
-    write_checkpoint(f, checkpoint());
+    write_checkpoint_group(f);
   }
   std::error_code ec;
   if (!checkpoint_path_.empty()) std::filesystem::remove(checkpoint_path_, ec);  // the file holds the final one

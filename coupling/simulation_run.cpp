@@ -34,7 +34,8 @@ SimulationRun::SimulationRun(const Scene& scene, bool check)
     mc_->drift = DriftTest(std::max(10, static_cast<int>(std::ceil(500.0 * engine_->mean_free_time() / sample))));
     mc_->last_time = engine_->time();
   }
-  series_.sample(*engine_);
+  observers_ = make_run_observers(scene_, *engine_);
+  for (auto& o : observers_) o->sample(*engine_);
 }
 
 SimulationRun::~SimulationRun() = default;
@@ -45,7 +46,7 @@ void SimulationRun::resume(const std::string& path) {
   const H5File in(path, H5File::Mode::Read);
   const Checkpoint c = read_checkpoint(in, path);
   engine_->restore(c.engine_state);
-  series_ = c.series;
+  for (auto& o : observers_) o->restore(in, path);
   if (mc_) {
     if (!c.has_measure)
       throw InputError(fmt::format("--resume {}: the run measured nothing, but the scene has [measure]", path));
@@ -108,10 +109,10 @@ bool SimulationRun::step() {
   if (mc_ && !mc_->measuring && !scene_.measure.warmup_auto && engine_->time() < scene_.measure.warmup)
     t_next = std::min(t_next, scene_.measure.warmup);
   engine_->run(t_next, std::numeric_limits<long>::max());
-  series_.sample(*engine_);
+  for (auto& o : observers_) o->sample(*engine_);
   if (mc_ && !step_measurement()) stopped_ = "target accuracy reached";
   if (!checkpoint_path_.empty() && chunk_ % scene_.simulation.checkpoint_every == 0)
-    write_checkpoint_file(checkpoint_path_, scene_, checkpoint());
+    write_checkpoint_file(checkpoint_path_, scene_, [this](H5File& f) { write_checkpoint_group(f); });
   return !ended();
 }
 
@@ -172,7 +173,6 @@ bool SimulationRun::step_measurement() {
 Checkpoint SimulationRun::checkpoint() const {
   Checkpoint c;
   c.engine_state = engine_->state();
-  c.series = series_;
   c.time = engine_->time();
   c.collisions = engine_->totals().collisions;
   c.has_measure = mc_ != nullptr;
@@ -181,6 +181,11 @@ Checkpoint SimulationRun::checkpoint() const {
                  mc_->drift.history(), mc_->measuring ? mc_->m->state() : std::vector<double>{}};
   }
   return c;
+}
+
+void SimulationRun::write_checkpoint_group(H5File& f) const {
+  write_checkpoint(f, checkpoint());
+  for (const auto& o : observers_) o->checkpoint(f);
 }
 
 }  // namespace granflux

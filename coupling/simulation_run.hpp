@@ -1,5 +1,6 @@
 // One simulation of a scene as a library object: it owns the engine, the observers the scene's
-// [measure] table asks for, the warm-up and measurement control, the time series and the checkpoints.
+// [measure] table asks for, the warm-up and measurement control, the run observers (the time series,
+// run_observer.hpp) and the checkpoints.
 // It runs in sample intervals; a stop request is taken at a sample boundary, so that a resumed run
 // follows the same intervals as an uninterrupted one and continues bit for bit.
 #pragma once
@@ -14,6 +15,7 @@
 #include "core/block_average.hpp"
 #include "core/result_record.hpp"
 #include "coupling/run_file.hpp"
+#include "coupling/run_observer.hpp"
 #include "particles/warmup.hpp"
 
 namespace granflux {
@@ -65,7 +67,7 @@ class SimulationRun {
   const Scene& scene() const { return scene_; }
   const Engine& engine() const { return *engine_; }
   const Measurement* measurement() const;
-  const TimeSeries& series() const { return series_; }
+  const std::vector<std::unique_ptr<RunObserver>>& observers() const { return observers_; }
 
  private:
   // The measurement side of a run: warm-up (given or detected), then observers attached and one block per
@@ -82,13 +84,14 @@ class SimulationRun {
   };
   bool step_measurement();
   Checkpoint checkpoint() const;
+  void write_checkpoint_group(H5File& f) const;  // engine, measurement and every observer
   double sample_interval() const;
 
   Scene scene_;
   EngineConfig config_;
   std::unique_ptr<Engine> engine_;
   std::unique_ptr<Control> mc_;  // null without [measure]
-  TimeSeries series_;
+  std::vector<std::unique_ptr<RunObserver>> observers_;
   std::string checkpoint_path_, stopped_;
   long chunk_ = 0, coll0_ = 0, min_collisions_ = 0;
   int block_limit_ = 0;
