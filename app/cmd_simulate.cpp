@@ -69,6 +69,10 @@ int run_simulate(const SimulateArgs& a) {
   }
   print_record(r.summary, a.json);
   fmt::print(stderr, "granflux simulate: wrote {}\n", out);
+  if (!r.failure.empty()) {
+    fmt::print(stderr, "granflux: failed: {}\n", r.failure);
+    return 1;
+  }
   return interrupt_signal() ? 130 : 0;
 }
 

@@ -85,6 +85,7 @@ void SteadySolution::save(const std::string& path) const {
   H5File f(path, H5File::Mode::Create);
   write_scene_and_program(f, scene_);
   write(f, "/continuum");
+  f.commit();
 }
 
 ParameterScan scan_parameter(const Scene& scene, const std::string& key, const std::vector<double>& values,
@@ -117,6 +118,7 @@ void ParameterScan::save(const std::string& path) const {
   f.group("/scan");
   f.attr("/scan", "key", key);
   f.attr("/scan", "total_solver_seconds", total_solver_seconds);
+  f.commit();
 }
 
 }  // namespace granflux

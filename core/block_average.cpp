@@ -123,6 +123,9 @@ std::vector<double> BlockSeries::state() const {
 }
 
 void BlockSeries::restore(const std::vector<double>& s) {
+  for (size_t k = 0; k < std::min<size_t>(s.size(), 5); ++k)  // counts: whole numbers a size_t holds
+    if (!(s[k] >= 0 && s[k] <= 1e15 && s[k] == std::floor(s[k])))
+      throw InputError("checkpoint: the measurement block store holds a count that is not a whole number");
   if (s.size() < 7 || static_cast<size_t>(s[0]) != width_ || static_cast<size_t>(s[1]) != capacity_)
     throw InputError("checkpoint: the measurement block store does not match this scene's observers");
   factor_ = static_cast<size_t>(s[2]), count_ = static_cast<size_t>(s[3]), pending_count_ = static_cast<size_t>(s[4]);

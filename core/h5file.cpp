@@ -3,7 +3,11 @@
 
 #include <fmt/format.h>
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include "core/error.hpp"
 
@@ -11,7 +15,12 @@ namespace granflux {
 
 namespace {
 struct Silence {
-  Silence() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+  // No HDF5 clean-up at exit: every file is closed by its owner, and a file whose close failed on a
+  // full disk would make the library's own exit handler crash (HDF5 1.10) after the error was reported.
+  Silence() {
+    H5dont_atexit();
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
 };
 const Silence silence_hdf5_stack_printing;
 }  // namespace
@@ -24,14 +33,48 @@ std::recursive_mutex& hdf5_mutex() {
 }  // namespace
 
 H5File::H5File(const std::string& path, Mode mode) : lock_(hdf5_mutex()), path_(path) {
-  id_ = mode == Mode::Create ? H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT)
-                             : H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (id_ < 0)
-    throw InputError(fmt::format("cannot {} HDF5 file '{}'", mode == Mode::Create ? "create" : "open", path));
+  if (mode == Mode::Create) {
+    // Written beside the target, renamed into place by commit(): no file ever looks complete that is not.
+    tmp_ = fmt::format("{}.part-{}", path, static_cast<long>(getpid()));
+    id_ = H5Fcreate(tmp_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    if (id_ < 0) throw InputError(fmt::format("cannot create HDF5 file '{}' (is its directory writable?)", path));
+    return;
+  }
+  if (!std::filesystem::is_regular_file(path)) throw InputError(fmt::format("cannot open HDF5 file '{}': no such file", path));
+  id_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (id_ < 0) throw InputError(fmt::format("cannot open HDF5 file '{}': not an HDF5 file or unreadable", path));
 }
 
 H5File::~H5File() {
   if (id_ >= 0) H5Fclose(id_);
+  if (!tmp_.empty()) {
+    std::error_code ec;
+    std::filesystem::remove(tmp_, ec);
+  }
+}
+
+void H5File::commit() {
+  if (tmp_.empty()) return;
+  const herr_t flushed = H5Fflush(id_, H5F_SCOPE_GLOBAL);
+  const herr_t closed = H5Fclose(id_);
+  id_ = -1;
+  std::error_code ec;
+  if (flushed < 0 || closed < 0) {
+    std::filesystem::remove(tmp_, ec);
+    tmp_.clear();
+    throw ComputeError(fmt::format("cannot write '{}' (disk full or I/O error); nothing was written there", path_));
+  }
+  std::filesystem::rename(tmp_, path_, ec);
+  if (ec) {
+    std::filesystem::remove(tmp_, ec);
+    tmp_.clear();
+    throw ComputeError(fmt::format("cannot move the finished file into '{}'", path_));
+  }
+  tmp_.clear();
+}
+
+void H5File::check(herr_t rc, const std::string& what) const {
+  if (rc < 0) throw ComputeError(fmt::format("HDF5 '{}': cannot write {} (disk full or I/O error)", path_, what));
 }
 
 void H5File::copy_from(const H5File& src, const std::string& from, const std::string& to) {
@@ -81,9 +124,10 @@ void H5File::write(const std::string& path, const std::vector<double>& data, con
     H5Sclose(space);
     throw ComputeError(fmt::format("HDF5 '{}': cannot create dataset '{}'", path_, path));
   }
-  if (!data.empty()) H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data());
-  H5Dclose(ds);
+  const herr_t wrote = data.empty() ? 0 : H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data());
+  const herr_t closed = H5Dclose(ds);
   H5Sclose(space);
+  check(std::min(wrote, closed), fmt::format("dataset '{}'", path));
   if (!units.empty()) attr(path, "units", units);
   if (!description.empty()) attr(path, "description", description);
 }
@@ -101,45 +145,62 @@ void H5File::attr(const std::string& object, const std::string& name, const std:
     H5Tclose(type);
     throw ComputeError(fmt::format("HDF5 '{}': cannot write attribute '{}' on '{}'", path_, name, object));
   }
-  H5Awrite(a, type, value.empty() ? "" : value.data());
-  H5Aclose(a);
+  const herr_t wrote = H5Awrite(a, type, value.empty() ? "" : value.data());
+  const herr_t closed = H5Aclose(a);
   H5Sclose(space);
   H5Tclose(type);
+  check(std::min(wrote, closed), fmt::format("attribute '{}' on '{}'", name, object));
 }
 
 namespace {
-void scalar_attr(hid_t file, const std::string& object, const std::string& name, hid_t file_type, hid_t mem_type,
-                 const void* value) {
+herr_t scalar_attr(hid_t file, const std::string& object, const std::string& name, hid_t file_type, hid_t mem_type,
+                   const void* value) {
   hid_t space = H5Screate(H5S_SCALAR);
   if (H5Aexists_by_name(file, object.c_str(), name.c_str(), H5P_DEFAULT) > 0)
     H5Adelete_by_name(file, object.c_str(), name.c_str(), H5P_DEFAULT);
   hid_t a = H5Acreate_by_name(file, object.c_str(), name.c_str(), file_type, space, H5P_DEFAULT, H5P_DEFAULT,
                               H5P_DEFAULT);
-  H5Awrite(a, mem_type, value);
-  H5Aclose(a);
   H5Sclose(space);
+  if (a < 0) return a;
+  const herr_t wrote = H5Awrite(a, mem_type, value), closed = H5Aclose(a);
+  return std::min(wrote, closed);
 }
 }  // namespace
 
 void H5File::attr(const std::string& object, const std::string& name, double value) {
   if (!std::isfinite(value))
     throw ComputeError(fmt::format("refusing to write non-finite attribute '{}' on '{}'", name, object));
-  scalar_attr(id_, object, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &value);
+  check(scalar_attr(id_, object, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &value),
+        fmt::format("attribute '{}' on '{}'", name, object));
 }
 
 void H5File::attr(const std::string& object, const std::string& name, long value) {
-  scalar_attr(id_, object, name, H5T_STD_I64LE, H5T_NATIVE_LONG, &value);
+  check(scalar_attr(id_, object, name, H5T_STD_I64LE, H5T_NATIVE_LONG, &value),
+        fmt::format("attribute '{}' on '{}'", name, object));
 }
 
 std::vector<double> H5File::read(const std::string& path) const {
   if (!exists(path)) throw InputError(fmt::format("HDF5 '{}': dataset '{}' not found", path_, path));
+  const hid_t obj = H5Oopen(id_, path.c_str(), H5P_DEFAULT);
+  const bool dataset = obj >= 0 && H5Iget_type(obj) == H5I_DATASET;
+  if (obj >= 0) H5Oclose(obj);
+  if (!dataset) throw InputError(fmt::format("HDF5 '{}': '{}' is not a dataset", path_, path));
   hid_t ds = H5Dopen2(id_, path.c_str(), H5P_DEFAULT);
-  hid_t space = H5Dget_space(ds);
-  hssize_t n = H5Sget_simple_extent_npoints(space);
-  std::vector<double> out(static_cast<size_t>(n));
-  if (n > 0) H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data());
+  hid_t type = H5Dget_type(ds), space = H5Dget_space(ds);
+  const bool numeric = H5Tget_class(type) == H5T_FLOAT || H5Tget_class(type) == H5T_INTEGER;
+  const int rank = H5Sget_simple_extent_ndims(space);
+  const hssize_t n = H5Sget_simple_extent_npoints(space);
+  H5Tclose(type);
+  herr_t rc = 0;
+  std::vector<double> out;
+  if (numeric && rank <= 1 && n >= 0) {
+    out.resize(static_cast<size_t>(n));
+    if (n > 0) rc = H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data());
+  }
   H5Sclose(space);
   H5Dclose(ds);
+  if (!numeric || rank > 1 || n < 0 || rc < 0)
+    throw InputError(fmt::format("HDF5 '{}': '{}' is not a readable 1D dataset of numbers", path_, path));
   return out;
 }
 
@@ -147,11 +208,14 @@ std::string H5File::read_attr_string(const std::string& object, const std::strin
   hid_t a = H5Aopen_by_name(id_, object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT);
   if (a < 0) throw InputError(fmt::format("HDF5 '{}': attribute '{}' of '{}' not found", path_, name, object));
   hid_t type = H5Aget_type(a);
-  size_t size = H5Tget_size(type);
+  const bool fixed_string = H5Tget_class(type) == H5T_STRING && H5Tis_variable_str(type) == 0;
+  const size_t size = fixed_string ? H5Tget_size(type) : 0;
   std::string s(size, '\0');
-  H5Aread(a, type, s.data());
+  const herr_t rc = fixed_string && size > 0 ? H5Aread(a, type, s.data()) : 0;
   H5Tclose(type);
   H5Aclose(a);
+  if (!fixed_string || rc < 0)
+    throw InputError(fmt::format("HDF5 '{}': attribute '{}' of '{}' is not a string", path_, name, object));
   while (!s.empty() && s.back() == '\0') s.pop_back();
   return s;
 }
@@ -159,9 +223,15 @@ std::string H5File::read_attr_string(const std::string& object, const std::strin
 double H5File::read_attr_double(const std::string& object, const std::string& name) const {
   hid_t a = H5Aopen_by_name(id_, object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT);
   if (a < 0) throw InputError(fmt::format("HDF5 '{}': attribute '{}' of '{}' not found", path_, name, object));
+  hid_t type = H5Aget_type(a), space = H5Aget_space(a);
+  const bool numeric = (H5Tget_class(type) == H5T_FLOAT || H5Tget_class(type) == H5T_INTEGER) &&
+                       H5Sget_simple_extent_npoints(space) == 1;
+  H5Tclose(type);
+  H5Sclose(space);
   double v = 0;
-  H5Aread(a, H5T_NATIVE_DOUBLE, &v);
+  const herr_t rc = numeric ? H5Aread(a, H5T_NATIVE_DOUBLE, &v) : -1;
   H5Aclose(a);
+  if (rc < 0) throw InputError(fmt::format("HDF5 '{}': attribute '{}' of '{}' is not a number", path_, name, object));
   return v;
 }
 

@@ -1,4 +1,6 @@
 // Thin RAII layer over the HDF5 C API: groups, 1D datasets with unit attributes, string attributes.
+// A created file is written to <path>.part-<pid> and appears at <path> only by commit(), after a
+// successful close; one destroyed without commit() is removed. Every write and every close is checked.
 // Debian's serial HDF5 is not thread-safe: an open file holds a process-wide (recursive) lock, so threads
 // of a sweep take turns with their short writes.
 #pragma once
@@ -18,6 +20,7 @@ class H5File {
   H5File(const H5File&) = delete;
   H5File& operator=(const H5File&) = delete;
 
+  void commit();  // Create mode: close, check, rename into place (ComputeError on failure)
   void group(const std::string& path);  // creates intermediate groups
   void write(const std::string& path, const std::vector<double>& data, const std::string& units = "",
              const std::string& description = "");
@@ -29,13 +32,15 @@ class H5File {
   std::string read_attr_string(const std::string& object, const std::string& name) const;
   double read_attr_double(const std::string& object, const std::string& name) const;
   bool exists(const std::string& path) const;
+  const std::string& path() const { return path_; }
   // Copies an object (group or dataset, recursively) from another open file.
   void copy_from(const H5File& src, const std::string& from, const std::string& to);
 
  private:
+  void check(herr_t rc, const std::string& what) const;
   std::unique_lock<std::recursive_mutex> lock_;
   hid_t id_ = -1;
-  std::string path_;
+  std::string path_, tmp_;
 };
 
 }  // namespace granflux

@@ -290,6 +290,11 @@ Scene parse_scene(const std::string& text, const std::string& origin, const std:
 
   read_measure(top, s);
   top.reject_unknown();
+  // The scene travels in every result file as one HDF5 attribute, which holds at most 64 KiB.
+  if (s.echo().size() > kMaxSceneBytes)
+    throw InputError(fmt::format("scene {}: {} bytes with its overrides (allowed: at most {}, what a result file "
+                                 "stores)",
+                                 origin, s.echo().size(), kMaxSceneBytes));
   return s;
 }
 

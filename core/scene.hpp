@@ -106,6 +106,7 @@ struct Scene {
   // The scene as TOML: the verbatim text followed by the overrides applied to it, after kOverrideMarker.
   std::string echo() const;
 };
+inline constexpr size_t kMaxSceneBytes = 60000;
 inline constexpr const char* kOverrideMarker = "\n# --set overrides applied on top of the file:\n";
 
 // Reads and validates a scene. Throws InputError with one line naming key, value and allowed range.

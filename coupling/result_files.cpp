@@ -59,6 +59,7 @@ void save_comparisons(const std::string& path, const Scene& scene, const std::st
   f.group("/compare");
   f.attr("/compare", "wall_layer", wall_layer);
   f.attr("/compare", "run", run_path);
+  f.commit();
 }
 
 ResultRecord BcFit::record() const {
@@ -87,6 +88,7 @@ void BcFit::save(const std::string& path) const {
   h.write("/bc/errors", errors);
   h.attr("/bc", "parameters", fmt::format("{}", fmt::join(names, ", ")));
   record().write_attributes(h, "/bc");
+  h.commit();
 }
 
 ResultRecord DriveDesign::record() const {
@@ -182,6 +184,7 @@ void RunFit::save(const std::string& path) const {
     h.attr(g, "mu0", c.mu0);
     h.attr(g, "status", c.status);
   }
+  h.commit();
 }
 
 }  // namespace granflux

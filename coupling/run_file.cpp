@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "core/error.hpp"
@@ -57,34 +58,42 @@ void write_checkpoint(H5File& f, const Checkpoint& c) {
   f.attr(kCheckpoint, "collisions", c.collisions);
 }
 
+namespace {
+// A checkpoint is read back only whole and finite: a poisoned one would run on as NaN.
+std::vector<double> read_finite(const H5File& f, const std::string& path, const std::string& origin) {
+  std::vector<double> v = f.read(path);
+  for (size_t i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i]))
+      throw InputError(fmt::format("--resume {}: {} holds a non-finite value at index {}", origin, path, i));
+  return v;
+}
+}  // namespace
+
 Checkpoint read_checkpoint(const H5File& f, const std::string& origin) {
   using namespace run_paths;
   if (!f.exists(kEngineState))
     throw InputError(fmt::format("--resume {}: the file holds no /checkpoint group", origin));
   Checkpoint c;
-  c.engine_state = f.read(kEngineState);
+  c.engine_state = read_finite(f, kEngineState, origin);
   c.has_measure = f.exists(kMeasureControl);
   if (c.has_measure) {
     MeasureCheckpoint& m = c.measure;
-    const std::vector<double> ctl = f.read(kMeasureControl);
+    const std::vector<double> ctl = read_finite(f, kMeasureControl, origin);
     if (ctl.size() != 4)
       throw InputError(fmt::format("--resume {}: {} holds {} values (expected 4)", origin, kMeasureControl, ctl.size()));
     m.measuring = ctl[0] > 0, m.warmup_end = ctl[1], m.last_kinetic_integral = ctl[2], m.last_time = ctl[3];
     m.warmup_method = f.read_attr_string(kMeasure, "warmup_method");
-    m.drift_history = f.read(kDriftHistory);
-    if (m.measuring) m.state = f.read(kMeasureState);
+    m.drift_history = read_finite(f, kDriftHistory, origin);
+    if (m.measuring) m.state = read_finite(f, kMeasureState, origin);
   }
   return c;
 }
 
 void write_checkpoint_file(const std::string& path, const Scene& scene, const std::function<void(H5File&)>& body) {
-  const std::string tmp = path + ".tmp";
-  {
-    H5File f(tmp, H5File::Mode::Create);
-    write_scene_and_program(f, scene);
-    body(f);
-  }
-  std::filesystem::rename(tmp, path);  // atomic: a crash never leaves a half-written checkpoint
+  H5File f(path, H5File::Mode::Create);  // renamed into place only when complete: the previous one stays until then
+  write_scene_and_program(f, scene);
+  body(f);
+  f.commit();
 }
 
 void write_series(H5File& f, const std::string& group, const TimeSeries& series, bool with_units) {
@@ -94,7 +103,14 @@ void write_series(H5File& f, const std::string& group, const TimeSeries& series,
 
 TimeSeries read_series(const H5File& f, const std::string& group) {
   TimeSeries series;
-  for (const auto& s : kSeriesFields) series.*s.values = f.read(group + "/" + s.name);
+  size_t n = 0;
+  for (const auto& s : kSeriesFields) {
+    series.*s.values = read_finite(f, group + "/" + s.name, f.path());
+    if (s.values != &TimeSeries::time && (series.*s.values).size() != n)
+      throw InputError(fmt::format("{}: {}/{} holds {} samples, {}/time {}", f.path(), group, s.name,
+                                   (series.*s.values).size(), group, n));
+    n = series.time.size();
+  }
   return series;
 }
 

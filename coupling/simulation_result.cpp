@@ -14,6 +14,13 @@ namespace granflux {
 SimulationResult SimulationRun::result() {
   SimulationResult r;
   r.stopped = stopped_.empty() ? "finished" : stopped_;
+  r.failure = failure_;
+  r.resumable = !mid_interval_;
+  if (mid_interval_)
+    r.warnings.push_back(fmt::format("stopped inside a sample interval: the file holds what was measured up to the "
+                                     "last sample boundary and no /checkpoint{}",
+                                     checkpoint_path_.empty() ? "" : "; resume from " + checkpoint_path_ +
+                                                                        " (the last periodic checkpoint) if it exists"));
   const double cpu = started_ ? static_cast<double>(std::clock() - c0_) / CLOCKS_PER_SEC : 0.0;
   const Engine& e = *engine_;
   const auto& t = e.totals();
@@ -27,6 +34,7 @@ SimulationResult SimulationRun::result() {
       (e.recomputed_kinetic_energy() - (gained - t.collision_loss)) / (gained + t.collision_loss);
   ResultRecord& s = r.summary;
   s.add("stopped", r.stopped, "", "stopped");
+  if (!r.failure.empty()) s.add("error", r.failure, "", "cause");
   s.add("collisions", t.collisions, "", "collisions");
   s.add("cpu_seconds", cpu, "s", "CPU time");
   s.add("collisions_per_second", cpu > 0 ? (t.collisions - coll0_) / cpu : 0.0, "1/s", "collisions per CPU second");
@@ -45,7 +53,7 @@ SimulationResult SimulationRun::result() {
   s.add("seed", static_cast<long>(config_.seed), "", "seed");
   if (!mc_) return r;
   Control& mc = *mc_;
-  r.warnings = mc.warnings;
+  r.warnings.insert(r.warnings.begin(), mc.warnings.begin(), mc.warnings.end());
   mc.info.duration = mc.warmup_end;
   r.warmup = mc.info;
   if (mc.measuring && mc.m->blocks().blocks() > 0)
@@ -83,10 +91,11 @@ void SimulationRun::write(const std::string& path, const SimulationResult& r) co
     write_simulation(f, r.summary);
     for (const auto& o : observers_) o->write(f);
     if (r.profiles) write_observables(f, *r.profiles, scene_.measure, r.warmup);
-    write_checkpoint_group(f);
+    if (r.resumable) write_checkpoint_group(f);
+    f.commit();
   }
-  std::error_code ec;
-  if (!checkpoint_path_.empty()) std::filesystem::remove(checkpoint_path_, ec);  // the file holds the final one
+  std::error_code ec;  // the file holds the final checkpoint: the periodic one is no longer needed
+  if (!checkpoint_path_.empty() && r.resumable) std::filesystem::remove(checkpoint_path_, ec);
 }
 
 RunData measure_in_memory(const Scene& s, double warmup, double sample, int blocks, long min_collisions) {

@@ -18,13 +18,40 @@
 namespace granflux {
 
 namespace {
+std::string stop_reason(int signal) {
+  return signal == SIGINT ? "interrupted (SIGINT)" : signal == SIGTERM ? "terminated (SIGTERM)" : "stopped";
+}
 double wall_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 }  // namespace
 
+namespace {
+// Ranges that make no sense for a run, refused before anything runs.
+void validate(const Scene& s) {
+  if (s.N < 2) throw InputError(fmt::format("scene: key 'system.N' = {} is too small for a simulation (allowed: >= 2)", s.N));
+  const SimulationSpec& sim = s.simulation;
+  if (sim.time > 0 && sim.sample_interval > sim.time)
+    throw InputError(fmt::format("scene: key 'simulation.sample_interval' = {} exceeds simulation.time = {} (allowed: "
+                                 "at most the run's duration, or 0 = automatic)",
+                                 sim.sample_interval, sim.time));
+}
+}  // namespace
+
 SimulationRun::SimulationRun(const Scene& scene, bool check)
-    : scene_(scene), config_(engine_config(scene, check)), engine_(std::make_unique<Engine>(config_)) {
+    : scene_((validate(scene), scene)), config_(engine_config(scene, check)), engine_(std::make_unique<Engine>(config_)) {
+  const double tau = engine_->mean_free_time(), dt = scene_.simulation.sample_interval;
+  // A collision budget lasts about 2 collisions / N mean free times: a sample interval far beyond it,
+  // or one the clock cannot resolve, would never reach a sample boundary.
+  const double budget_time = 2.0 * static_cast<double>(scene_.simulation.collisions) / scene_.N * tau;
+  if (dt > 0 && scene_.simulation.time <= 0 && dt > 1000.0 * budget_time)
+    throw InputError(fmt::format("scene: key 'simulation.sample_interval' = {} exceeds the run: {} collisions last "
+                                 "about {:.3g} time units (allowed: at most 1000 times that, or 0 = automatic)",
+                                 dt, scene_.simulation.collisions, budget_time));
+  if (dt > 0 && dt < 1e-6 * tau)
+    throw InputError(fmt::format("scene: key 'simulation.sample_interval' = {} is too short (allowed: at least 1e-6 "
+                                 "mean free times = {:.3g}, or 0 = automatic)",
+                                 dt, 1e-6 * tau));
   if (scene_.measure.enabled) {
     mc_ = std::make_unique<Control>();
     mc_->m = std::make_unique<Measurement>(measurement_config(scene_));
@@ -108,7 +135,21 @@ bool SimulationRun::step() {
   double t_next = std::min(p.time_end, engine_->time() + sample_interval());
   if (mc_ && !mc_->measuring && !scene_.measure.warmup_auto && engine_->time() < scene_.measure.warmup)
     t_next = std::min(t_next, scene_.measure.warmup);
-  engine_->run(t_next, std::numeric_limits<long>::max());
+  const double t_before = engine_->time();
+  try {
+    engine_->run(t_next, std::numeric_limits<long>::max());
+  } catch (const ComputeError& e) {  // the dynamics cannot go on: keep what was measured, say why
+    failure_ = e.what(), stopped_ = "failed: " + failure_, mid_interval_ = true;
+    return false;
+  }
+  if (engine_->interrupted()) {
+    stopped_ = stop_reason(stop_ ? stop_->load() : 0) + " within a sample interval", mid_interval_ = true;
+    return false;
+  }
+  if (!(engine_->time() > t_before))
+    throw ComputeError(fmt::format("the run makes no progress at t = {:.6g} (simulation.sample_interval = {:.3g} "
+                                   "is below the clock's resolution there)",
+                                   t_before, sample_interval()));
   for (auto& o : observers_) o->sample(*engine_);
   if (mc_ && !step_measurement()) stopped_ = "target accuracy reached";
   if (!checkpoint_path_.empty() && chunk_ % scene_.simulation.checkpoint_every == 0)
@@ -117,13 +158,17 @@ bool SimulationRun::step() {
 }
 
 void SimulationRun::run(const std::atomic<int>* stop, const std::function<void(const RunProgress&)>& progress_fn) {
+  stop_ = stop;
+  engine_->set_stop_flag(stop, kStopGrace);
   while (step()) {
     if (stop && *stop) {
-      stopped_ = *stop == SIGINT ? "interrupted (SIGINT)" : *stop == SIGTERM ? "terminated (SIGTERM)" : "stopped";
+      stopped_ = stop_reason(*stop);
       break;
     }
     if (progress_fn) progress_fn(progress());
   }
+  engine_->set_stop_flag(nullptr, 0.0);
+  stop_ = nullptr;
 }
 
 // One sample interval of the measurement: warm-up test or a new block, and the accuracy target. Returns

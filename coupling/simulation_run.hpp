@@ -28,7 +28,11 @@ struct RunProgress {
 };
 
 struct SimulationResult {
-  std::string stopped;  // finished | target accuracy reached | interrupted (SIGINT) | terminated (SIGTERM)
+  // finished | target accuracy reached | interrupted (SIGINT) | terminated (SIGTERM), the last two with
+  // "within a sample interval" when the interval did not end in time | failed: <cause>
+  std::string stopped;
+  std::string failure;   // the cause when the dynamics could not go on (exit 1), else empty
+  bool resumable = true;  // the file's /checkpoint continues the run bit for bit
   ResultRecord summary;  // the numbers of `simulate --json`
   std::optional<MeasuredProfiles> profiles;  // when a measurement with at least one block was made
   WarmupInfo warmup;
@@ -54,7 +58,10 @@ class SimulationRun {
   // One sample interval; false once the run has ended (budget, time limit, target accuracy).
   bool step();
   // Steps until the end or until *stop is non-zero (a signal number: SIGINT, SIGTERM), checked at every
-  // sample boundary; progress is called after every sample.
+  // sample boundary; progress is called after every sample. A stop request that the current sample
+  // interval does not answer within kStopGrace seconds ends the run inside the interval (then the
+  // result has no /checkpoint, and the periodic checkpoint file is kept for a resume).
+  static constexpr double kStopGrace = 3.0;
   void run(const std::atomic<int>* stop = nullptr, const std::function<void(const RunProgress&)>& progress = {});
   bool ended() const;
   RunProgress progress() const;
@@ -92,7 +99,9 @@ class SimulationRun {
   std::unique_ptr<Engine> engine_;
   std::unique_ptr<Control> mc_;  // null without [measure]
   std::vector<std::unique_ptr<RunObserver>> observers_;
-  std::string checkpoint_path_, stopped_;
+  std::string checkpoint_path_, stopped_, failure_;
+  const std::atomic<int>* stop_ = nullptr;
+  bool mid_interval_ = false;
   long chunk_ = 0, coll0_ = 0, min_collisions_ = 0;
   int block_limit_ = 0;
   bool started_ = false;

@@ -34,6 +34,7 @@ PointSummary run_sweep_point(const SweepSpec& spec, const SweepPoint& p, const s
     H5File f((fs::path(dir) / "solve.h5").string(), H5File::Mode::Create);
     write_scene_and_program(f, scene);
     sol.write(f, "/continuum");
+    f.commit();
     numbers(sol.summary(), "theory.", sum);
   }
   if (spec.simulate) {
@@ -45,6 +46,7 @@ PointSummary run_sweep_point(const SweepSpec& spec, const SweepPoint& p, const s
       const SimulationResult r = run.result();
       run.write(out, r);
       if (stop && *stop) throw SweepInterrupted();
+      if (!r.failure.empty()) throw ComputeError(r.failure);
       numbers(r.summary, "sim.", sum);
       sum["sim.failed"] = 0;
     } catch (const ComputeError& e) {  // a run that cannot go on is a finished point with its cause
@@ -104,6 +106,7 @@ SweepTable gather_sweep(const SweepSpec& spec) {
     for (const auto& s : t.sums) col.push_back(s.count(c) ? s.at(c) : 0.0);
     out.write("/summary/" + c, col);
   }
+  out.commit();
   return t;
 }
 

@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include <chrono>
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -382,6 +384,7 @@ template <bool kWalls, bool kTC, bool kObs>
 void Engine::run_impl(double t_stop, long max_collisions) {
   const auto event_time = [this](int i) { return d_[i].ev_t; };
   long looked = -1;
+  interrupted_ = false;
   while (totals_.collisions < max_collisions) {
     double te;
     const int i = calendar_.top(te, event_time);
@@ -464,9 +467,12 @@ void Engine::run_impl(double t_stop, long max_collisions) {
       default:
         break;
     }
-    if (++epoch_events_ >= 4 * cfg_.N) move_epoch();
+    if (++epoch_events_ >= 4 * cfg_.N) {
+      move_epoch();
+      if (stop_flag_ && *stop_flag_ && stop_requested_too_long()) break;
+    }
   }
-  if (totals_.collisions < max_collisions && std::isfinite(t_stop) && t_stop > now_) {
+  if (!interrupted_ && totals_.collisions < max_collisions && std::isfinite(t_stop) && t_stop > now_) {
     totals_.kinetic_time_integral += kinetic_ * (t_stop - now_);
     totals_.vxx_time_integral += vxx_ * (t_stop - now_);
     now_ = t_stop;
@@ -474,6 +480,13 @@ void Engine::run_impl(double t_stop, long max_collisions) {
   for (int i = 0; i < cfg_.N; ++i) observe_flight<kObs>(i);
   std::fill(t_seen_.begin(), t_seen_.end(), now_);
   move_epoch();
+}
+
+bool Engine::stop_requested_too_long() {
+  const double now = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  if (stop_seen_at_ < 0) stop_seen_at_ = now;
+  interrupted_ = now - stop_seen_at_ >= stop_grace_;
+  return interrupted_;
 }
 
 void Engine::move_epoch() {

@@ -4,6 +4,7 @@
 // (Paul 2007). Walls and the TC model are compile-time choices of the event loop, so a periodic box
 // or a run without TC pays nothing for them.
 #pragma once
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -53,6 +54,13 @@ class Engine {
   // Processes events until time t_stop or until the collision count reaches max_collisions,
   // whichever is first; particles are then synchronised to the engine time.
   void run(double t_stop, long max_collisions);
+  // A stop request (non-zero *flag, a signal number) that a run has seen for `grace` seconds of wall
+  // time ends it early, at an event, with interrupted() true; read every 4 N events, where the
+  // epoch moves, so the event loop pays nothing for it. nullptr: never.
+  void set_stop_flag(const std::atomic<int>* flag, double grace_seconds) {
+    stop_flag_ = flag, stop_grace_ = grace_seconds, stop_seen_at_ = -1.0;
+  }
+  bool interrupted() const { return interrupted_; }
   // Attaches an observer (or detaches with nullptr) between runs; without one the event loop has no
   // observer code at all. Observing never changes the dynamics.
   void set_observer(Observer* o) {
@@ -194,6 +202,7 @@ class Engine {
   void check_invariants(int i) const;
   template <class Archive>
   void serialize(Archive& a);
+  void check_restored_state() const;
 
   EngineConfig cfg_;
   Rng rng_;
@@ -266,6 +275,10 @@ class Engine {
   double watch_time_ = 0.0;
   long watch_collisions_ = 0;
   long same_time_events_ = 0;
+  const std::atomic<int>* stop_flag_ = nullptr;
+  double stop_grace_ = 0.0, stop_seen_at_ = -1.0;  // wall-clock seconds when first seen
+  bool interrupted_ = false;
+  bool stop_requested_too_long();
   Observer* observer_ = nullptr;
 };
 

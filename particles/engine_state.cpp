@@ -125,6 +125,30 @@ void Engine::serialize(Archive& a) {
   }
 }
 
+// A state read from a file is used only if it is one this engine could have made: every index in range
+// and every disk in the cell it claims (a file edited by hand must not send the engine out of bounds).
+void Engine::check_restored_state() const {
+  const long N = cfg_.N;
+  auto bad = [](const std::string& what) { throw InputError("checkpoint: the engine state is inconsistent: " + what); };
+  for (int v : members_)
+    if (v < -1 || v >= N) bad(fmt::format("a cell holds disk {} (allowed: 0 to {})", v, N - 1));
+  long members = 0;
+  for (int v : members_) members += v >= 0;
+  if (members != N) bad(fmt::format("the cells hold {} disks, not N = {}", members, N));
+  for (long i = 0; i < N; ++i) {
+    const Disk& d = d_[i];
+    if (cx_of(d) >= ncx_ || cy_of(d) >= ncy_ || d.type() > kCellY)
+      bad(fmt::format("disk {} has cell ({}, {}) or event type {} out of range", i, cx_of(d), cy_of(d), d.type()));
+    if (d.type() == kCollision && (d.partner < 0 || d.partner >= N))
+      bad(fmt::format("disk {} waits for partner {} (allowed: 0 to {})", i, d.partner, N - 1));
+    const int* m = cell(cell_index(cx_of(d), cy_of(d)));
+    if (std::find(m, m + stride_, static_cast<int>(i)) == m + stride_)
+      bad(fmt::format("disk {} is not in the cell it claims", i));
+    for (double v : {d.x, d.y, d.vx, d.vy})
+      if (!std::isfinite(v)) bad(fmt::format("disk {} has a non-finite position or velocity", i));
+  }
+}
+
 std::vector<double> Engine::state() const {
   SaveArchive a;
   const_cast<Engine*>(this)->serialize(a);  // the save archive only reads the fields
@@ -136,6 +160,7 @@ void Engine::restore(const std::vector<double>& state) {
   serialize(a);
   if (a.pos != state.size())
     throw InputError("checkpoint: state vector is longer than this engine's state");
+  check_restored_state();
   // The calendar holds no information beyond the pending event times: rebuild it.
   calendar_.reset(static_cast<int>(cfg_.N), now_,
                   EventCalendar::kPerBucket * mean_free_time_ / (3.0 * cfg_.N));
