@@ -41,7 +41,8 @@ std::function<int()> add_closures(CLI::App& app) {
   auto layer = std::make_shared<double>(2.0);
   cmd->add_flag("--json", *json, "Print the list as JSON on stdout");
   cmd->add_option("--against", *against, "Rank the closures by their bulk chi^2/dof against these runs");
-  cmd->add_option("--wall-layer", *layer, "With --against: diameters next to each wall left out (default 2)");
+  cmd->add_option("--wall-layer", *layer, "With --against: diameters next to each wall left out (default 2)")
+      ->check(CLI::Range(0.0, 1e9));
   cmd->footer("Examples:\n  granflux closures\n  granflux closures --against fig2_run.h5");
   return [cmd, json, against, layer]() -> int {
     if (!cmd->parsed()) return -1;

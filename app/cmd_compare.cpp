@@ -6,6 +6,7 @@
 #include "app/commands.hpp"
 #include "app/plot_script.hpp"
 #include "core/error.hpp"
+#include "core/output_file.hpp"
 #include "coupling/compare.hpp"
 
 namespace granflux::app {
@@ -38,6 +39,9 @@ int run_compare(const CompareArgs& a) {
   std::vector<std::string> names = a.closures;
   if (names.empty()) names.push_back(run.scene.closure.name);
   const std::string out = a.output.empty() ? default_output(a.run, "_compare.h5") : a.output;
+  const OutputGuard guard(out, {a.run});
+  std::unique_ptr<OutputGuard> png_guard;
+  if (!a.png.empty()) png_guard = std::make_unique<OutputGuard>(a.png, std::vector<std::string>{a.run, out}, "--png");
   std::vector<Comparison> all;
   nlohmann::json j = nlohmann::json::array();
   for (const auto& name : names) {
@@ -65,7 +69,8 @@ std::function<int()> add_compare(CLI::App& app) {
   cmd->add_option("RUN", args->run, "Result file of `granflux simulate` with measured profiles")->required();
   cmd->add_option("--closure", args->closures, "Closure(s) to compare (default: the scene's); repeatable");
   cmd->add_option("--set", args->sets, "Override closure.*, solver.* or boundary.* (KEY=VALUE, repeatable)");
-  cmd->add_option("--wall-layer", args->wall_layer, "Diameters next to each wall left out of the bulk (default 2)");
+  cmd->add_option("--wall-layer", args->wall_layer, "Diameters next to each wall left out of the bulk (default 2)")
+      ->check(CLI::Range(0.0, 1e9));
   cmd->add_option("-o,--output", args->output, "HDF5 output (default: <run name>_compare.h5)");
   cmd->add_option("--png", args->png, "Also draw theory, measurement and residuals to this PNG");
   cmd->add_flag("--json", args->json, "Print the summary as JSON on stdout");

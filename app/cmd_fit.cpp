@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "app/commands.hpp"
+#include "core/output_file.hpp"
 #include "coupling/transport_fit.hpp"
 
 namespace granflux::app {
@@ -36,8 +37,9 @@ void print_fit(const RunFit& r) {
 }
 
 int run_fit(const FitArgs& a) {
-  const RunFit r = fit_run(load_run(a.run), a.groups);
   const std::string out = a.output.empty() ? default_output(a.run, "_fit.h5") : a.output;
+  const OutputGuard guard(out, {a.run});
+  const RunFit r = fit_run(load_run(a.run), a.groups);
   r.save(out);
   if (a.json) print_record(r.record(), true);
   else print_fit(r);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "app/commands.hpp"
+#include "core/output_file.hpp"
 #include "coupling/bc_optimise.hpp"
 
 namespace granflux::app {
@@ -17,10 +18,11 @@ struct BcArgs {
 };
 
 int run_optimise_bc(const BcArgs& a) {
+  const std::string out = a.output.empty() ? default_output(a.run, "_bc.h5") : a.output;
+  const OutputGuard guard(out, {a.run});
   const RunData run = load_run(a.run, a.sets);
   const BcFit fit = optimise_bc(run.scene, observed_from(run.profiles), parse_choice<BoundaryFamily>(a.family, "--family"),
                                 a.bulk, a.per_wall);
-  const std::string out = a.output.empty() ? default_output(a.run, "_bc.h5") : a.output;
   fit.save(out);
   if (!a.json)
     fmt::print("boundary family {} fitted to {} (bulk {:.2g} of the box, {} points):\n", fit.family, a.run, a.bulk,

@@ -8,6 +8,7 @@
 
 #include "app/commands.hpp"
 #include "app/interrupt.hpp"
+#include "core/output_file.hpp"
 #include "coupling/simulation_run.hpp"
 
 namespace granflux::app {
@@ -51,6 +52,7 @@ class ProgressLine {
 int run_simulate(const SimulateArgs& a) {
   const Scene scene = load_scene(a.scene, a.sets);
   const std::string out = a.output.empty() ? default_output(a.scene, "_run.h5") : a.output;
+  const OutputGuard guard(out, {a.scene});  // checked before the run, not when it ends
   SimulationRun run(scene, a.check);
   if (!a.resume.empty()) run.resume(a.resume);
   run.set_checkpoint_path(out + ".checkpoint");

@@ -4,6 +4,7 @@
 #include "app/commands.hpp"
 #include "continuum/steady_solution.hpp"
 #include "core/error.hpp"
+#include "core/output_file.hpp"
 
 namespace granflux::app {
 
@@ -70,6 +71,7 @@ int run_solve(const SolveArgs& a) {
   if (!a.tol.empty()) o.push_back("solver.tol=" + a.tol);
   const Scene scene = load_scene(a.scene, o);
   const std::string out = a.output.empty() ? default_output(a.scene, ".h5") : a.output;
+  const OutputGuard guard(out, {a.scene});
   if (!a.scan.empty()) return run_scan(scene, a, out);
   const SteadySolution s = SteadySolution::solve(scene);
   s.save(out);

@@ -9,6 +9,7 @@
 #include "app/interrupt.hpp"
 #include "app/sweep_ranks.hpp"
 #include "core/error.hpp"
+#include "core/output_file.hpp"
 #include "core/scene.hpp"
 
 namespace granflux::app {
@@ -46,15 +47,11 @@ void print_table(const SweepSpec& spec, const SweepTable& t, bool json) {
 int run_sweep(const SweepArgs& a) {
   SweepSpec spec = load_sweep(a.sweep);
   if (a.threads >= 0) spec.threads = a.threads;
-  for (const auto& p : spec.points) {  // every point must be a valid scene before anything runs
-    try {
-      load_scene(spec.scene_path, p.sets());
-    } catch (const InputError& e) {
-      throw InputError(fmt::format("sweep point {} ({}): {}", p.index, p.label(), e.what()));
-    }
-  }
+  check_points(spec);  // every point must be a valid scene before anything runs
   install_interrupt_handlers();
   SweepRanks ranks;
+  std::unique_ptr<OutputGuard> guard;  // one sweep at a time per output; the other ranks work for rank 0
+  if (ranks.is_root()) guard = std::make_unique<OutputGuard>(spec.output, std::vector<std::string>{spec.path, spec.scene_path}, "sweep.output");
   auto runner = [&](const SweepPoint& p, const std::string& dir) {
     return run_sweep_point(spec, p, dir, &interrupt_signal());
   };
@@ -88,7 +85,8 @@ std::function<int()> add_sweep(CLI::App& app) {
   auto args = std::make_shared<SweepArgs>();
   auto* cmd = app.add_subcommand("sweep", "Run a grid or list of scenes (simulation and/or theory), resumable");
   cmd->add_option("SWEEP", args->sweep, "Sweep file (TOML: [sweep] scene, run; [grid] or [[points]])")->required();
-  cmd->add_option("--threads", args->threads, "Worker threads (default: sweep.threads, 0 = all cores)");
+  cmd->add_option("--threads", args->threads, "Worker threads (default: sweep.threads, 0 = all cores)")
+      ->check(CLI::Range(0, 1024));
   cmd->add_flag("--json", args->json, "Print the gathered summary as JSON on stdout");
   cmd->footer("Examples:\n  granflux sweep alpha_sweep.toml --threads 2\n  mpirun -n 4 granflux sweep alpha_sweep.toml");
   return [cmd, args]() -> int { return cmd->parsed() ? run_sweep(*args) : -1; };

@@ -298,6 +298,36 @@ Scene parse_scene(const std::string& text, const std::string& origin, const std:
   return s;
 }
 
+std::string dynamics_difference(const Scene& a, const Scene& b) {
+  const std::pair<const char*, bool> same[] = {
+      {"system.N", a.N == b.N},
+      {"system.Lx", a.Lx == b.Lx},
+      {"system.Ly", a.Ly == b.Ly},
+      {"system.alpha", a.alpha == b.alpha},
+      {"walls.left.kind", a.left.kind == b.left.kind},
+      {"walls.left.v_drive", a.v_left() == b.v_left()},
+      {"walls.left.T", a.left.temperature == b.left.temperature},
+      {"walls.right.kind", a.right.kind == b.right.kind},
+      {"walls.right.v_drive", a.v_right() == b.v_right()},
+      {"walls.right.T", a.right.temperature == b.right.temperature},
+      {"simulation.seed", a.simulation.seed == b.simulation.seed},
+      {"simulation.temperature", a.simulation.temperature == b.simulation.temperature},
+      {"simulation.tc", a.simulation.tc == b.simulation.tc},
+      {"simulation.sample_interval", a.simulation.sample_interval == b.simulation.sample_interval},
+      {"measure", a.measure.enabled == b.measure.enabled},
+      {"measure.observers", a.measure.observers == b.measure.observers},
+      {"measure.stripe_width", a.measure.stripe_width == b.measure.stripe_width},
+      {"measure.warmup", a.measure.warmup_auto == b.measure.warmup_auto && a.measure.warmup == b.measure.warmup},
+      {"measure.target", a.measure.target == b.measure.target},
+      {"measure.histogram_stripes", a.measure.histogram_stripes == b.measure.histogram_stripes},
+      {"measure.histogram_bins", a.measure.histogram_bins == b.measure.histogram_bins},
+      {"measure.histogram_vmax", a.measure.histogram_vmax == b.measure.histogram_vmax},
+  };
+  for (const auto& [key, equal] : same)
+    if (!equal) return key;
+  return "";
+}
+
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(fmt::format("scene: cannot open file '{}'", path));

@@ -109,6 +109,10 @@ struct Scene {
 inline constexpr size_t kMaxSceneBytes = 60000;
 inline constexpr const char* kOverrideMarker = "\n# --set overrides applied on top of the file:\n";
 
+// The first key (dotted, e.g. "system.alpha") in which two scenes simulate different dynamics or
+// measure differently, or "" when a run of one continues as a run of the other (budgets may differ).
+std::string dynamics_difference(const Scene& a, const Scene& b);
+
 // Reads and validates a scene. Throws InputError with one line naming key, value and allowed range.
 Scene load_scene(const std::string& path,
                  const std::vector<std::string>& overrides = {});

@@ -4,6 +4,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+
 
 namespace granflux {
 
@@ -22,6 +26,10 @@ Comparison compare_run(const Scene& scene, const Observed& obs, double wall_laye
   c.theory = theory_on_stripes(sol, obs.grid);
   for (int k = 0; k < obs.grid.size(); ++k) c.x.push_back(obs.grid.centre(k));
   c.bulk = bulk_stripes(obs.grid, scene.Lx, wall_layer);
+  if (!(wall_layer >= 0) || std::find(c.bulk.begin(), c.bulk.end(), true) == c.bulk.end())
+    throw InputError(fmt::format("--wall-layer {}: no stripe of the box (Lx = {:.4g}) is left in the bulk (allowed: 0 "
+                                 "to {:.4g})",
+                                 wall_layer, scene.Lx, scene.Lx / 2 - obs.grid.width()));
   double chi_all = 0, chi_bulk = 0;
   int n_all = 0, n_bulk = 0;
   auto add = [&](const char* name, const std::vector<double>& m, const std::vector<double>& e,

@@ -137,11 +137,23 @@ RunData load_run(const std::string& path, const std::vector<std::string>& extra)
   if (!r.scene.measure.enabled)
     throw InputError(fmt::format("{}: its scene has no [measure] table, so the stored blocks cannot be read", path));
   r.measurement = std::make_shared<Measurement>(measurement_config(r.scene));
-  r.measurement->restore(f.read(run_paths::kMeasureState));
+  const std::vector<double> state = f.read(run_paths::kMeasureState);
+  for (double v : state)
+    if (!std::isfinite(v))
+      throw InputError(fmt::format("{}: {} holds a non-finite value (the stored blocks are damaged)", path,
+                                   run_paths::kMeasureState));
+  r.measurement->restore(state);
   if (r.measurement->blocks().blocks() < 2)
     throw InputError(fmt::format("{}: only {} measurement block(s); the run is too short for error bars", path,
                                  r.measurement->blocks().blocks()));
   r.profiles = analyse_measurement(*r.measurement, {symmetric_driving(r.scene), false, true});
+  for (const auto* group : {&r.profiles.profiles, &r.profiles.globals})
+    for (const MeasuredValue& v : *group)
+      for (size_t k = 0; k < v.v.size(); ++k)
+        if (!std::isfinite(v.v[k].value) || !std::isfinite(v.v[k].error))
+          throw InputError(fmt::format("{}: the measured {} is not finite at entry {} (the stored blocks are "
+                                       "damaged)",
+                                       path, v.name, k));
   return r;
 }
 

@@ -71,6 +71,11 @@ const Measurement* SimulationRun::measurement() const { return mc_ ? mc_->m.get(
 
 void SimulationRun::resume(const std::string& path) {
   const H5File in(path, H5File::Mode::Read);
+  const std::string differs = dynamics_difference(read_scene(in, path), scene_);
+  if (!differs.empty())
+    throw InputError(fmt::format("--resume {}: the checkpoint's scene differs in '{}' (only the budget, "
+                                 "simulation.collisions and simulation.time, may change on a resume)",
+                                 path, differs));
   const Checkpoint c = read_checkpoint(in, path);
   engine_->restore(c.engine_state);
   for (auto& o : observers_) o->restore(in, path);

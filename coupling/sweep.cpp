@@ -11,6 +11,7 @@
 #include <toml++/toml.h>
 
 #include "core/error.hpp"
+#include "core/scene.hpp"
 #include "core/toml_table.hpp"
 
 namespace granflux {
@@ -121,9 +122,32 @@ SweepSpec load_sweep(const std::string& path) {
   return s;
 }
 
+void check_points(SweepSpec& spec) {
+  for (auto& p : spec.points) {
+    std::string echo;
+    try {
+      echo = load_scene(spec.scene_path, p.sets()).echo();
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("sweep point {} ({}): {}", p.index, p.label(), e.what()));
+    }
+    echo += fmt::format("\n# run: simulate {} solve {}\n", spec.simulate, spec.solve);
+    uint64_t h = 1469598103934665603ULL;  // FNV-1a: stable across builds and platforms
+    for (unsigned char c : echo) h = (h ^ c) * 1099511628211ULL;
+    p.fingerprint = fmt::format("{:016x}", h);
+  }
+}
+
 std::string point_dir(const SweepSpec& s, int index) { return (fs::path(s.workdir) / fmt::format("point_{:05d}", index)).string(); }
 
-bool point_done(const SweepSpec& s, int index) { return fs::exists(fs::path(point_dir(s, index)) / "done"); }
+bool point_done(const SweepSpec& s, int index) {
+  std::ifstream in(fs::path(point_dir(s, index)) / "done");
+  if (!in) return false;
+  const std::string& want = s.points.at(static_cast<size_t>(index)).fingerprint;
+  if (want.empty()) return true;
+  for (std::string line; std::getline(in, line);)
+    if (line == "# fingerprint " + want) return true;
+  return false;  // finished for another scene: stale
+}
 
 void run_point(const SweepSpec& s, const SweepPoint& p, const PointRunner& run) {
   const std::string dir = point_dir(s, p.index);
@@ -133,6 +157,7 @@ void run_point(const SweepSpec& s, const SweepPoint& p, const PointRunner& run) 
   {
     std::ofstream out(tmp);
     out << "# " << p.label() << "\n";
+    if (!p.fingerprint.empty()) out << "# fingerprint " << p.fingerprint << "\n";
     out.precision(17);
     for (const auto& [k, v] : sum) out << k << " " << v << "\n";
   }

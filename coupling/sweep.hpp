@@ -17,6 +17,7 @@ namespace granflux {
 
 struct SweepPoint {
   int index = 0;
+  std::string fingerprint;  // of the point's effective scene and what is run (set by check_points)
   std::vector<std::pair<std::string, std::string>> overrides;  // KEY, VALUE (TOML)
   std::string label() const;                                   // "system.alpha=0.9 simulation.seed=2"
   std::vector<std::string> sets() const;                       // KEY=VALUE
@@ -33,6 +34,9 @@ struct SweepSpec {
 
 // Throws InputError naming the key for a malformed sweep file.
 SweepSpec load_sweep(const std::string& path);
+// Reads every point's scene (InputError naming the point when one is not valid) and fingerprints it:
+// a finished point whose scene has changed since (an edited base scene or grid) counts as not done.
+void check_points(SweepSpec& spec);
 
 // Per point: its numbers (summary) for the gathered table.
 using PointSummary = std::map<std::string, double>;
