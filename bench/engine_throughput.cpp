@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -204,12 +205,26 @@ void simd_pair_test_cost(long N, int rounds) {
               [](Engine& e, bool on) { e.set_simd_pair_test(on); });
 }
 
+// A stop flag attached but never raised: the event loop reads it where the epoch moves (every 4 N
+// events), so this should cost nothing measurable.
+void stop_flag_cost(long N, int rounds) {
+  static const std::atomic<int> never{0};
+  switch_cost("stop flag read every 4 N events", N, rounds,
+              [](Engine& e, bool on) { e.set_stop_flag(on ? &never : nullptr, 3.0); });
+}
+
 int main(int argc, char** argv) {
   const bool large = argc > 1 && std::strcmp(argv[1], "--large") == 0;
-  if (argc > 1 && !large) {
-    std::fprintf(stderr, "bench_engine_throughput: unknown argument '%s' (allowed: --large)\n",
+  const bool stop_only = argc > 1 && std::strcmp(argv[1], "--stop-flag") == 0;
+  if (argc > 1 && !large && !stop_only) {
+    std::fprintf(stderr, "bench_engine_throughput: unknown argument '%s' (allowed: --large, --stop-flag)\n",
                  argv[1]);
     return 2;
+  }
+  if (stop_only) {
+    fmt::print("a stop flag attached against none, sawtooth, median of 15 interleaved rounds:\n");
+    for (long N : {256L, 4096L, 65536L}) stop_flag_cost(N, 15);
+    return 0;
   }
   // The probe before and after the table brackets what the host left this process meanwhile.
   const auto probe = [](const char* when) {

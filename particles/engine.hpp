@@ -153,7 +153,7 @@ class Engine {
   // before time t. A pair meeting at t is then left to j: at that event j predicts afresh from
   // all its neighbours, so the pair is found again if it still meets.
   bool changes_course_before(int j, double t) const {  // without branches: it is random
-    return leave_to_partner_ & (d_[j].ev_t < t) & (d_[j].type() < kCellX);
+    return (int{leave_to_partner_} & int{d_[j].ev_t < t} & int{d_[j].type() < kCellX}) != 0;  // branch-free
   }
   bool leave_to_partner_ = true;
   void commit_event(int i, double t_boundary, uint8_t boundary_type, double t_coll, int partner);

@@ -15,7 +15,7 @@ class StripeGrid {
   // Periodic grids wrap intervals that leave the box; otherwise indices are clamped (round-off
   // only).
   StripeGrid(double Lx, int n, bool periodic)
-      : Lx_(Lx), x0_(-Lx / 2), w_(Lx / n), n_(n), periodic_(periodic) {}
+      : x0_(-Lx / 2), w_(Lx / n), n_(n), periodic_(periodic) {}
 
   int size() const { return n_; }
   double width() const { return w_; }
@@ -54,7 +54,7 @@ class StripeGrid {
     }
     return static_cast<int>(std::clamp<long>(k, 0, n_ - 1));
   }
-  double Lx_ = 1, x0_ = -0.5, w_ = 1;
+  double x0_ = -0.5, w_ = 1;
   int n_ = 1;
   bool periodic_ = false;
 };
