@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include "app/commands.hpp"
-#include "core/error.hpp"
 #include "coupling/drive_design.hpp"
 
 namespace granflux::app {
@@ -17,18 +16,7 @@ struct DesignArgs {
 };
 
 int run_design(const DesignArgs& a) {
-  const Scene scene = load_scene(a.scene, a.sets);
-  const auto eq = a.target.find('=');
-  if (eq == std::string::npos) throw InputError(fmt::format("--target '{}': expected T0=VALUE or P=VALUE", a.target));
-  double value = 0;
-  try {
-    size_t used = 0;
-    value = std::stod(a.target.substr(eq + 1), &used);
-    if (used != a.target.size() - eq - 1) throw std::invalid_argument("trailing");
-  } catch (const std::exception&) {
-    throw InputError(fmt::format("--target '{}': '{}' is not a number", a.target, a.target.substr(eq + 1)));
-  }
-  const DriveDesign d = design_drive(scene, a.target.substr(0, eq), value);
+  const DriveDesign d = design_drive(load_scene(a.scene, a.sets), a.target);
   if (a.json) {
     print_record(d.record(), true);
   } else {

@@ -17,23 +17,8 @@ struct SolveArgs {
   bool json = false;
 };
 
-// --scan KEY=START:STOP:COUNT
-std::pair<std::string, std::vector<double>> parse_scan(const std::string& spec) {
-  auto eq = spec.find('=');
-  std::vector<double> v;
-  double a = 0, b = 0;
-  int n = 0;
-  char c1 = 0, c2 = 0;
-  if (eq == std::string::npos ||
-      std::sscanf(spec.c_str() + eq + 1, "%lf%c%lf%c%d", &a, &c1, &b, &c2, &n) != 5 || c1 != ':' || c2 != ':' ||
-      n < 1 || n > 100000)
-    throw InputError(fmt::format("--scan '{}': expected KEY=START:STOP:COUNT with COUNT in [1, 100000]", spec));
-  for (int i = 0; i < n; ++i) v.push_back(n == 1 ? a : a + (b - a) * i / (n - 1));
-  return {spec.substr(0, eq), v};
-}
-
 int run_scan(const Scene& scene, const SolveArgs& a, const std::string& out) {
-  auto [key, values] = parse_scan(a.scan);
+  auto [key, values] = parse_scan_spec(a.scan);
   const ParameterScan scan = scan_parameter(scene, key, values, [](size_t i, size_t n) {
     fmt::print(stderr, "\rgranflux solve: scan point {}/{}", i, n);
   });

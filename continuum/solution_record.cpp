@@ -2,7 +2,12 @@
 // <group> (attributes) with <group>/profiles (datasets with units).
 #include <fmt/format.h>
 
+#include <cstdio>
+
+#include <cmath>
+
 #include "continuum/pair_correlation.hpp"
+#include "core/error.hpp"
 #include "core/file_header.hpp"
 #include "continuum/steady_solution.hpp"
 
@@ -86,6 +91,19 @@ void SteadySolution::save(const std::string& path) const {
   write_scene_and_program(f, scene_);
   write(f, "/continuum");
   f.commit();
+}
+
+std::pair<std::string, std::vector<double>> parse_scan_spec(const std::string& spec) {
+  const auto eq = spec.find('=');
+  std::vector<double> v;
+  double a = 0, b = 0;
+  int n = 0;
+  char c1 = 0, c2 = 0;
+  if (eq == std::string::npos || std::sscanf(spec.c_str() + eq + 1, "%lf%c%lf%c%d", &a, &c1, &b, &c2, &n) != 5 ||
+      c1 != ':' || c2 != ':' || n < 1 || n > 100000 || !std::isfinite(a) || !std::isfinite(b))
+    throw InputError(fmt::format("--scan '{}': expected KEY=START:STOP:COUNT with COUNT in [1, 100000]", spec));
+  for (int i = 0; i < n; ++i) v.push_back(n == 1 ? a : a + (b - a) * i / (n - 1));
+  return {spec.substr(0, eq), v};
 }
 
 ParameterScan scan_parameter(const Scene& scene, const std::string& key, const std::vector<double>& values,

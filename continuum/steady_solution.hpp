@@ -72,6 +72,8 @@ struct ParameterScan {
   // /scene, /program, /scan (key, total_solver_seconds) and /scan/point_NNNNN (scan_value) per point.
   void save(const std::string& path) const;
 };
+// "KEY=START:STOP:COUNT" (COUNT in [1, 100000]) as the key and its COUNT evenly spaced values.
+std::pair<std::string, std::vector<double>> parse_scan_spec(const std::string& spec);
 ParameterScan scan_parameter(const Scene& scene, const std::string& key, const std::vector<double>& values,
                              const std::function<void(size_t, size_t)>& progress = {});
 

@@ -11,6 +11,20 @@
 
 namespace granflux {
 
+DriveDesign design_drive(const Scene& scene, const std::string& spec) {
+  const auto eq = spec.find('=');
+  if (eq == std::string::npos) throw InputError(fmt::format("--target '{}': expected T0=VALUE or P=VALUE", spec));
+  double value = 0;
+  try {
+    size_t used = 0;
+    value = std::stod(spec.substr(eq + 1), &used);
+    if (used != spec.size() - eq - 1) throw std::invalid_argument("trailing");
+  } catch (const std::exception&) {
+    throw InputError(fmt::format("--target '{}': '{}' is not a number", spec, spec.substr(eq + 1)));
+  }
+  return design_drive(scene, spec.substr(0, eq), value);
+}
+
 DriveDesign design_drive(const Scene& scene, const std::string& quantity, double target) {
   if (quantity != "T0" && quantity != "P")
     throw InputError(fmt::format("--target {}=...: the quantity must be T0 or P", quantity));

@@ -19,5 +19,7 @@ struct DriveDesign {
 };
 
 DriveDesign design_drive(const Scene& scene, const std::string& quantity, double target);
+// target_spec: "T0=VALUE" or "P=VALUE" (as `design --target`).
+DriveDesign design_drive(const Scene& scene, const std::string& target_spec);
 
 }  // namespace granflux

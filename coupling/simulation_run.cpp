@@ -30,6 +30,10 @@ namespace {
 // Ranges that make no sense for a run, refused before anything runs.
 void validate(const Scene& s) {
   if (s.N < 2) throw InputError(fmt::format("scene: key 'system.N' = {} is too small for a simulation (allowed: >= 2)", s.N));
+  if (s.Lx * s.Ly > 1e8)
+    throw InputError(fmt::format("scene: keys 'system.Lx' x 'system.Ly' = {:.3g} is too large an area for the event "
+                                 "engine's cell grid (allowed: at most 1e8 square diameters)",
+                                 s.Lx * s.Ly));
   const SimulationSpec& sim = s.simulation;
   if (sim.time > 0 && sim.sample_interval > sim.time)
     throw InputError(fmt::format("scene: key 'simulation.sample_interval' = {} exceeds simulation.time = {} (allowed: "

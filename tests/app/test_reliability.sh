@@ -64,6 +64,7 @@ kill -TERM $pid; wait $pid
 bad "a scene too large for its file" 2 "bytes" simulate "$T/big.toml" -o "$T/b.h5"
 
 # Ranges that make no sense, and options validated as scene values are.
+bad "a box too large for the cell grid" 2 "system.Ly" simulate "$F" -o "$T/b.h5" --set system.Ly=1e15
 bad "N too small for a collision" 2 "system.N" simulate "$F" -o "$T/b.h5" --set system.N=1
 bad "a sample interval beyond the run" 2 "simulation.sample_interval" simulate "$F" -o "$T/b.h5" --set simulation.sample_interval=1e12 --set simulation.collisions=1000
 bad "a sample interval longer than the time limit" 2 "simulation.sample_interval" simulate "$F" -o "$T/b.h5" --set simulation.time=10 --set simulation.sample_interval=20
