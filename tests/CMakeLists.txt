@@ -13,7 +13,7 @@ granflux_test(test_hard_cases long granflux_continuum continuum/test_hard_cases.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/test_cli.sh $<TARGET_FILE:granflux> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli PROPERTIES LABELS quick)
 add_test(NAME reliability COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/test_reliability.sh $<TARGET_FILE:granflux>
-                                  ${PROJECT_SOURCE_DIR})
+                                  ${PROJECT_SOURCE_DIR} $<IF:$<BOOL:${GRANFLUX_SANITIZE}>,sanitize,plain>)
 set_tests_properties(reliability PROPERTIES LABELS quick)
 granflux_test(test_engine quick granflux_particles particles/test_engine.cpp)
 granflux_test(test_calendar quick granflux_particles particles/test_calendar.cpp)

@@ -85,9 +85,14 @@ pid=$!; sleep 1; kill -INT $pid; t0=$(date +%s); ( sleep 20; kill -9 $pid 2>/dev
 check "SIGINT inside a long sample interval: exit 130 within 10 s" "[ $rc -eq 130 ] && [ \$(( \$(date +%s) - t0 )) -lt 10 ]"
 check "... the file says where it stopped" "$PY -c 'import h5py,sys; s=h5py.File(\"$T/long.h5\")[\"/simulation\"].attrs[\"stopped\"]; s=s.decode() if isinstance(s, bytes) else s; sys.exit(0 if \"within a sample interval\" in s else 1)'"
 
-# Out of memory: a one-line message, not an abort.
-rc=$( (ulimit -v 600000; "$G" simulate "$F" -o "$T/b.h5" --set system.N=30000000 --set system.Ly=3000000 >/dev/null 2>"$T/e"; echo $?) )
-check "out of memory: exit 1 with a message (got $rc)" "[ $rc -eq 1 ] && grep -q 'out of memory' \"$T/e\" && [ \$(wc -l <\"$T/e\") -eq 1 ]"
+# Out of memory: a one-line message, not an abort (AddressSanitizer needs more address space than the
+# limit leaves, so the sanitizer build skips it).
+if [ "${3:-plain}" != sanitize ]; then
+  rc=$( (ulimit -v 600000; "$G" simulate "$F" -o "$T/b.h5" --set system.N=30000000 --set system.Ly=3000000 >/dev/null 2>"$T/e"; echo $?) )
+  check "out of memory: exit 1 with a message (got $rc)" "[ $rc -eq 1 ] && grep -q 'out of memory' \"$T/e\" && [ \$(wc -l <\"$T/e\") -eq 1 ]"
+else
+  echo "skip: out of memory under a memory limit (AddressSanitizer build)"
+fi
 
 # Sweeps: points with different keys, and points whose scene changed are run again.
 cp "$F" "$T/base.toml"
