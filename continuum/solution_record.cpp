@@ -13,6 +13,34 @@
 
 namespace granflux {
 
+namespace {
+struct DiagnosticRow {
+  const char* name;
+  double Diagnostics::*value;
+  const char* units;
+  const char* label;
+  bool in_json;
+};
+constexpr DiagnosticRow kDiagnosticRows[] = {
+    {"T_center", &Diagnostics::T_center, "m v0^2", "T at the centre", true},
+    {"T_wall_left", &Diagnostics::T_wall_left, "m v0^2", "T at the left wall", true},
+    {"T_wall_right", &Diagnostics::T_wall_right, "m v0^2", "T at the right wall", true},
+    {"n_center", &Diagnostics::n_center, "a^-2", "n at the centre", true},
+    {"n_wall_left", &Diagnostics::n_wall_left, "a^-2", "n at the left wall", true},
+    {"n_wall_right", &Diagnostics::n_wall_right, "a^-2", "n at the right wall", true},
+    {"n_min", &Diagnostics::n_min, "a^-2", "n minimum", true},
+    {"n_max", &Diagnostics::n_max, "a^-2", "n maximum", true},
+    {"phi_max", &Diagnostics::phi_max, "1", "phi maximum", false},
+    {"T0_mean", &Diagnostics::T0_mean, "m v0^2", "T0 of the solution (density-weighted)", true},
+    {"T0_paper_eq1", &Diagnostics::T0_paper_eq1, "m v0^2", "T0 of the paper's Eq. (1) (0: undriven)", true},
+    {"T0_homogeneous", &Diagnostics::T0_homogeneous, "m v0^2", "T0 homogeneous estimate (0: undriven)", true},
+    {"q_left", &Diagnostics::q_left, "m v0^3 / a", "q_x at the left wall", true},
+    {"q_right", &Diagnostics::q_right, "m v0^3 / a", "q_x at the right wall", true},
+    {"integral_zeta", &Diagnostics::integral_zeta, "m v0^3 / a^2", "integral of zeta dx", true},
+    {"conservation_residual", &Diagnostics::conservation_residual, "1", "q(x_R) - q(x_L) - int zeta (relative)", true},
+};
+}  // namespace
+
 ResultRecord SteadySolution::summary() const {
   ResultRecord r;
   const SolveReport& rep = report_;
@@ -34,22 +62,7 @@ ResultRecord SteadySolution::summary() const {
     return r;
   }
   r.add("pressure", rep.pressure, "m v0^2 / a^2", "pressure P");
-  r.add("T_center", d.T_center, "m v0^2", "T at the centre");
-  r.add("T_wall_left", d.T_wall_left, "m v0^2", "T at the left wall");
-  r.add("T_wall_right", d.T_wall_right, "m v0^2", "T at the right wall");
-  r.add("n_center", d.n_center, "a^-2", "n at the centre");
-  r.add("n_wall_left", d.n_wall_left, "a^-2", "n at the left wall");
-  r.add("n_wall_right", d.n_wall_right, "a^-2", "n at the right wall");
-  r.add("n_min", d.n_min, "a^-2", "n minimum");
-  r.add("n_max", d.n_max, "a^-2", "n maximum");
-  r.add("phi_max", d.phi_max, "1", "phi maximum").in_json = false;
-  r.add("T0_mean", d.T0_mean, "m v0^2", "T0 of the solution (density-weighted)");
-  r.add("T0_paper_eq1", d.T0_paper_eq1, "m v0^2", "T0 of the paper's Eq. (1) (0: undriven)");
-  r.add("T0_homogeneous", d.T0_homogeneous, "m v0^2", "T0 homogeneous estimate (0: undriven)");
-  r.add("q_left", d.q_left, "m v0^3 / a", "q_x at the left wall");
-  r.add("q_right", d.q_right, "m v0^3 / a", "q_x at the right wall");
-  r.add("integral_zeta", d.integral_zeta, "m v0^3 / a^2", "integral of zeta dx");
-  r.add("conservation_residual", d.conservation_residual, "1", "q(x_R) - q(x_L) - int zeta (relative)");
+  for (const auto& row : kDiagnosticRows) r.add(row.name, d.*row.value, row.units, row.label).in_json = row.in_json;
   r.add("error_estimate", rep.error_estimate.max(), "1", "error estimate (relative)");
   const std::pair<const char*, double> parts[] = {{"T", rep.error_estimate.T},
                                                   {"n", rep.error_estimate.n},
