@@ -16,7 +16,7 @@ namespace granflux::app {
 namespace {
 
 struct SimulateArgs {
-  std::string scene, output, resume;
+  std::string scene, output, resume, snapshots;
   std::vector<std::string> sets;
   bool json = false, check = false;
 };
@@ -50,9 +50,15 @@ class ProgressLine {
 };
 
 int run_simulate(const SimulateArgs& a) {
-  const Scene scene = load_scene(a.scene, a.sets);
+  std::vector<std::string> sets = a.sets;
+  if (!a.snapshots.empty()) sets.push_back("simulation.snapshot_file=\"" + a.snapshots + "\"");
+  const Scene scene = load_scene(a.scene, sets);
   const std::string out = a.output.empty() ? default_output(a.scene, "_run.h5") : a.output;
   const OutputGuard guard(out, {a.scene});  // checked before the run, not when it ends
+  std::unique_ptr<OutputGuard> snapshot_guard;
+  if (!scene.simulation.snapshot_file.empty())
+    snapshot_guard = std::make_unique<OutputGuard>(scene.simulation.snapshot_file,
+                                                   std::vector<std::string>{a.scene, out}, "simulation.snapshot_file");
   SimulationRun run(scene, a.check);
   if (!a.resume.empty()) run.resume(a.resume);
   run.set_checkpoint_path(out + ".checkpoint");
@@ -88,6 +94,8 @@ std::function<int()> add_simulate(CLI::App& app) {
   cmd->add_option("--set", args->sets, "Override a scene value, KEY=VALUE with a dotted key (repeatable)");
   cmd->add_flag("--check", args->check, "Check overlaps after every collision and the energy bookkeeping");
   cmd->add_option("--resume", args->resume, "Continue the run saved in this file (its /checkpoint group)");
+  cmd->add_option("--snapshots", args->snapshots,
+                  "Write the snapshots (simulation.snapshot_every) into this H5MD file, not the run file");
   cmd->add_flag("--json", args->json, "Print the summary as one JSON object on stdout");
   cmd->footer("Examples:\n  granflux simulate examples/fig2.toml -o fig2_run.h5\n"
               "  granflux simulate examples/fig2.toml -o fig2_run.h5 --resume fig2_run.h5.checkpoint "

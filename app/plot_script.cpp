@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 
@@ -14,6 +15,18 @@
 extern char** environ;
 
 namespace granflux::app {
+
+bool program_on_path(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  std::string dirs = path ? path : "/usr/bin:/bin";
+  for (size_t start = 0, end; start <= dirs.size(); start = end + 1) {
+    end = dirs.find(':', start);
+    if (end == std::string::npos) end = dirs.size();
+    const std::filesystem::path p = std::filesystem::path(dirs.substr(start, end - start)) / name;
+    if (access(p.c_str(), X_OK) == 0) return true;
+  }
+  return false;
+}
 
 void run_plot_script(const std::string& script, const std::vector<std::string>& args) {
   namespace fs = std::filesystem;

@@ -235,4 +235,89 @@ double H5File::read_attr_double(const std::string& object, const std::string& na
   return v;
 }
 
+void H5File::write_array(const std::string& path, const std::vector<double>& data, const std::vector<size_t>& shape,
+                         const std::string& units) {
+  size_t count = 1;
+  for (size_t d : shape) count *= d;
+  if (count != data.size())
+    throw ComputeError(fmt::format("HDF5 '{}': {} values do not fill the shape of '{}'", path_, data.size(), path));
+  for (double v : data)
+    if (!std::isfinite(v))
+      throw ComputeError(fmt::format("refusing to write non-finite value to '{}' in '{}'", path, path_));
+  const auto slash = path.rfind('/');
+  if (slash != std::string::npos && slash > 0) group(path.substr(0, slash));
+  const std::vector<hsize_t> dims(shape.begin(), shape.end());
+  const hid_t space = H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr);
+  const hid_t ds = H5Dcreate2(id_, path.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  H5Sclose(space);
+  if (ds < 0) throw ComputeError(fmt::format("HDF5 '{}': cannot create dataset '{}'", path_, path));
+  const herr_t wrote = data.empty() ? 0 : H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data());
+  check(std::min(wrote, H5Dclose(ds)), fmt::format("dataset '{}'", path));
+  if (!units.empty()) attr(path, "units", units);
+}
+
+void H5File::write_integers(const std::string& path, const std::vector<long>& data) {
+  const auto slash = path.rfind('/');
+  if (slash != std::string::npos && slash > 0) group(path.substr(0, slash));
+  const hsize_t n = data.size();
+  const hid_t space = H5Screate_simple(1, &n, nullptr);
+  const hid_t ds = H5Dcreate2(id_, path.c_str(), H5T_STD_I64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  H5Sclose(space);
+  if (ds < 0) throw ComputeError(fmt::format("HDF5 '{}': cannot create dataset '{}'", path_, path));
+  const herr_t wrote = data.empty() ? 0 : H5Dwrite(ds, H5T_NATIVE_LONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data());
+  check(std::min(wrote, H5Dclose(ds)), fmt::format("dataset '{}'", path));
+}
+
+void H5File::attr(const std::string& object, const std::string& name, const std::vector<long>& values) {
+  const hsize_t n = values.size();
+  const hid_t space = H5Screate_simple(1, &n, nullptr);
+  const hid_t a = H5Acreate_by_name(id_, object.c_str(), name.c_str(), H5T_STD_I64LE, space, H5P_DEFAULT, H5P_DEFAULT,
+                                    H5P_DEFAULT);
+  H5Sclose(space);
+  if (a < 0) throw ComputeError(fmt::format("HDF5 '{}': cannot write attribute '{}' on '{}'", path_, name, object));
+  const herr_t wrote = H5Awrite(a, H5T_NATIVE_LONG, values.data());
+  check(std::min(wrote, H5Aclose(a)), fmt::format("attribute '{}' on '{}'", name, object));
+}
+
+void H5File::attr(const std::string& object, const std::string& name, const std::vector<std::string>& values) {
+  size_t width = 1;
+  for (const auto& v : values) width = std::max(width, v.size());
+  std::string packed(width * values.size(), '\0');
+  for (size_t i = 0; i < values.size(); ++i) packed.replace(i * width, values[i].size(), values[i]);
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, width);
+  H5Tset_strpad(type, H5T_STR_NULLPAD);
+  const hsize_t n = values.size();
+  const hid_t space = H5Screate_simple(1, &n, nullptr);
+  const hid_t a = H5Acreate_by_name(id_, object.c_str(), name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  H5Sclose(space);
+  if (a < 0) {
+    H5Tclose(type);
+    throw ComputeError(fmt::format("HDF5 '{}': cannot write attribute '{}' on '{}'", path_, name, object));
+  }
+  const herr_t wrote = H5Awrite(a, type, packed.data());
+  H5Tclose(type);
+  check(std::min(wrote, H5Aclose(a)), fmt::format("attribute '{}' on '{}'", name, object));
+}
+
+std::vector<size_t> H5File::shape(const std::string& path) const {
+  if (!exists(path)) throw InputError(fmt::format("HDF5 '{}': dataset '{}' not found", path_, path));
+  const hid_t obj = H5Oopen(id_, path.c_str(), H5P_DEFAULT);
+  const bool dataset = obj >= 0 && H5Iget_type(obj) == H5I_DATASET;
+  if (obj >= 0) H5Oclose(obj);
+  if (!dataset) throw InputError(fmt::format("HDF5 '{}': '{}' is not a dataset", path_, path));
+  const hid_t ds = H5Dopen2(id_, path.c_str(), H5P_DEFAULT), type = H5Dget_type(ds), space = H5Dget_space(ds);
+  const bool numeric = H5Tget_class(type) == H5T_FLOAT || H5Tget_class(type) == H5T_INTEGER;
+  const int rank = H5Sget_simple_extent_ndims(space);
+  std::vector<hsize_t> dims(static_cast<size_t>(std::max(rank, 0)));
+  if (rank > 0) H5Sget_simple_extent_dims(space, dims.data(), nullptr);
+  H5Tclose(type), H5Sclose(space), H5Dclose(ds);
+  if (!numeric || rank < 0) throw InputError(fmt::format("HDF5 '{}': '{}' is not a dataset of numbers", path_, path));
+  return std::vector<size_t>(dims.begin(), dims.end());
+}
+
+bool H5File::has_attr(const std::string& object, const std::string& name) const {
+  return exists(object) && H5Aexists_by_name(id_, object.c_str(), name.c_str(), H5P_DEFAULT) > 0;
+}
+
 }  // namespace granflux

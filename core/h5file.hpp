@@ -27,11 +27,20 @@ class H5File {
   void attr(const std::string& object, const std::string& name, const std::string& value);
   void attr(const std::string& object, const std::string& name, double value);
   void attr(const std::string& object, const std::string& name, long value);
+  // An N-dimensional dataset (row-major data of the given shape), and array attributes (H5MD).
+  void write_array(const std::string& path, const std::vector<double>& data, const std::vector<size_t>& shape,
+                   const std::string& units = "");
+  void write_integers(const std::string& path, const std::vector<long>& data);
+  void attr(const std::string& object, const std::string& name, const std::vector<long>& values);
+  void attr(const std::string& object, const std::string& name, const std::vector<std::string>& values);
 
   std::vector<double> read(const std::string& path) const;
+  // The shape of a numeric dataset (InputError naming the path when it is not one).
+  std::vector<size_t> shape(const std::string& path) const;
   std::string read_attr_string(const std::string& object, const std::string& name) const;
   double read_attr_double(const std::string& object, const std::string& name) const;
   bool exists(const std::string& path) const;
+  bool has_attr(const std::string& object, const std::string& name) const;
   const std::string& path() const { return path_; }
   // Copies an object (group or dataset, recursively) from another open file.
   void copy_from(const H5File& src, const std::string& from, const std::string& to);

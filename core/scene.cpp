@@ -283,6 +283,10 @@ Scene parse_scene(const std::string& text, const std::string& origin, const std:
   require(s.simulation.sample_interval >= 0.0, "simulation.sample_interval", s.simulation.sample_interval,
           ">= 0 (0 = automatic)");
   s.simulation.check = sim.boolean("check", false);
+  s.simulation.snapshot_every = sim.real("snapshot_every", 0.0);
+  require(s.simulation.snapshot_every >= 0.0, "simulation.snapshot_every", s.simulation.snapshot_every,
+          ">= 0 (time between snapshots; 0 = none)");
+  s.simulation.snapshot_file = sim.string("snapshot_file", "");
   s.simulation.checkpoint_every = sim.integer("checkpoint_every", 100);
   require(s.simulation.checkpoint_every >= 1, "simulation.checkpoint_every",
           static_cast<double>(s.simulation.checkpoint_every), "integer >= 1 (samples between checkpoints)");
@@ -314,6 +318,7 @@ std::string dynamics_difference(const Scene& a, const Scene& b) {
       {"simulation.temperature", a.simulation.temperature == b.simulation.temperature},
       {"simulation.tc", a.simulation.tc == b.simulation.tc},
       {"simulation.sample_interval", a.simulation.sample_interval == b.simulation.sample_interval},
+      {"simulation.snapshot_every", a.simulation.snapshot_every == b.simulation.snapshot_every},
       {"measure", a.measure.enabled == b.measure.enabled},
       {"measure.observers", a.measure.observers == b.measure.observers},
       {"measure.stripe_width", a.measure.stripe_width == b.measure.stripe_width},

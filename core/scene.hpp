@@ -62,6 +62,8 @@ struct SimulationSpec {
   double sample_interval = 0.0; // time between diagnostics samples; 0 = 100 mean free times
   bool check = false;           // invariant checks during the run
   long checkpoint_every = 100;  // samples between checkpoints
+  double snapshot_every = 0.0;  // time between particle snapshots (H5MD); 0 = none
+  std::string snapshot_file;    // where they go; "" = the run file
 };
 
 // What a simulation measures, [measure] (DESIGN.md §3). Absent table: nothing is measured.

@@ -27,6 +27,9 @@ inline constexpr const char* kMeasure = "/checkpoint/measure";
 inline constexpr const char* kMeasureControl = "/checkpoint/measure/control";
 inline constexpr const char* kMeasureState = "/checkpoint/measure/state";
 inline constexpr const char* kDriftHistory = "/checkpoint/measure/drift_history";
+inline constexpr const char* kCheckpointSnapshots = "/checkpoint/snapshots";
+inline constexpr const char* kH5md = "/h5md";  // particle snapshots in the H5MD 1.1 layout
+inline constexpr const char* kParticles = "/particles/all";
 }  // namespace run_paths
 
 // Global diagnostics sampled at every sample boundary.
@@ -74,6 +77,18 @@ std::vector<std::string> requested_profiles(const MeasureSpec& m);
 void write_observables(H5File& f, const MeasuredProfiles& p, const MeasureSpec& spec, const WarmupInfo& w);
 // The measured values as a short text table (globals ± errors, the balance checks).
 std::string measurement_table(const MeasuredProfiles& p, const WarmupInfo& w);
+
+// The snapshots of a run file (or of its simulation.snapshot_file): their times, the number of disks and
+// the box, checked against the H5MD layout (InputError naming the path when it does not hold).
+struct SnapshotSeries {
+  std::string path;
+  std::vector<double> time;
+  size_t disks = 0;
+  double Lx = 0, Ly = 0;
+  std::string left_wall, right_wall;  // wall kinds of the run's scene
+  size_t frame_at(double t) const;    // the snapshot nearest to time t
+};
+SnapshotSeries read_snapshots(const std::string& path);
 
 // A measured run read back: the scene (verbatim text plus its --set overrides), the measurement
 // rebuilt from the stored blocks, and the profiles analysed from them.

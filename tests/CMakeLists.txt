@@ -15,11 +15,15 @@ set_tests_properties(cli PROPERTIES LABELS quick)
 add_test(NAME reliability COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/test_reliability.sh $<TARGET_FILE:granflux>
                                   ${PROJECT_SOURCE_DIR} $<IF:$<BOOL:${GRANFLUX_SANITIZE}>,sanitize,plain>)
 set_tests_properties(reliability PROPERTIES LABELS quick)
+add_test(NAME snapshots COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/test_snapshots.sh $<TARGET_FILE:granflux>
+                                ${PROJECT_SOURCE_DIR})
+set_tests_properties(snapshots PROPERTIES LABELS quick)
 granflux_test(test_engine quick granflux_particles particles/test_engine.cpp)
 granflux_test(test_calendar quick granflux_particles particles/test_calendar.cpp)
 granflux_test(test_measurement quick granflux_particles particles/test_measurement.cpp)
 granflux_test(test_coupling quick granflux_coupling coupling/test_coupling.cpp)
 granflux_test(test_fit_honesty long granflux_coupling coupling/test_fit_honesty.cpp)
+granflux_test(test_snapshots quick granflux_coupling coupling/test_snapshots.cpp)
 if(NOT GRANFLUX_SANITIZE)  # the sanitizer build's libraries need its runtime in every consumer
   add_test(NAME install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/test_install.sh ${CMAKE_BINARY_DIR}
                                 ${PROJECT_SOURCE_DIR})
