@@ -7,7 +7,7 @@
 
 #include "app/commands.hpp"
 #include "app/interrupt.hpp"
-#include "app/sweep_ranks.hpp"
+#include "coupling/sweep_ranks.hpp"
 #include "core/error.hpp"
 #include "core/output_file.hpp"
 #include "core/scene.hpp"

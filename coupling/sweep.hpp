@@ -2,7 +2,7 @@
 // each a set of --set overrides of one base scene, run as simulation and/or theory. Bookkeeping is one
 // directory per point whose `done` file is written last (atomically), so a finished point is never
 // recomputed and an interrupted sweep continues where it stopped. Points run on a thread pool here, or
-// on MPI ranks (app/sweep_mpi.cpp); each point is deterministic, so both give the same bits.
+// on MPI ranks (sweep_ranks.hpp); each point is deterministic, so both give the same bits.
 #pragma once
 #include <atomic>
 #include <functional>

@@ -1,5 +1,5 @@
 // SweepRanks (see sweep_ranks.hpp); without GRANFLUX_MPI it is a single rank.
-#include "app/sweep_ranks.hpp"
+#include "coupling/sweep_ranks.hpp"
 
 #include <cstdlib>
 #include <stdexcept>
@@ -12,7 +12,7 @@
 #include <mpi.h>
 #endif
 
-namespace granflux::app {
+namespace granflux {
 
 SweepRanks::SweepRanks() {
 #ifdef GRANFLUX_MPI
@@ -79,4 +79,4 @@ int SweepRanks::run(const SweepSpec& spec, const PointRunner& runner) {
 #endif
 }
 
-}  // namespace granflux::app
+}  // namespace granflux

@@ -4,7 +4,7 @@
 #pragma once
 #include "coupling/sweep.hpp"
 
-namespace granflux::app {
+namespace granflux {
 
 class SweepRanks {
  public:
@@ -22,4 +22,4 @@ class SweepRanks {
   bool initialised_ = false;
 };
 
-}  // namespace granflux::app
+}  // namespace granflux
