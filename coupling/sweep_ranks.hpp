@@ -19,7 +19,7 @@ class SweepRanks {
 
  private:
   int rank_ = 0, size_ = 1;
-  bool initialised_ = false;
+  [[maybe_unused]] bool initialised_ = false;  // used only when built with MPI
 };
 
 }  // namespace granflux
