@@ -44,7 +44,9 @@ EnergyBalance::EnergyBalance(const Scene& scene, const Closure& closure)
                            family == BoundaryFamily::Measured;
   const Wall* walls[2] = {&scene.left, &scene.right};
   const bool efficiency = family == BoundaryFamily::FluxEfficiency;
-  const double eta[2] = {efficiency ? scene.bc.eta_left : 1.0, efficiency ? scene.bc.eta_right : 1.0};
+  const bool knudsen = family == BoundaryFamily::KnudsenLayer;
+  const double eta[2] = {efficiency || knudsen ? scene.bc.eta_left : 1.0,
+                         efficiency || knudsen ? scene.bc.eta_right : 1.0};
   const double Tw[2] = {scene.bc.T_left, scene.bc.T_right};
   const double jump[2] = {scene.bc.jump_left, scene.bc.jump_right};
   double Tsum = 0.0;
@@ -62,6 +64,7 @@ EnergyBalance::EnergyBalance(const Scene& scene, const Closure& closure)
     } else {
       w.kind = WallCondition::Flux;
       w.v_eta = eta[k] * (walls[k]->kind == WallKind::Sawtooth ? walls[k]->v_drive : 0.0);
+      if (knudsen) w.layer = k ? scene.bc.layer_right : scene.bc.layer_left;
       input += w.v_eta;
     }
     if (w.kind != WallCondition::Flux) {
@@ -222,6 +225,37 @@ PointStatus EnergyBalance::rhs(const Vec4& y, Vec4& f, Mat4* J) const {
   return PointStatus::Ok;
 }
 
+PointStatus EnergyBalance::mass_condition(bool right, const Vec4& y, double& g, Eigen::Matrix<double, 1, 4>& D) const {
+  const WallCondition& w = wall_[right ? 1 : 0];
+  g = y[2] - (right ? 1.0 : 0.0);
+  D = Eigen::Matrix<double, 1, 4>::Zero();
+  D(0, 2) = 1.0;
+  if (w.layer == 0.0) return PointStatus::Ok;
+  // The layer's disks per unit length, c n l_free = c / (2 sqrt2 chi(phi)), enter at the wall: m(0) = +h,
+  // m(1) = lambda - h.
+  double n;
+  Vec2 dn;
+  if (array_) {
+    double keff, zeta;
+    Vec2 dk, dz;
+    const PointStatus st = differenced(y, keff, zeta, n, dk, dz, dn);
+    if (st != PointStatus::Ok) return st;
+  } else {
+    AD s(y[0], 2, 0), Ph(y[3], 2, 1), T, nad, keff;
+    Transport<AD> tr;
+    const PointStatus st = local(s, Ph, T, nad, tr, keff);
+    if (st != PointStatus::Ok) return st;
+    n = nad.value(), dn = nad.derivatives();
+  }
+  const AD nd(n, 2, 0);
+  const AD h = w.layer / (2.0 * std::sqrt(2.0) * chi<AD>(closure_.eos().chi_kind(), AD(area_fraction(1.0)) * nd)) / lambda_;
+  const double sign = right ? 1.0 : -1.0;
+  g += sign * h.value();
+  D(0, 0) += sign * h.derivatives()[0] * dn[0];
+  D(0, 3) += sign * h.derivatives()[0] * dn[1];
+  return PointStatus::Ok;
+}
+
 PointStatus EnergyBalance::bc(bool right, const Vec4& y, Vec2& g, Mat24* J) const {
   const WallCondition& w = wall_[right ? 1 : 0];
   const double sigma = right ? -1.0 : 1.0;  // inward normal along +x at the left wall
@@ -265,8 +299,10 @@ PointStatus EnergyBalance::bc(bool right, const Vec4& y, Vec2& g, Mat24* J) cons
       break;
     }
   }
-  g[1] = y[2] - (right ? 1.0 : 0.0);
-  D(1, 2) = 1.0;
+  Eigen::Matrix<double, 1, 4> Dm;
+  const PointStatus mass = mass_condition(right, y, g[1], Dm);
+  if (mass != PointStatus::Ok) return mass;
+  D.row(1) = Dm;
   if (J) *J = D;
   return g.allFinite() ? PointStatus::Ok : PointStatus::NonFinite;
 }

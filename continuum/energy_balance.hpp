@@ -1,7 +1,8 @@
 // The steady 1D energy balance of docs/design.md §4 as a first-order BVP on xi = (x - x_L)/(x_R - x_L):
 //   s' = -Lc q / (T kappa_eff),  q' = Lc zeta,  m' = Lc n,  P' = 0,   s = ln T,
 // kappa_eff = kappa + mu (dn/dT)_P, n from p(n, T) = P; states scaled by T_ref, q_ref, lambda, P_ref.
-// Wall conditions (§5): exact-flux q = +-eta v P/2, temperature, temperature-jump; m(0) = 0, m(1) = lambda.
+// Wall conditions (§5): exact-flux q = +-eta v P/2, temperature, temperature-jump; m(0) = 0, m(1) = lambda,
+// less the disks a knudsen-layer wall holds, layer/(2 sqrt2 chi(phi_wall)) per unit length at each wall.
 #pragma once
 #include <Eigen/Dense>
 
@@ -71,7 +72,10 @@ class EnergyBalance {
     enum Kind { Flux, Temperature, Jump } kind = Flux;
     double v_eta = 0.0;  // eta * v_drive
     double T_wall = 0.0, jump = 0.0;
+    double layer = 0.0;  // knudsen-layer: mean free paths of wall density held outside the continuum profile
   };
+  // The mass condition g = m_hat - m_wall_hat, with the wall layer's disks (scaled by lambda) at this wall.
+  PointStatus mass_condition(bool right, const Vec4& y, double& g, Eigen::Matrix<double, 1, 4>& D) const;
   template <class S>
   PointStatus local(const S& s, const S& Phat, S& T, S& n, Transport<S>& tr, S& keff) const;
   // An ArrayClosure's Jacobian: central differences of the local state in (ln T, P_hat).

@@ -13,7 +13,7 @@
 
 namespace granflux {
 
-enum class BoundaryFamily { ExactFlux, FluxEfficiency, Temperature, TemperatureJump, Measured };
+enum class BoundaryFamily { ExactFlux, FluxEfficiency, Temperature, TemperatureJump, KnudsenLayer, Measured };
 enum class SolverMethod { Global, Shooting };
 enum class MeasureTarget { None, QOuter, Pressure, Temperature };
 
@@ -21,11 +21,12 @@ template <class E>
 struct ChoiceNames;
 template <>
 struct ChoiceNames<BoundaryFamily> {
-  static constexpr std::array<std::pair<BoundaryFamily, const char*>, 5> table{
+  static constexpr std::array<std::pair<BoundaryFamily, const char*>, 6> table{
       {{BoundaryFamily::ExactFlux, "exact-flux"},
        {BoundaryFamily::FluxEfficiency, "flux-efficiency"},
        {BoundaryFamily::Temperature, "temperature"},
        {BoundaryFamily::TemperatureJump, "temperature-jump"},
+       {BoundaryFamily::KnudsenLayer, "knudsen-layer"},
        {BoundaryFamily::Measured, "measured"}}};
 };
 template <>

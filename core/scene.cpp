@@ -248,6 +248,11 @@ Scene parse_scene(const std::string& text, const std::string& origin, const std:
   s.bc.jump_right = bc.real("jump_right", 0.0);
   require(s.bc.jump_left >= 0.0, "boundary.jump_left", s.bc.jump_left, ">= 0");
   require(s.bc.jump_right >= 0.0, "boundary.jump_right", s.bc.jump_right, ">= 0");
+  // Negative: the layer holds fewer disks than the continuum profile would.
+  s.bc.layer_left = bc.real("layer_left", 0.0);
+  s.bc.layer_right = bc.real("layer_right", 0.0);
+  require(std::abs(s.bc.layer_left) <= 100.0, "boundary.layer_left", s.bc.layer_left, "[-100, 100]");
+  require(std::abs(s.bc.layer_right) <= 100.0, "boundary.layer_right", s.bc.layer_right, "[-100, 100]");
   s.bc.x_left = bc.real("x_left", -s.Lx / 4);
   s.bc.x_right = bc.real("x_right", s.Lx / 4);
   s.bc.disks = bc.real("disks", 0.0);

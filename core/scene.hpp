@@ -40,6 +40,9 @@ struct BoundarySpec {
   double eta_left = 1.0, eta_right = 1.0;
   double T_left = 0.0, T_right = 0.0;
   double jump_left = 0.0, jump_right = 0.0;
+  // knudsen-layer: the wall's flux q = +-eta v P/2, and the layer next to it holds, beyond the continuum
+  // profile, the disks of `layer` local mean free paths 1/(2 sqrt2 n chi): layer/(2 sqrt2 chi) per unit length.
+  double layer_left = 0.0, layer_right = 0.0;
   // measured: the problem lives on [x_left, x_right] inside the box, with T_left, T_right imposed there and
   // `disks` disks between the two points (docs/design.md §5).
   double x_left = 0.0, x_right = 0.0, disks = 0.0;

@@ -83,6 +83,8 @@ const std::map<std::string, Meaning>& meanings() {
       {"boundary.T_right", {"temperature families: wall T right (required); measured: T at x_right", "required"}},
       {"boundary.jump_left", {"temperature-jump family: jump length left, in a", nullptr}},
       {"boundary.jump_right", {"temperature-jump family: jump length right, in a", nullptr}},
+      {"boundary.layer_left", {"knudsen-layer family: disks held by the left wall layer beyond the continuum profile, in local mean free paths 1/(2√2 n χ) of wall density", nullptr}},
+      {"boundary.layer_right", {"knudsen-layer family: the same at the right wall", nullptr}},
       {"boundary.x_left", {"measured family: left end of the inner interval, in a", "-Lx/4"}},
       {"boundary.x_right", {"measured family: right end of the inner interval, in a", "Lx/4"}},
       {"boundary.disks", {"measured family: disks between x_left and x_right (compare takes it from the run)", nullptr}},

@@ -32,7 +32,8 @@ struct Problem {
     Scene s = base;
     s.bc.family = family;
     auto val = [&](int i) { return std::exp(gsl_vector_get(u, i)); };
-    const int per = family == BoundaryFamily::TemperatureJump ? 2 : 1;
+    const bool two = family == BoundaryFamily::TemperatureJump || family == BoundaryFamily::KnudsenLayer;
+    const int per = two ? 2 : 1;
     for (int side = 0; side < 2; ++side) {
       const int o = shared ? 0 : side * per;
       if (family == BoundaryFamily::FluxEfficiency) (side ? s.bc.eta_right : s.bc.eta_left) = val(o);
@@ -40,6 +41,10 @@ struct Problem {
       if (family == BoundaryFamily::TemperatureJump) {
         (side ? s.bc.T_right : s.bc.T_left) = val(o);
         (side ? s.bc.jump_right : s.bc.jump_left) = gsl_vector_get(u, o + 1);  // linear: may reach 0
+      }
+      if (family == BoundaryFamily::KnudsenLayer) {
+        (side ? s.bc.eta_right : s.bc.eta_left) = val(o);
+        (side ? s.bc.layer_right : s.bc.layer_left) = gsl_vector_get(u, o + 1);  // linear: either sign
       }
     }
     return s;
@@ -70,10 +75,26 @@ int residual_fn(const gsl_vector* u, void* data, gsl_vector* f) {
 
 }  // namespace
 
+std::vector<std::string> fitted_families() {
+  std::vector<std::string> out;
+  for (const auto& name : choice_names<BoundaryFamily>())
+    if (name != to_string(BoundaryFamily::ExactFlux) && name != to_string(BoundaryFamily::Measured)) out.push_back(name);
+  return out;
+}
+
+std::vector<int> bulk_fit_stripes(const Observed& obs, double Lx, double bulk) {
+  std::vector<int> out;
+  for (int k = 0; k < obs.grid.size(); ++k)
+    if (obs.f[k] >= 1 && std::abs(obs.grid.centre(k)) <= bulk * Lx / 2 && obs.T_err[k] > 0 && obs.n_err[k] > 0 &&
+        obs.q_err[k] > 0)
+      out.push_back(k);
+  return out;
+}
+
 BcFit optimise_bc(const Scene& scene, const Observed& obs, BoundaryFamily family, double bulk, bool per_wall) {
-  if (family == BoundaryFamily::ExactFlux)
-    throw InputError("--family exact-flux: not a fitted family, it has no parameters (allowed: flux-efficiency, "
-                     "temperature, temperature-jump)");
+  if (family == BoundaryFamily::ExactFlux || family == BoundaryFamily::Measured)
+    throw InputError(fmt::format("--family {}: not a fitted family, it has no parameters (allowed: {})",
+                                 to_string(family), fmt::join(fitted_families(), ", ")));
   if (!(bulk > 0 && bulk <= 1)) throw InputError(fmt::format("--bulk {}: must be in (0, 1]", bulk));
   if (obs.T.empty() || obs.n.empty() || obs.q.empty())
     throw InputError("optimise-bc: the run must have measured T, n and q_x (observers T, q_kin, q_int)");
@@ -84,10 +105,7 @@ BcFit optimise_bc(const Scene& scene, const Observed& obs, BoundaryFamily family
   p.family = family;
   p.shared = symmetric_driving(scene) && !per_wall;
   p.base.solver.tol = std::min(p.base.solver.tol, 1e-10);  // finite-difference Jacobians need a quiet residual
-  for (int k = 0; k < obs.grid.size(); ++k)
-    if (obs.f[k] >= 1 && std::abs(obs.grid.centre(k)) <= bulk * scene.Lx / 2 && obs.T_err[k] > 0 &&
-        obs.n_err[k] > 0 && obs.q_err[k] > 0)
-      p.stripes.push_back(k);
+  p.stripes = bulk_fit_stripes(obs, scene.Lx, bulk);
   // Initial parameters: eta = 1, wall temperature from the outermost reachable stripes, jump length 0.5.
   auto wall_T = [&](int side) {
     for (int i = 0; i < obs.grid.size(); ++i) {
@@ -104,6 +122,10 @@ BcFit optimise_bc(const Scene& scene, const Observed& obs, BoundaryFamily family
     if (family == BoundaryFamily::TemperatureJump) {
       u0.push_back(std::log(wall_T(side))), p.names.push_back("T" + w);
       u0.push_back(0.5), p.names.push_back("jump" + w);
+    }
+    if (family == BoundaryFamily::KnudsenLayer) {
+      u0.push_back(0.0), p.names.push_back("eta" + w);
+      u0.push_back(0.0), p.names.push_back("layer" + w);
     }
   }
   const size_t np = u0.size(), nr = p.residuals();
@@ -145,7 +167,7 @@ BcFit optimise_bc(const Scene& scene, const Observed& obs, BoundaryFamily family
   }
   gsl_multifit_nlinear_covar(J, 1e-12, cov);
   for (size_t i = 0; i < np; ++i) {
-    const bool linear = p.names[i].rfind("jump", 0) == 0;
+    const bool linear = p.names[i].rfind("jump", 0) == 0 || p.names[i].rfind("layer", 0) == 0;
     const double u = gsl_vector_get(best, i), su = std::sqrt(std::max(gsl_matrix_get(cov, i, i), 0.0));
     r.values.push_back(linear ? u : std::exp(u));
     r.errors.push_back(linear ? su : std::exp(u) * su);

@@ -27,6 +27,11 @@ struct BcFit {
   void save(const std::string& path) const;  // the fitted scene and /bc
 };
 
+// The families optimise_bc fits: flux-efficiency, temperature, temperature-jump, knudsen-layer.
+std::vector<std::string> fitted_families();
+// The stripes a fit uses: fully reachable, centre within bulk * Lx/2 of the middle, all three errors > 0.
+std::vector<int> bulk_fit_stripes(const Observed& obs, double Lx, double bulk);
+
 // bulk: fraction of the box (centred) whose stripes enter the fit.
 // per_wall: separate parameters for each wall even under symmetric driving.
 // The solves use the scene's solver options with tol at most 1e-10.

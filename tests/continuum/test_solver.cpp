@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 
+#include "continuum/pair_correlation.hpp"
 #include "continuum/steady_solution.hpp"
 
 using namespace granflux;
@@ -160,5 +161,34 @@ TEST(SteadySolution, EvaluatesAndIntegratesTheSolvedProfile) {
     FAIL() << "an unsolved scene was read";
   } catch (const ComputeError& e) {
     EXPECT_NE(std::string(e.what()).find("close packing"), std::string::npos) << e.what();
+  }
+}
+
+// knudsen-layer: each wall layer holds c/(2 sqrt2 chi(phi_wall)) disks per unit length outside the
+// continuum profile. Second method: exact-flux with those disks taken out of N must give the same profile
+// (the wall densities read from the first solve), and the profile must integrate to what remains.
+TEST(Solver, KnudsenLayerHoldsItsDisksOutsideTheProfile) {
+  const double c = 0.8;
+  const Scene s = fig2({"boundary.family=\"knudsen-layer\"", "boundary.layer_left=0.8", "boundary.layer_right=0.8",
+                        "boundary.eta_left=1.01", "boundary.eta_right=1.01"});
+  const SteadySolution k = solve(s, "global", 1e-10);
+  ASSERT_TRUE(k.converged()) << k.cause();
+  auto held = [&](double x) {  // disks per unit length in the layer at the wall next to x
+    const double phi = k.at(x).phi;
+    return c / (2 * std::sqrt(2.0) * henderson_chi(phi));
+  };
+  const double left = held(s.x_left()), right = held(s.x_right());
+  const double e = 4 * k.report().error_estimate.max();
+  const FieldIntegrals all = k.integrate(s.x_left(), s.x_right());
+  EXPECT_NEAR(all.n, s.line_density() - left - right, e * s.line_density());
+  Scene fewer = fig2({"boundary.family=\"flux-efficiency\"", "boundary.eta_left=1.01", "boundary.eta_right=1.01"});
+  fewer.N = 1;  // N is an integer; the continuum problem only sees N/Ly, so set the line density through Ly
+  fewer.Ly = 1.0 / (s.line_density() - left - right);
+  const SteadySolution f = solve(fewer, "global", 1e-10);
+  ASSERT_TRUE(f.converged()) << f.cause();
+  EXPECT_NEAR(f.pressure(), k.pressure(), e * k.pressure());
+  for (double x : {-9.0, -5.0, 0.0, 3.0, 9.4}) {
+    EXPECT_NEAR(f.at(x).T, k.at(x).T, e * k.at(x).T) << x;
+    EXPECT_NEAR(f.at(x).n, k.at(x).n, e * k.at(x).n) << x;
   }
 }

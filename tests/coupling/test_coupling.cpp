@@ -12,6 +12,7 @@
 #include "continuum/energy_balance.hpp"
 #include "continuum/closure_registry.hpp"
 #include "core/error.hpp"
+#include "coupling/bc_families.hpp"
 #include "coupling/bc_optimise.hpp"
 #include "coupling/compare.hpp"
 #include "coupling/drive_design.hpp"
@@ -114,6 +115,30 @@ TEST(BcOptimise, RecoversFluxEfficiencyAndWallTemperature) {
       EXPECT_TRUE(chi2_plausible(f.chi2_dof, f.points - 1)) << f.chi2_dof;
     }
   }
+}
+
+// Both knudsen-layer parameters from synthetic data made with known ones: eta moves the energy the wall
+// delivers, the layer the disks left to the profile, so the two are separately identified.
+TEST(BcOptimise, RecoversTheKnudsenLayer) {
+  const Scene s = fig2_scene(
+      "[boundary]\nfamily = \"knudsen-layer\"\neta_left = 1.01\neta_right = 1.01\nlayer_left = 0.6\nlayer_right = 0.6\n");
+  const StripeGrid g(s.Lx, 20, false);
+  const TheoryStripes t = theory_on_stripes(s, g);
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    const Observed o = noisy(t, g, s, 0.003, seed);
+    const BcFit f = optimise_bc(fig2_scene(), o, BoundaryFamily::KnudsenLayer, 0.8);
+    ASSERT_EQ(f.names, (std::vector<std::string>{"eta", "layer"}));
+    const double ze = (f.values[0] - 1.01) / f.errors[0], zl = (f.values[1] - 0.6) / f.errors[1];
+    std::printf("knudsen-layer seed %u: eta %.5f ± %.5f (z %.2f), layer %.4f ± %.4f (z %.2f), chi2/dof %.2f\n", seed,
+                f.values[0], f.errors[0], ze, f.values[1], f.errors[1], zl, f.chi2_dof);
+    EXPECT_LT(std::abs(ze), 4.0);
+    EXPECT_LT(std::abs(zl), 4.0);
+    EXPECT_TRUE(chi2_plausible(f.chi2_dof, f.points - 2)) << f.chi2_dof;
+  }
+  // Side by side, the family the data were made with must be the best by chi^2 + 2k.
+  const FamilyComparison c = compare_families(fig2_scene(), noisy(t, g, s, 0.003, 1), 0.8, false, 2.0);
+  EXPECT_EQ(c.best, "knudsen-layer");
+  EXPECT_EQ(c.families.size(), fitted_families().size() + 1);
 }
 
 TEST(BcOptimise, RejectsAFamilyTheDataCannotIdentify) {
