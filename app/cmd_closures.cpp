@@ -20,14 +20,17 @@ int print_ranking(const std::vector<std::string>& runs, double wall_layer, const
     nlohmann::json out = nlohmann::json::array();
     for (const auto& r : rows)
       out.push_back({{"closure", r.name}, {"status", r.status}, {"chi2_dof_bulk", r.chi2_dof_bulk},
-                     {"worst_z_bulk", r.worst_z_bulk}, {"error", r.error}});
+                     {"chi2_dof_bulk_err", r.chi2_dof_bulk_err}, {"error_from", r.error_from},
+                     {"chi2_dof_runs", r.chi2_dof_runs}, {"worst_z_bulk", r.worst_z_bulk}, {"error", r.error}});
     fmt::print("{}\n", out.dump(2));
     return 0;
   }
-  fmt::print("{:<16} {:>14} {:>14}  {}\n", "closure", "chi2/dof bulk", "worst |z|", "status");
+  fmt::print("{:<16} {:>22} {:>10}  {}\n", "closure", "chi2/dof bulk", "worst |z|", "status");
   for (const auto& r : rows) {
-    if (r.error.empty()) fmt::print("{:<16} {:>14.4g} {:>14.3g}  [{}]\n", r.name, r.chi2_dof_bulk, r.worst_z_bulk, r.status);
-    else fmt::print("{:<16} {:>14} {:>14}  [{}] {}\n", r.name, "-", "-", r.status, r.error);
+    if (r.error.empty())
+      fmt::print("{:<16} {:>22} {:>10.3g}  [{}]\n", r.name,
+                 fmt::format("{:.4g} ± {:.2g}", r.chi2_dof_bulk, r.chi2_dof_bulk_err), r.worst_z_bulk, r.status);
+    else fmt::print("{:<16} {:>22} {:>10}  [{}] {}\n", r.name, "-", "-", r.status, r.error);
   }
   if (boundary == "measured")
     fmt::print("(T, n, q_x between the inner points of the measured family, averaged over {} run(s); best first)\n",
@@ -35,6 +38,8 @@ int print_ranking(const std::vector<std::string>& runs, double wall_layer, const
   else
     fmt::print("(T, n, q_x in the bulk, wall layer {} diameters, averaged over {} run(s); best first)\n", wall_layer,
                runs.size());
+  fmt::print("(error: {})\n", runs.size() >= 2 ? "standard error of the mean over the runs"
+                                                : "spread of a noncentral chi^2 for one run; give several runs");
   return 0;
 }
 

@@ -101,6 +101,7 @@ Comparison compare_run(const Scene& scene, const Observed& obs, double wall_laye
   c.wall_layer_share = chi_all > 0 ? (chi_all - chi_bulk) / chi_all : 0;
   c.chi2_dof_all = n_all ? chi_all / n_all : 0;
   c.chi2_dof_bulk = n_bulk ? chi_bulk / n_bulk : 0;
+  c.points_bulk = static_cast<int>(n_bulk);
   c.T0_measured = obs.T0, c.T0_measured_err = obs.T0_err, c.T0_theory = c.theory.T0;
   if (c.measured_family) {  // the density-weighted T of the inner stripes, like the theory's T0 there
     double nT = 0, n = 0, var = 0;

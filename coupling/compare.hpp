@@ -25,6 +25,7 @@ struct Comparison {
   std::vector<bool> bulk;
   std::vector<FieldComparison> fields;  // T, n, q, zeta, p_xx where measured
   double chi2_dof_all = 0, chi2_dof_bulk = 0, worst_z_bulk = 0;  // T, n and q together
+  int points_bulk = 0;                                            // of T, n and q together
   double wall_layer_share = 0;  // of the total chi^2 of T, n, q: the part in the stripes outside the bulk
   double T0_measured = 0, T0_measured_err = 0, T0_theory = 0;
   double P_measured = 0, P_measured_err = 0, P_theory = 0, P_theory_err = 0;

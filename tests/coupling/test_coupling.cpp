@@ -14,6 +14,7 @@
 #include "core/error.hpp"
 #include "coupling/bc_families.hpp"
 #include "coupling/bc_optimise.hpp"
+#include "coupling/closure_ranking.hpp"
 #include "coupling/compare.hpp"
 #include "coupling/drive_design.hpp"
 #include "coupling/local_flux.hpp"
@@ -94,6 +95,27 @@ base = "jenkins-richman"
   // The pulls of kappa over ten seeds are chi^2 with 10 dof: 99.9 % bounds 1.48 to 29.6.
   EXPECT_GT(chi2, 1.48);
   EXPECT_LT(chi2, 29.6);
+}
+
+// The error bar of a ranking: for one run the noncentral chi^2's spread, checked against 4000 replicas
+// of 60 Gaussian residuals around fixed offsets (chi^2/dof about 5); the replicas' standard deviation has
+// a relative error of 1/sqrt(2 * 4000) = 1.1 %, so 5 % is 4.5 of them. For several runs, the standard
+// error of their mean.
+TEST(ClosureRanking, ChiSquareErrorBars) {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> gauss;
+  const int nu = 60, replicas = 4000;
+  std::vector<double> offset(nu);
+  for (int i = 0; i < nu; ++i) offset[i] = 2.0 * std::sin(0.3 * i);
+  double s1 = 0, s2 = 0;
+  for (int r = 0; r < replicas; ++r) {
+    double chi2 = 0;
+    for (int i = 0; i < nu; ++i) chi2 += std::pow(offset[i] + gauss(rng), 2);
+    s1 += chi2 / nu, s2 += std::pow(chi2 / nu, 2);
+  }
+  const double mean = s1 / replicas, sd = std::sqrt(s2 / replicas - mean * mean);
+  EXPECT_NEAR(chi2_dof_error({mean}, nu), sd, 0.05 * sd) << mean;
+  EXPECT_NEAR(chi2_dof_error({1.0, 3.0}, nu), 1.0, 1e-12);  // sd sqrt(2), over sqrt(2) runs
 }
 
 TEST(BcOptimise, RecoversFluxEfficiencyAndWallTemperature) {
