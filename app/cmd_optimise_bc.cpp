@@ -1,6 +1,9 @@
 // `granflux optimise-bc RUN.h5 [--family F|all] [--bulk 0.8]`: the family's wall parameters that best
 // match the run (coupling/bc_optimise.hpp), or every family side by side (coupling/bc_families.hpp).
 #include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
 
 #include "app/commands.hpp"
 #include "core/output_file.hpp"
@@ -39,6 +42,9 @@ void print_families(const FamilyComparison& c, const std::string& run) {
 }
 
 int run_optimise_bc(const BcArgs& a) {
+  const std::vector<std::string> fitted = fitted_families();
+  if (a.family != "all" && std::find(fitted.begin(), fitted.end(), a.family) == fitted.end())
+    throw InputError(fmt::format("--family {}: not a fitted family (allowed: all, {})", a.family, fmt::join(fitted, ", ")));
   const std::string out = a.output.empty() ? default_output(a.run, "_bc.h5") : a.output;
   const OutputGuard guard(out, {a.run});
   const RunData run = load_run(a.run, a.sets);

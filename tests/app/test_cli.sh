@@ -90,6 +90,9 @@ check "closures --against ranks" "[ $rc -eq 0 ] && grep -q garzo-dufty \"$T/rank
 bad "compare a file without profiles" "/observables" compare "$T/a.h5"
 bad "compare with a changed system" "--set system.N" compare "$T/m.h5" --set system.N=100
 bad "optimise-bc unknown family" "--family" optimise-bc "$T/m.h5" --family robin
+"$G" optimise-bc "$T/m.h5" -o "$T/bcall.h5" --json >"$T/bcall.json" 2>/dev/null; rc=$?
+check "optimise-bc compares every family" "[ $rc -eq 0 ] && /usr/bin/python3 -c 'import json,sys; j=json.load(open(\"$T/bcall.json\")); f=j[\"families\"]; sys.exit(0 if j[\"best\"] in f and len(f) == 5 and \"exact-flux\" in f else 1)'"
+check "optimise-bc writes a group per family" "/usr/bin/python3 -c 'import h5py,sys; f=h5py.File(\"$T/bcall.h5\"); sys.exit(0 if \"knudsen-layer\" in f[\"/bc\"] and \"/scene\" in f else 1)'"
 bad "optimise-bc without bulk data" "cannot be identified" optimise-bc "$T/m.h5" --family temperature --bulk 0.01
 bad "fit a run without q" "q_x" fit "$T/n2.h5"
 "$G" simulate "$SRC/examples/fig2.toml" -o "$T/eq.h5" --set 'walls.left.kind="elastic"' --set 'walls.right.kind="elastic"' --set system.alpha=1.0 --set simulation.collisions=200000 >/dev/null 2>&1
