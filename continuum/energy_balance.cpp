@@ -240,11 +240,11 @@ PointStatus EnergyBalance::mass_condition(bool right, const Vec4& y, double& g, 
     Vec2 dk, dz;
     const PointStatus st = differenced(y, keff, zeta, n, dk, dz, dn);
     if (st != PointStatus::Ok) return st;
-  } else {
-    AD s(y[0], 2, 0), Ph(y[3], 2, 1), T, nad, keff;
-    Transport<AD> tr;
-    const PointStatus st = local(s, Ph, T, nad, tr, keff);
-    if (st != PointStatus::Ok) return st;
+  } else {  // only n(T, P) is needed here, not the transport coefficients
+    const AD T = exp(AD(y[0], 2, 0)), P = P_ref_ * AD(y[3], 2, 1);
+    bool ok = true;
+    const AD nad = closure_.eos().density(T, P, &ok);
+    if (!ok) return PointStatus::DensityDiverges;
     n = nad.value(), dn = nad.derivatives();
   }
   const AD nd(n, 2, 0);

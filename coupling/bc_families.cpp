@@ -21,15 +21,7 @@ BcFit exact_flux_on_bulk(const Scene& scene, const Observed& obs, double bulk) {
   r.family = to_string(BoundaryFamily::ExactFlux);
   r.fitted = scene;
   r.fitted.bc.family = BoundaryFamily::ExactFlux;
-  const TheoryStripes t = theory_on_stripes(r.fitted, obs.grid);
-  double chi2 = 0;
-  for (int k : bulk_fit_stripes(obs, scene.Lx, bulk)) {
-    r.x.push_back(obs.grid.centre(k));
-    r.residual_T.push_back((obs.T[k] - t.T[k]) / obs.T_err[k]);
-    r.residual_n.push_back((obs.n[k] - t.n[k]) / obs.n_err[k]);
-    r.residual_q.push_back((obs.q[k] - t.q[k]) / obs.q_err[k]);
-    chi2 += std::pow(r.residual_T.back(), 2) + std::pow(r.residual_n.back(), 2) + std::pow(r.residual_q.back(), 2);
-  }
+  const double chi2 = bulk_residuals(r, obs, bulk_fit_stripes(obs, scene.Lx, bulk));
   r.points = static_cast<int>(3 * r.x.size());
   if (r.points == 0) throw InputError(fmt::format("optimise-bc: no stripes in the bulk (--bulk {})", bulk));
   r.chi2_dof = chi2 / r.points;

@@ -91,6 +91,19 @@ std::vector<int> bulk_fit_stripes(const Observed& obs, double Lx, double bulk) {
   return out;
 }
 
+double bulk_residuals(BcFit& r, const Observed& obs, const std::vector<int>& stripes, const Guess* warm) {
+  const TheoryStripes t = theory_on_stripes(r.fitted, obs.grid, warm);
+  double chi2 = 0;
+  for (int k : stripes) {
+    r.x.push_back(obs.grid.centre(k));
+    r.residual_T.push_back((obs.T[k] - t.T[k]) / obs.T_err[k]);
+    r.residual_n.push_back((obs.n[k] - t.n[k]) / obs.n_err[k]);
+    r.residual_q.push_back((obs.q[k] - t.q[k]) / obs.q_err[k]);
+    chi2 += std::pow(r.residual_T.back(), 2) + std::pow(r.residual_n.back(), 2) + std::pow(r.residual_q.back(), 2);
+  }
+  return chi2;
+}
+
 BcFit optimise_bc(const Scene& scene, const Observed& obs, BoundaryFamily family, double bulk, bool per_wall) {
   if (family == BoundaryFamily::ExactFlux || family == BoundaryFamily::Measured)
     throw InputError(fmt::format("--family {}: not a fitted family, it has no parameters (allowed: {})",
@@ -166,11 +179,12 @@ BcFit optimise_bc(const Scene& scene, const Observed& obs, BoundaryFamily family
     if (std::sqrt(norm) < 1e-6) unidentified = p.names[j];
   }
   gsl_multifit_nlinear_covar(J, 1e-12, cov);
+  // Jump lengths and layers are fitted linearly (they may reach 0 or change sign), the rest in log space.
+  auto linear = [&](size_t i) { return p.names[i].rfind("jump", 0) == 0 || p.names[i].rfind("layer", 0) == 0; };
   for (size_t i = 0; i < np; ++i) {
-    const bool linear = p.names[i].rfind("jump", 0) == 0 || p.names[i].rfind("layer", 0) == 0;
     const double u = gsl_vector_get(best, i), su = std::sqrt(std::max(gsl_matrix_get(cov, i, i), 0.0));
-    r.values.push_back(linear ? u : std::exp(u));
-    r.errors.push_back(linear ? su : std::exp(u) * su);
+    r.values.push_back(linear(i) ? u : std::exp(u));
+    r.errors.push_back(linear(i) ? su : std::exp(u) * su);
   }
   r.fitted = p.scene_for(best);
   gsl_matrix_free(cov);
@@ -186,21 +200,14 @@ BcFit optimise_bc(const Scene& scene, const Observed& obs, BoundaryFamily family
                                  "change the bulk profiles",
                                  to_string(family), unidentified));
   for (size_t j = 0; j < np; ++j)
-    if (!std::isfinite(r.errors[j]) || r.errors[j] > 10.0 * std::max(std::abs(r.values[j]), 0.1 * (j % 2 ? 1.0 : 0.0)))
+    if (!std::isfinite(r.errors[j]) || r.errors[j] > 10.0 * std::max(std::abs(r.values[j]), linear(j) ? 0.1 : 0.0))
       throw InputError(fmt::format("optimise-bc: family '{}' cannot be identified from the data: {} is undetermined "
                                    "({:.4g} ± {:.3g})",
                                    to_string(family), p.names[j], r.values[j], r.errors[j]));
   r.points = static_cast<int>(nr);
   r.chi2_dof = chi2 / static_cast<double>(nr - np);
   r.solves = p.solves;
-  // Residual profiles at the optimum.
-  const TheoryStripes t = theory_on_stripes(r.fitted, obs.grid, &p.warm);
-  for (int k : p.stripes) {
-    r.x.push_back(obs.grid.centre(k));
-    r.residual_T.push_back((obs.T[k] - t.T[k]) / obs.T_err[k]);
-    r.residual_n.push_back((obs.n[k] - t.n[k]) / obs.n_err[k]);
-    r.residual_q.push_back((obs.q[k] - t.q[k]) / obs.q_err[k]);
-  }
+  bulk_residuals(r, obs, p.stripes, &p.warm);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

@@ -2,9 +2,10 @@
 // both walls under symmetric driving, else per wall) that make the continuum T, n and q_x profiles best
 // match the measured ones in the bulk, by weighted least squares (GSL multifit_nlinear, trust region,
 // the boundary-value solve inside the residual, warm-started from the previous solve). eta and wall
-// temperatures are fitted in log space (positive), jump lengths linearly; errors from the covariance at
-// the optimum (weights are the measured error bars, so it is not rescaled by chi^2/dof). A parameter
-// whose error exceeds ten times its value (jump lengths: ten times max(|l|, 0.1)) is not identified.
+// temperatures are fitted in log space (positive), jump lengths and wall layers linearly; errors from the
+// covariance at the optimum (weights are the measured error bars, so it is not rescaled by chi^2/dof). A
+// parameter whose error exceeds ten times its value (jump lengths and layers: ten times max(|l|, 0.1)) is
+// not identified.
 #pragma once
 #include <string>
 #include <vector>
@@ -31,6 +32,10 @@ struct BcFit {
 std::vector<std::string> fitted_families();
 // The stripes a fit uses: fully reachable, centre within bulk * Lx/2 of the middle, all three errors > 0.
 std::vector<int> bulk_fit_stripes(const Observed& obs, double Lx, double bulk);
+
+// The residual profiles z = (measured - theory)/error of r.fitted's theory on `stripes` into r (x,
+// residual_T, residual_n, residual_q); returns their chi^2.
+double bulk_residuals(BcFit& r, const Observed& obs, const std::vector<int>& stripes, const Guess* warm = nullptr);
 
 // bulk: fraction of the box (centred) whose stripes enter the fit.
 // per_wall: separate parameters for each wall even under symmetric driving.
