@@ -1,6 +1,6 @@
 // `granflux compare RUN.h5 [--closure NAME ...]`: theory for the run's own scene against its measured
-// profiles, stripe-averaged like the measurement; residuals in error bars, chi^2/dof whole and bulk,
-// an HDF5 file and optionally a PNG.
+// profiles, stripe-averaged like the measurement; residuals in error bars, calibrated chi^2 tests with
+// p-values and the kappa resolution, whole and bulk, an HDF5 file and optionally a PNG.
 #include <fmt/format.h>
 
 #include "app/commands.hpp"
@@ -19,6 +19,7 @@ struct CompareArgs {
   std::vector<std::string> closures, sets;
   double wall_layer = 2.0;
   bool json = false, local = false;
+  int groups = 0;
 };
 
 void print_local(const LocalFluxTest& t) {
@@ -27,6 +28,8 @@ void print_local(const LocalFluxTest& t) {
   for (const auto& r : t.regions)
     fmt::print("  {:<6} {:>5} {:>14.3g} {:>16.4f} ± {:.4f}\n", r.region, r.points, r.chi2_dof, r.ratio, r.ratio_err);
 }
+
+std::string p_text(double p) { return p < 1e-300 ? "<1e-300" : fmt::format("{:.2g}", p); }
 
 void print_comparison(const Comparison& c) {
   fmt::print("closure {} [{}]\n", c.closure, c.closure_status);
@@ -41,19 +44,24 @@ void print_comparison(const Comparison& c) {
   } else {
     fmt::print("  P   measured {:.6g} ± {:.2g}   theory {:.6g}\n", c.P_measured, c.P_measured_err, c.P_theory);
   }
-  fmt::print("  {:<6} {:>14} {:>14} {:>14}{}\n", "field", "chi2/dof all", "chi2/dof bulk", "worst |z| bulk",
-             c.measured_family ? "  imposed-value share of the variance" : "");
+  fmt::print("  {:<6} {:>12} {:>9} {:>12} {:>9} {:>5} {:>14}{}\n", "field", "chi2/dof all", "p all", "chi2/dof bulk",
+             "p bulk", "dof", "worst |z| bulk", c.measured_family ? "  imposed-value share of the variance" : "");
   for (const auto& f : c.fields)
-    fmt::print("  {:<6} {:>14.3g} {:>14.3g} {:>14.3g}{}\n", f.name, f.chi2_dof_all, f.chi2_dof_bulk, f.worst_z_bulk,
+    fmt::print("  {:<6} {:>12.3g} {:>9} {:>12.3g} {:>9} {:>5} {:>14.3g}{}\n", f.name, f.chi2_dof_all,
+               p_text(f.all.p_value), f.chi2_dof_bulk, p_text(f.bulk_test.p_value), f.bulk_test.dof, f.worst_z_bulk,
                c.measured_family ? fmt::format("  {:.2f}", f.theory_error_share) : "");
-  fmt::print("  T, n, q together: chi2/dof {:.3g} (all), {:.3g} (bulk); {:.0f} % of chi2 lies outside the bulk\n",
-             c.chi2_dof_all, c.chi2_dof_bulk, 100 * c.wall_layer_share);
+  fmt::print("  T, n, q together: chi2/dof {:.3g} (all, {} dof), {:.3g} (bulk, {} dof, p {}); {:.0f} % of the "
+             "diagonal chi2 lies outside the bulk\n",
+             c.chi2_dof_all, c.all.dof, c.chi2_dof_bulk, c.bulk_test.dof,
+             c.p_value() < 1e-300 ? "< 1e-300" : fmt::format("= {:.2g}", c.p_value()), 100 * c.wall_layer_share);
+  fmt::print("  covariance: {}\n", c.bulk_test.covariance());
+  fmt::print("  verdict (bulk): {}\n", c.verdict());
 }
 
 int run_compare(const CompareArgs& a) {
   if (a.wall_layer < 0) throw InputError(fmt::format("--wall-layer {}: must be >= 0", a.wall_layer));
   const RunData run = load_run(a.run, a.sets);
-  const Observed obs = observed_from(run.profiles);
+  const Observed obs = observed_with_samples(run, a.groups);
   if (obs.T.empty() || obs.n.empty())
     throw InputError(fmt::format("{}: compare needs the measured T and n (observers n, T)", a.run));
   std::vector<std::string> names = a.closures;
@@ -100,6 +108,8 @@ std::function<int()> add_compare(CLI::App& app) {
       ->check(CLI::Range(0.0, 1e9));
   cmd->add_option("-o,--output", args->output, "HDF5 output (default: <run name>_compare.h5)");
   cmd->add_option("--png", args->png, "Also draw theory, measurement and residuals to this PNG");
+  cmd->add_option("--groups", args->groups,
+                  "Block groups of the jackknife covariance (default: the blocks at which the errors were read)");
   cmd->add_flag("--local", args->local,
                 "Also the local test: q_x predicted from the closure at the measured n, T and their gradients");
   cmd->add_flag("--json", args->json, "Print the summary as JSON on stdout");

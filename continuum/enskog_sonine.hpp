@@ -1,7 +1,5 @@
-// Enskog kinetic theory, first Sonine approximation, d = 2 (Garzo & Dufty 1999 structure), in
-// reduced units: kappa = kappa0 kappa*, mu = (T kappa0 / n) mu*, zeta = -n T zeta0 with
-// zeta0 = zeta* n T / eta0; kappa0 = 2 sqrt(T/pi), eta0 = sqrt(T/pi)/2 (docs/design.md §6).
-// The last term of B_mu has constants C = 1/2, B = 4/3 that are NOT verified for d = 2.
+// Enskog theory of inelastic hard spheres in d dimensions, first Sonine approximation (Garzo & Dufty,
+// Phys. Rev. E 59, 5895 (1999)); derived from the collision integrals in test_enskog_derivation (design.md §6).
 #pragma once
 #include <cmath>
 
@@ -10,46 +8,64 @@
 
 namespace granflux {
 
-inline constexpr double kBmuC = 0.5;        // UNVERIFIED for d = 2 (docs/design.md §6)
-inline constexpr double kBmuB = 4.0 / 3.0;  // UNVERIFIED for d = 2 (docs/design.md §6)
-
-// Sonine coefficient of the homogeneous cooling state, d = 2.
-inline double sonine_a2(double alpha) {
+// Sonine coefficient of the homogeneous cooling state (fourth-moment balance, linear in a2).
+inline double sonine_a2(double alpha, int d) {
   return 16.0 * (1.0 - alpha) * (1.0 - 2.0 * alpha * alpha) /
-         (57.0 - 25.0 * alpha + 30.0 * alpha * alpha * (1.0 - alpha));
+         (9.0 + 24.0 * d - alpha * (41.0 - 8.0 * d) + 30.0 * alpha * alpha * (1.0 - alpha));
 }
 
+// Reduced coefficients. Units in d dimensions: eta0 = (d+2)/8 Gamma(d/2) pi^{-(d-1)/2} sqrt(m T) sigma^{1-d},
+// kappa0 = d(d+2)/(2(d-1)) eta0/m, nu0 = n T/eta0; p = n T p*, kappa = kappa0 kappa*, mu = (T kappa0/n) mu*,
+// cooling rate zeta0 = nu0 zeta*. nu_kappa* is also nu_mu* (one trial function, f_M S(c) c, for both).
 template <class S>
 struct ReducedCoefficients {
-  S zeta_star, nu_kappa, kappa_k, kappa, mu;
+  S p_star, zeta_star, nu_kappa, kappa_k, mu_k, kappa, mu;
 };
 
-// with_zeta = false drops zeta* from the denominators (the reduction to Jenkins-Richman).
+// phi_dlnchi = phi d ln chi / d phi. with_zeta = false drops zeta* from the denominators (the reduction to
+// Jenkins-Richman); a2 is passed so that the same reduction can set it to 0.
 template <class S>
-ReducedCoefficients<S> enskog_sonine(const S& phi, ChiKind kind, double alpha, double a2, bool with_zeta) {
-  const double eps = 1.0 - alpha * alpha;
-  S c = chi<S>(kind, phi);
-  S dlc = dlog_chi<S>(kind, phi);
+ReducedCoefficients<S> enskog_sonine(int d, const S& phi, const S& chi, const S& phi_dlnchi, double alpha,
+                                     double a2, bool with_zeta) {
+  const double dd = d, ap = 1.0 + alpha, am = 1.0 - alpha;
+  const double pd = std::pow(2.0, d - 2);           // p* - 1 = 2^{d-2} (1 + alpha) phi chi
+  const double cd = 3.0 * pd / (dd + 2.0);          // collisional transfer of the kinetic heat flux
+  const double kin = (dd - 1.0) / dd;               // n T (d+2)/2 over kappa0 nu0: sources in reduced units
+  const double bulk = 32.0 * pd * pd * (dd - 1.0) / ((dd + 2.0) * (dd + 2.0) * kPi);  // 2^{2d+1}(d-1)/((d+2)^2 pi)
+  const S pc = phi * chi;
   ReducedCoefficients<S> r;
-  r.zeta_star = 0.5 * c * eps * (1.0 + 3.0 * a2 / 16.0);
-  r.nu_kappa = 0.5 * c * (1.0 + alpha) * (0.5 + 15.0 / 8.0 * (1.0 - alpha) + (7.0 - 3.0 * alpha) * a2 / 256.0);
+  r.p_star = 1.0 + pd * ap * pc;
+  r.zeta_star = (dd + 2.0) / (4.0 * dd) * chi * am * ap * (1.0 + 3.0 * a2 / 16.0);
+  r.nu_kappa = ap / dd * chi *
+               ((dd - 1.0) / 2.0 + 3.0 / 16.0 * (dd + 8.0) * am +
+                (4.0 + 5.0 * dd - 3.0 * (4.0 - dd) * alpha) * a2 / 512.0);
   const S zd = with_zeta ? r.zeta_star : S(0.0);
-  r.kappa_k = 0.5 * (1.0 + 2.0 * a2 + 3.0 / 8.0 * phi * c * (1.0 + alpha) * (1.0 + alpha) *
-                                          (2.0 * alpha - 1.0 + a2 * (1.0 + alpha))) /
+  // grad T: streaming 2(1 + a2), pressure -p*, collisional source (gradient part of the Enskog operator).
+  r.kappa_k = kin * (1.0 + 2.0 * a2 + 0.5 * cd * pc * ap * ap * (2.0 * alpha - 1.0 + a2 * ap)) /
               (r.nu_kappa - 2.0 * zd);
-  const S enh = 1.0 + 0.75 * phi * c * (1.0 + alpha);
-  r.kappa = r.kappa_k * enh + (2.0 / kPi) * phi * phi * c * (1.0 + alpha) * (1.0 + 7.0 * a2 / 16.0);
-  // d(phi p*)/d phi with p* = 1 + (1 + alpha) phi chi
-  const S dphipstar = 1.0 + (1.0 + alpha) * phi * c * (2.0 + phi * dlc);
-  const S Bmu = (1.0 + phi * dlc) * r.zeta_star * r.kappa_k + 0.5 * a2 * dphipstar -
-                kBmuC * phi * c * (1.0 + 0.5 * phi * dlc) * (1.0 + alpha) *
-                    (alpha * (1.0 - alpha) + 0.5 * (kBmuB + alpha * (1.0 - alpha)) * a2);
-  const S mu_k = 2.0 * Bmu / (2.0 * r.nu_kappa - 3.0 * zd);
-  r.mu = mu_k * enh;
+  // grad n: T d(zeta)/dn moves the grad T solution into this source; then streaming and pressure
+  // (a2 d(phi p*)/d phi) and the collisional source with chi and its gradient.
+  const S dphip = 1.0 + pd * ap * pc * (2.0 + phi_dlnchi);
+  const S b_mu = (1.0 + phi_dlnchi) * r.zeta_star * r.kappa_k + kin * a2 * dphip -
+                 kin * cd * pc * (1.0 + 0.5 * phi_dlnchi) * ap *
+                     (alpha * am + ((dd - 1.0) / 3.0 + 0.5 * alpha * am) * a2);
+  r.mu_k = b_mu / (r.nu_kappa - 1.5 * zd);
+  // Collisional transfer of energy: first-order f1 (factor enh) and the temperature gradient across a pair.
+  const S enh = 1.0 + cd * pc * ap;
+  r.kappa = r.kappa_k * enh + bulk * phi * pc * ap * (1.0 + 7.0 * a2 / 16.0);
+  r.mu = r.mu_k * enh;
   return r;
 }
 
-// Physical coefficients from reduced ones.
+// The same with the pair correlation of the closures.
+template <class S>
+ReducedCoefficients<S> enskog_sonine(int d, const S& phi, ChiKind kind, double alpha, double a2, bool with_zeta) {
+  const S c = chi<S>(kind, phi);
+  const S pdl = phi * dlog_chi<S>(kind, phi);
+  return enskog_sonine<S>(d, phi, c, pdl, alpha, a2, with_zeta);
+}
+
+// Physical coefficients from reduced ones, d = 2 (kappa0 = 2 sqrt(T/pi), eta0 = sqrt(T/pi)/2, m = sigma = 1).
 template <class S>
 S kappa0(const S& T) {
   using std::sqrt;

@@ -217,6 +217,9 @@ Scene parse_scene(const std::string& text, const std::string& origin, const std:
   s.closure.kappa_collisional = cl.boolean("kappa_collisional", true);
   s.closure.mu = cl.boolean("mu", true);
   s.closure.zeta = cl.boolean("zeta", true);
+  s.closure.kappa_scale = cl.real("kappa_scale", 1.0);
+  require(s.closure.kappa_scale > 0.0 && s.closure.kappa_scale <= 100.0, "closure.kappa_scale", s.closure.kappa_scale,
+          "(0, 100]");
   s.closure.kappa = cl.real("kappa", 0.0);
   s.closure.mu_value = cl.real("mu_value", 0.0);
   s.closure.base = cl.string("base", s.closure.base);

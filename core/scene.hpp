@@ -28,6 +28,8 @@ struct ClosureSpec {
   bool kappa_collisional = true;
   bool mu = true;
   bool zeta = true;
+  // kappa -> kappa_scale kappa (both parts): the alternative a comparison's resolution is stated in.
+  double kappa_scale = 1.0;
   // 'constant' closure: given kappa and mu; zeta and the equation of state from `base`.
   double kappa = 0.0;
   double mu_value = 0.0;

@@ -26,31 +26,43 @@ double chi2_dof_error(const std::vector<double>& values, int points) {
 }
 
 std::vector<ClosureRank> rank_closures(const std::vector<std::string>& runs, double wall_layer,
-                                       const std::string& boundary) {
+                                       const std::string& boundary, int groups) {
   if (wall_layer < 0) throw InputError(fmt::format("--wall-layer {}: must be >= 0", wall_layer));
   std::vector<ClosureRank> rows;
+  std::vector<std::vector<Chi2Result>> tests;
   for (const auto& info : registered_closures()) {
     if (info.name == "constant") continue;
-    ClosureRank r;
-    r.name = info.name, r.status = info.status;
-    int count = 0, points = 0;
-    for (const auto& path : runs) {
-      std::vector<std::string> o = {"closure.name=" + info.name};
+    rows.push_back({}), tests.emplace_back();
+    rows.back().name = info.name, rows.back().status = info.status;
+  }
+  std::vector<int> points(rows.size(), 0);
+  for (const auto& path : runs) {
+    const RunData run = load_run(path);
+    const Observed obs = observed_with_samples(run, groups);
+    for (size_t i = 0; i < rows.size(); ++i) {
+      ClosureRank& r = rows[i];
+      std::vector<std::string> o = {"closure.name=" + r.name};
       if (!boundary.empty()) o.push_back("boundary.family=\"" + boundary + "\"");
-      const RunData run = load_run(path, o);
       try {
-        const Comparison c = compare_run(run.scene, observed_from(run.profiles), wall_layer);
-        r.chi2_dof_bulk += c.chi2_dof_bulk, r.worst_z_bulk = std::max(r.worst_z_bulk, c.worst_z_bulk), ++count;
+        const Comparison c = compare_run(theory_scene(run, o), obs, wall_layer);
+        r.worst_z_bulk = std::max(r.worst_z_bulk, c.worst_z_bulk);
         r.chi2_dof_runs.push_back(c.chi2_dof_bulk);
-        points = c.points_bulk;
+        r.p_value_runs.push_back(c.p_value()), r.kappa_resolution_runs.push_back(c.kappa_resolution());
+        tests[i].push_back(c.bulk_test);
+        points[i] = c.bulk_test.dof;
       } catch (const ComputeError& e) {
         r.error = e.what();
       }
     }
-    if (count) r.chi2_dof_bulk /= count;
-    r.chi2_dof_bulk_err = chi2_dof_error(r.chi2_dof_runs, points);
-    r.error_from = count >= 2 ? "run-to-run scatter" : "noncentral chi2 (lower bound)";
-    rows.push_back(r);
+  }
+  for (size_t i = 0; i < rows.size(); ++i) {
+    ClosureRank& r = rows[i];
+    for (double v : r.chi2_dof_runs) r.chi2_dof_bulk += v / static_cast<double>(r.chi2_dof_runs.size());
+    r.chi2_dof_bulk_err = chi2_dof_error(r.chi2_dof_runs, points[i]);
+    r.error_from = r.chi2_dof_runs.size() >= 2 ? "run-to-run scatter" : "noncentral chi2 (lower bound)";
+    const Chi2Result all = combine_tests(tests[i]);
+    r.p_value = all.p_value, r.kappa_resolution = all.resolution, r.dof = all.dof;
+    r.verdict = verdict(all);
   }
   std::stable_sort(rows.begin(), rows.end(), [](const ClosureRank& a, const ClosureRank& b) {
     if (a.error.empty() != b.error.empty()) return a.error.empty();

@@ -1,5 +1,7 @@
-// Closures ranked by how well they describe measured runs: the bulk chi^2/dof of T, n and q_x
+// Closures ranked by how well they describe measured runs: the calibrated bulk chi^2/dof of T, n and q_x
 // (compare.hpp) averaged over the runs, best first; closures without a solution rank last with the cause.
+// The verdict combines the runs (independent): chi^2 and dof add, giving one p-value, and the kappa
+// resolutions combine through their noncentralities (chi2_test.hpp).
 // Its error: over K >= 2 runs the standard error of the mean of the runs' values (their scatter); for one
 // run the spread of a noncentral chi^2 with nu points and noncentrality chi^2 - nu,
 // sd(chi^2/nu) = sqrt(2 (2 chi^2 - nu)) / nu (Gaussian errors, the misfit taken as fixed): a lower bound,
@@ -16,6 +18,10 @@ struct ClosureRank {
   double chi2_dof_bulk_err = 0;
   std::string error_from;             // "run-to-run scatter" or "noncentral chi2 (lower bound)"
   std::vector<double> chi2_dof_runs;  // per run, in the order given
+  std::vector<double> p_value_runs, kappa_resolution_runs;
+  double p_value = 1, kappa_resolution = -1;
+  int dof = 0;
+  std::string verdict;
   std::string error;  // non-empty: no solution for some run
 };
 
@@ -24,7 +30,8 @@ double chi2_dof_error(const std::vector<double>& values, int points);
 
 // Every registered closure except `constant` (it needs fitted numbers, see `granflux fit`). boundary: the
 // theory's boundary family ("" = each run's own); "measured" ranks by the inner-interval test.
+// groups: of the covariance (stripe_samples.hpp; 0 = its default).
 std::vector<ClosureRank> rank_closures(const std::vector<std::string>& runs, double wall_layer,
-                                       const std::string& boundary = "");
+                                       const std::string& boundary = "", int groups = 0);
 
 }  // namespace granflux

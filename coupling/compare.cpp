@@ -1,13 +1,12 @@
-// Stripe-by-stripe comparison (see compare.hpp).
+// Stripe-by-stripe comparison with calibrated chi^2 tests (see compare.hpp).
 #include "coupling/compare.hpp"
+
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include <fmt/format.h>
-
 #include "core/error.hpp"
-
 
 namespace granflux {
 
@@ -18,18 +17,97 @@ std::vector<bool> bulk_stripes(const StripeGrid& g, double Lx, double wall_layer
   return b;
 }
 
+std::string Comparison::verdict() const { return granflux::verdict(bulk_test); }
+
 namespace {
-// Each theory field per stripe, by name.
-const std::vector<double>& theory_field(const TheoryStripes& t, const std::string& name) {
-  if (name == "T") return t.T;
-  if (name == "n") return t.n;
-  if (name == "q_x") return t.q;
-  if (name == "zeta") return t.zeta;
-  return t.p;
+constexpr double kKappaStep = 0.02;  // relative kappa step of the resolution's derivative
+
+const std::vector<double>& theory_field(const TheoryStripes& t, size_t f) {
+  const std::vector<double>* v[] = {&t.T, &t.n, &t.q, &t.zeta, &t.p};
+  return *v[f];
+}
+
+// The measured components (field, stripe) laid out one field after another; -1: field not measured.
+struct Layout {
+  std::array<int, kStripeFields.size()> offset{};
+  int size = 0, stripes = 0;
+  explicit Layout(const Observed& o) : stripes(o.grid.size()) {
+    for (size_t f = 0; f < kStripeFields.size(); ++f)
+      offset[f] = o.field(f).empty() ? -1 : std::exchange(size, size + stripes);
+  }
+};
+
+struct Component {
+  size_t f;
+  int k;
+};
+
+// Everything a test over a set of components needs that does not change with the set.
+struct TestInputs {
+  const Observed& obs;
+  const Layout& lay;
+  const TheoryStripes& theory;
+  bool measured_family;
+  const MeasuredBoundary& imposed;
+  const std::vector<TheoryStripes>& shifted;  // measured family: at +1 sigma of each imposed value
+  const std::vector<TheoryStripes>& kappa;    // at kappa_scale 1 + step, 1 - step (may be empty)
+  Eigen::MatrixXd Y;                          // pseudo-values (G x M)
+  Eigen::VectorXd sigma;
+};
+
+// level_only: the set's mean residual alone (p_xx, flat by the momentum balance: its stripes hold one number).
+Chi2Result run_test(const TestInputs& in, const std::vector<Component>& set, std::uint64_t seed, int draws,
+                    bool level_only = false) {
+  Chi2Problem pr;
+  const Eigen::Index p = static_cast<Eigen::Index>(set.size());
+  pr.r.resize(p);
+  pr.P = Eigen::MatrixXd::Zero(p, in.lay.size);
+  const double errors[3] = {in.imposed.T_left_err, in.imposed.T_right_err, in.imposed.disks_err};
+  for (Eigen::Index i = 0; i < p; ++i) {
+    const auto [f, k] = set[i];
+    pr.r(i) = in.obs.field(f)[k] - theory_field(in.theory, f)[k];
+    pr.P(i, in.lay.offset[f] + k) = 1.0;
+    if (!in.measured_family) continue;
+    for (int j = 0; j < 3; ++j) {
+      const double J = (theory_field(in.shifted[j], f)[k] - theory_field(in.theory, f)[k]) / errors[j];
+      for (int s = 0; s < in.lay.stripes; ++s) {
+        pr.P(i, in.lay.offset[0] + s) -= J * in.imposed.dT[j][s];
+        pr.P(i, in.lay.offset[1] + s) -= J * in.imposed.dn[j][s];
+      }
+    }
+  }
+  if (!in.measured_family) {
+    // With every occupied stripe in the set, the n residuals sum to N - N exactly: one constraint.
+    std::vector<Eigen::Index> rows;
+    for (Eigen::Index i = 0; i < p; ++i)
+      if (set[i].f == 1) rows.push_back(i);
+    int occupied = 0;
+    for (double v : in.obs.n) occupied += v > 0;
+    if (!rows.empty() && static_cast<int>(rows.size()) == occupied) {
+      Eigen::VectorXd u = Eigen::VectorXd::Zero(p);
+      for (Eigen::Index i : rows) u(i) = 1.0 / std::sqrt(static_cast<double>(rows.size()));
+      pr.P -= u * (u.transpose() * pr.P);
+      pr.r -= u * u.dot(pr.r);
+    }
+  }
+  pr.Y = in.Y, pr.sigma = in.sigma;
+  if (!in.kappa.empty()) {
+    pr.direction.resize(p);
+    for (Eigen::Index i = 0; i < p; ++i) {
+      const auto [f, k] = set[i];
+      pr.direction(i) = -(theory_field(in.kappa[0], f)[k] - theory_field(in.kappa[1], f)[k]) / (2 * kKappaStep);
+    }
+  }
+  if (level_only && p > 0) {
+    const Eigen::RowVectorXd mean = Eigen::RowVectorXd::Constant(p, 1.0 / static_cast<double>(p));
+    pr.P = mean * pr.P, pr.r = mean * pr.r;
+    if (pr.direction.size()) pr.direction = mean * pr.direction;
+  }
+  return chi2_test(pr, draws, seed);
 }
 }  // namespace
 
-Comparison compare_run(const Scene& scene, const Observed& obs, double wall_layer) {
+Comparison compare_run(const Scene& scene, const Observed& obs, double wall_layer, int draws) {
   Comparison c;
   c.closure = scene.closure.name;
   c.family = to_string(scene.bc.family);
@@ -54,54 +132,81 @@ Comparison compare_run(const Scene& scene, const Observed& obs, double wall_laye
                                  "to {:.4g})",
                                  wall_layer, scene.Lx, scene.Lx / 2 - obs.grid.width()));
   // The imposed values' errors: one solve per value at +1 sigma (the theory is smooth in them).
-  std::vector<TheoryStripes> shifted;
+  std::vector<TheoryStripes> shifted, kappa;
   if (c.measured_family)
     for (int which = 0; which < 3; ++which)
       shifted.push_back(theory_on_stripes(with_overrides(scene, c.imposed.overrides_shifted(which)), obs.grid,
                                           &c.theory.guess));
-  double chi_all = 0, chi_bulk = 0;
-  int n_all = 0, n_bulk = 0;
-  auto add = [&](const char* name, const std::vector<double>& m, const std::vector<double>& e,
-                 const std::vector<double>& t, bool in_total) {
-    if (m.empty()) return;
-    FieldComparison f{name, m, e, t, {}, 0, 0, 0, 0, 0, {}, 0};
-    if (c.measured_family) {
-      f.theory_error.assign(m.size(), 0.0);
-      for (const auto& s : shifted)
-        for (size_t k = 0; k < m.size(); ++k) f.theory_error[k] += std::pow(theory_field(s, name)[k] - t[k], 2);
-      for (double& v : f.theory_error) v = std::sqrt(v);
+  for (double s : {1 + kKappaStep, 1 - kKappaStep}) {
+    std::vector<std::string> o = c.measured_family ? c.imposed.overrides() : std::vector<std::string>{};
+    o.push_back(fmt::format("closure.kappa_scale={:.17g}", s * scene.closure.kappa_scale));
+    kappa.push_back(theory_on_stripes(with_overrides(scene, o), obs.grid, &c.theory.guess));
+  }
+
+  const Layout lay(obs);
+  TestInputs in{obs, lay, c.theory, c.measured_family, c.imposed, shifted, kappa, {}, {}};
+  in.sigma.resize(lay.size);
+  if (obs.samples.groups > 0) in.Y.resize(obs.samples.groups, lay.size);
+  for (size_t f = 0; f < kStripeFields.size(); ++f) {
+    if (lay.offset[f] < 0) continue;
+    for (int k = 0; k < lay.stripes; ++k) {
+      in.sigma(lay.offset[f] + k) = obs.field_err(f)[k];
+      for (int g = 0; g < obs.samples.groups; ++g) in.Y(g, lay.offset[f] + k) = obs.samples.field[f][g][k];
     }
-    double sa = 0, sb = 0, share = 0;
-    for (size_t k = 0; k < m.size(); ++k) {
+  }
+  std::vector<Component> joint_all, joint_bulk;
+  std::uint64_t seed = 1;
+  for (size_t f = 0; f < kStripeFields.size(); ++f) {
+    if (lay.offset[f] < 0) continue;
+    const std::vector<double>&m = obs.field(f), &e = obs.field_err(f), &t = theory_field(c.theory, f);
+    FieldComparison fc{kStripeFields[f], m, e, t, {}, 0, 0, 0, 0, 0, {}, {}, {}, 0};
+    if (c.measured_family) {
+      fc.theory_error.assign(m.size(), 0.0);
+      for (const auto& s : shifted)
+        for (size_t k = 0; k < m.size(); ++k) fc.theory_error[k] += std::pow(theory_field(s, f)[k] - t[k], 2);
+      for (double& v : fc.theory_error) v = std::sqrt(v);
+    }
+    std::vector<Component> all, bulk;
+    double share = 0;
+    for (int k = 0; k < lay.stripes; ++k) {
       const bool counted = obs.f[k] > 0 && e[k] > 0 && (!c.measured_family || c.bulk[k]);
       if (!counted) {  // unreachable stripe, an exact value, or outside the measured family's interval
-        f.z.push_back(0.0);
+        fc.z.push_back(0.0);
         continue;
       }
-      const double st = c.measured_family ? f.theory_error[k] : 0.0, var = e[k] * e[k] + st * st;
+      const double st = c.measured_family ? fc.theory_error[k] : 0.0, var = e[k] * e[k] + st * st;
       const double z = (m[k] - t[k]) / std::sqrt(var);
-      f.z.push_back(z);
-      sa += z * z, ++f.points_all, share += st * st / var;
-      if (c.bulk[k]) sb += z * z, ++f.points_bulk, f.worst_z_bulk = std::max(f.worst_z_bulk, std::abs(z));
+      fc.z.push_back(z);
+      share += st * st / var;
+      all.push_back({f, k});
+      if (c.bulk[k]) bulk.push_back({f, k}), fc.worst_z_bulk = std::max(fc.worst_z_bulk, std::abs(z));
     }
-    f.chi2_dof_all = f.points_all ? sa / f.points_all : 0;
-    f.chi2_dof_bulk = f.points_bulk ? sb / f.points_bulk : 0;
-    f.theory_error_share = f.points_all ? share / f.points_all : 0;
-    if (in_total) {
-      chi_all += sa, chi_bulk += sb, n_all += f.points_all, n_bulk += f.points_bulk;
-      c.worst_z_bulk = std::max(c.worst_z_bulk, f.worst_z_bulk);
+    fc.points_all = static_cast<int>(all.size()), fc.points_bulk = static_cast<int>(bulk.size());
+    fc.theory_error_share = all.empty() ? 0 : share / static_cast<double>(all.size());
+    const bool level = kStripeFields[f] == std::string("p_xx");
+    fc.all = run_test(in, all, seed++, 2 * draws / 5, level);
+    fc.bulk_test = run_test(in, bulk, seed++, 2 * draws / 5, level);
+    fc.bulk_test.resolution = -1;  // stated for T, n and q together
+    fc.all.resolution = -1;
+    fc.chi2_dof_all = fc.all.chi2_dof(), fc.chi2_dof_bulk = fc.bulk_test.chi2_dof();
+    if (f < 3) {
+      joint_all.insert(joint_all.end(), all.begin(), all.end());
+      joint_bulk.insert(joint_bulk.end(), bulk.begin(), bulk.end());
+      c.worst_z_bulk = std::max(c.worst_z_bulk, fc.worst_z_bulk);
     }
-    c.fields.push_back(std::move(f));
-  };
-  add("T", obs.T, obs.T_err, c.theory.T, true);
-  add("n", obs.n, obs.n_err, c.theory.n, true);
-  add("q_x", obs.q, obs.q_err, c.theory.q, true);
-  add("zeta", obs.zeta, obs.zeta_err, c.theory.zeta, false);
-  add("p_xx", obs.p, obs.p_err, c.theory.p, false);
-  c.wall_layer_share = chi_all > 0 ? (chi_all - chi_bulk) / chi_all : 0;
-  c.chi2_dof_all = n_all ? chi_all / n_all : 0;
-  c.chi2_dof_bulk = n_bulk ? chi_bulk / n_bulk : 0;
-  c.points_bulk = static_cast<int>(n_bulk);
+    c.fields.push_back(std::move(fc));
+  }
+  c.all = run_test(in, joint_all, seed++, draws);
+  c.all.resolution = -1;
+  c.bulk_test = run_test(in, joint_bulk, seed++, draws);
+  c.chi2_dof_all = c.all.chi2_dof(), c.chi2_dof_bulk = c.bulk_test.chi2_dof();
+  c.points_bulk = static_cast<int>(joint_bulk.size());
+  // The share of chi^2 outside the bulk, from the diagonal z (a description, not a test).
+  double z_all = 0, z_bulk = 0;
+  for (const auto& f : c.fields)
+    if (f.name == "T" || f.name == "n" || f.name == "q_x")
+      for (size_t k = 0; k < f.z.size(); ++k) z_all += f.z[k] * f.z[k], z_bulk += c.bulk[k] ? f.z[k] * f.z[k] : 0;
+  c.wall_layer_share = z_all > 0 ? (z_all - z_bulk) / z_all : 0;
   c.T0_measured = obs.T0, c.T0_measured_err = obs.T0_err, c.T0_theory = c.theory.T0;
   if (c.measured_family) {  // the density-weighted T of the inner stripes, like the theory's T0 there
     double nT = 0, n = 0, var = 0;

@@ -27,8 +27,10 @@ int edge_inside(double x, const Observed& o, const char* key, bool left) {
   return j;
 }
 
-// T at the edge j from n T and n reconstructed separately; its error from the T errors with the same weights.
-void edge_temperature(const Observed& o, int j, double& T, double& err) {
+// T at the edge j from n T and n reconstructed separately; its error from the T errors with the same
+// weights; dT, dn: its derivatives by each stripe's T and n.
+void edge_temperature(const Observed& o, int j, double& T, double& err, std::vector<double>& dT,
+                      std::vector<double>& dn) {
   double nT = 0, n = 0, var = 0;
   for (int i = 0; i < 4; ++i) {
     const int k = j - 2 + i;
@@ -38,6 +40,12 @@ void edge_temperature(const Observed& o, int j, double& T, double& err) {
   }
   T = nT / n;
   err = std::sqrt(var);
+  dT.assign(o.T.size(), 0.0), dn.assign(o.n.size(), 0.0);
+  for (int i = 0; i < 4; ++i) {
+    const int k = j - 2 + i;
+    dT[k] = kEdgeWeights[i] * o.n[k] / n;
+    dn[k] = kEdgeWeights[i] * (o.T[k] - T) / n;
+  }
 }
 }  // namespace
 
@@ -66,10 +74,12 @@ MeasuredBoundary measured_boundary(const Scene& scene, const Observed& obs) {
                                  scene.bc.x_left, scene.bc.x_right));
   m.x_left = obs.grid.edge(m.first);
   m.x_right = obs.grid.edge(m.last);
-  edge_temperature(obs, m.first, m.T_left, m.T_left_err);
-  edge_temperature(obs, m.last, m.T_right, m.T_right_err);
+  edge_temperature(obs, m.first, m.T_left, m.T_left_err, m.dT[0], m.dn[0]);
+  edge_temperature(obs, m.last, m.T_right, m.T_right_err, m.dT[1], m.dn[1]);
+  m.dT[2].assign(obs.T.size(), 0.0), m.dn[2].assign(obs.n.size(), 0.0);
   double var = 0;
   for (int k = m.first; k < m.last; ++k) {
+    m.dn[2][k] = obs.grid.width() * scene.Ly;
     m.disks += obs.n[k] * obs.grid.width() * scene.Ly;
     var += std::pow(obs.n_err[k] * obs.grid.width() * scene.Ly, 2);
   }

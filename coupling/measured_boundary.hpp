@@ -3,6 +3,7 @@
 // between stripes j-1 and j is (-a[j-2] + 7 a[j-1] + 7 a[j] - a[j+1])/12 for n T and n), and the disks
 // between them counted exactly from the stripes in between.
 #pragma once
+#include <array>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,9 @@ struct MeasuredBoundary {
   double x_left = 0, x_right = 0;  // stripe edges
   int first = 0, last = 0;         // the stripes [first, last) lie between them
   double T_left = 0, T_left_err = 0, T_right = 0, T_right_err = 0, disks = 0, disks_err = 0;
+  // d(T_left, T_right, disks)/d(measured T_k) and /d(n_k), per stripe k: the linear map from the stripes
+  // to the imposed values, for the covariance of the residuals they leave.
+  std::array<std::vector<double>, 3> dT, dn;
   // boundary.family = measured with these values, as --set assignments.
   std::vector<std::string> overrides() const;
   // The same with one imposed value moved by its error (which = 0, 1, 2: T_left, T_right, disks).

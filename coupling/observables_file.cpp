@@ -186,6 +186,21 @@ Observed observed_from(const MeasuredProfiles& p) {
   return o;
 }
 
+const std::vector<double>& Observed::field(size_t f) const {
+  const std::vector<double>* v[] = {&T, &n, &q, &zeta, &p};
+  return *v[f];
+}
+const std::vector<double>& Observed::field_err(size_t f) const {
+  const std::vector<double>* v[] = {&T_err, &n_err, &q_err, &zeta_err, &p_err};
+  return *v[f];
+}
+
+Observed observed_with_samples(const RunData& run, int groups) {
+  Observed o = observed_from(run.profiles);
+  o.samples = jackknife_samples(run, groups);
+  return o;
+}
+
 MeasuredProfiles profiles_without(const RunData& run, size_t b0, size_t b1) {
   Measurement m = *run.measurement;
   m.replace_blocks(run.measurement->blocks().without(b0, b1));

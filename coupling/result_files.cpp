@@ -17,8 +17,20 @@ ResultRecord Comparison::record() const {
   ResultRecord r;
   r.add("closure", closure, "", "closure");
   r.add("closure_status", closure_status, "", "status");
+  r.add("verdict", verdict(), "", "T, n, q in the bulk");
+  r.add("p_value", bulk_test.p_value, "1", "T, n, q together: p-value (bulk)");
+  r.add("dof", static_cast<long>(bulk_test.dof), "", "T, n, q together: degrees of freedom (bulk)");
+  r.add("chi2", bulk_test.chi2, "1", "T, n, q together: calibrated chi2 (bulk)");
+  r.add("chi2_raw", bulk_test.chi2_raw, "1", "T, n, q together: chi2 with the estimated covariance (bulk)");
+  r.add("kappa_resolution", bulk_test.resolution, "1",
+        "smallest |kappa_scale - 1| rejected at p = 0.01 with probability 1/2");
   r.add("chi2_dof_all", chi2_dof_all, "1", "T, n, q together: chi2/dof (all)");
+  r.add("p_value_all", all.p_value, "1", "T, n, q together: p-value (all)");
+  r.add("dof_all", static_cast<long>(all.dof), "", "T, n, q together: degrees of freedom (all)");
   r.add("chi2_dof_bulk", chi2_dof_bulk, "1", "T, n, q together: chi2/dof (bulk)");
+  r.add("covariance", bulk_test.covariance(), "", "covariance");
+  r.add("shrinkage", bulk_test.shrinkage, "1", "shrinkage of the correlations (bulk)");
+  r.add("groups", static_cast<long>(bulk_test.groups), "", "block groups of the covariance");
   r.add("worst_z_bulk", worst_z_bulk, "1", "worst |z| in the bulk");
   r.add("wall_layer_share", wall_layer_share, "1", "share of the chi^2 of T, n, q_x outside the bulk");
   r.add("T0_measured", T0_measured, "m v0^2", "T0 measured");
@@ -43,6 +55,10 @@ ResultRecord Comparison::record() const {
     const std::string g = fmt::format("fields.{}.", f.name);
     r.add(fmt::format("{}chi2_dof_all", g), f.chi2_dof_all, "1", f.name + ": chi2/dof (all)").in_h5 = false;
     r.add(fmt::format("{}chi2_dof_bulk", g), f.chi2_dof_bulk, "1", f.name + ": chi2/dof (bulk)").in_h5 = false;
+    r.add(fmt::format("{}p_value", g), f.bulk_test.p_value, "1", f.name + ": p-value (bulk)").in_h5 = false;
+    r.add(fmt::format("{}dof", g), static_cast<long>(f.bulk_test.dof), "", f.name + ": dof (bulk)").in_h5 = false;
+    r.add(fmt::format("{}p_value_all", g), f.all.p_value, "1", f.name + ": p-value (all)").in_h5 = false;
+    r.add(fmt::format("{}dof_all", g), static_cast<long>(f.all.dof), "", f.name + ": dof (all)").in_h5 = false;
     r.add(fmt::format("{}worst_z_bulk", g), f.worst_z_bulk, "1", f.name + ": worst |z| (bulk)").in_h5 = false;
     r.add(fmt::format("{}points_bulk", g), static_cast<long>(f.points_bulk), "", f.name + ": points (bulk)").in_h5 = false;
     if (measured_family)
@@ -66,6 +82,8 @@ void Comparison::write(H5File& f) const {
               "the imposed values' errors propagated into the theory");
     f.attr(g + fmt::format("/{}", fc.name), "chi2_dof_bulk", fc.chi2_dof_bulk);
     f.attr(g + fmt::format("/{}", fc.name), "chi2_dof_all", fc.chi2_dof_all);
+    f.attr(g + fmt::format("/{}", fc.name), "p_value", fc.bulk_test.p_value);
+    f.attr(g + fmt::format("/{}", fc.name), "dof", static_cast<double>(fc.bulk_test.dof));
   }
   record().write_attributes(f, g);
 }
@@ -156,8 +174,13 @@ RunFit fit_run(const RunData& run, int groups) {
 
 ResultRecord RunFit::record() const {
   ResultRecord r;
+  // Only finite numbers reach JSON and HDF5 (a singular amplitude fit leaves its keys out).
+  auto num = [&r](const std::string& name, double v, const std::string& units = "") {
+    if (std::isfinite(v)) r.add(name, v, units);
+  };
   r.add("heat_flux_convention", std::string("q = -kappa dT/dx - mu dn/dx"));
-  for (const auto& f : fits) {
+  for (size_t i = 0; i < fits.size(); ++i) {
+    const TransportFit& f = fits[i];
     const std::string g = fmt::format("fits.{}.", f.region);
     r.add(fmt::format("{}kappa", g), f.kappa, "m v0 / a");
     r.add(fmt::format("{}kappa_error", g), f.kappa_err, "m v0 / a");
@@ -166,17 +189,54 @@ ResultRecord RunFit::record() const {
     r.add(fmt::format("{}mu_error", g), f.mu_err, "m v0^3 a");
     r.add(fmt::format("{}mu_error_jackknife", g), f.mu_jk_err, "m v0^3 a");
     r.add(fmt::format("{}mu_over_eps", g), epsilon > 0 ? f.mu / epsilon : 0.0);
+    r.add(fmt::format("{}mu_identifiable", g), f.mu_identifiable());
     r.add(fmt::format("{}covariance", g), f.covariance);
     r.add(fmt::format("{}correlation", g), f.correlation);
     r.add(fmt::format("{}condition", g), f.condition);
     r.add(fmt::format("{}chi2_dof", g), f.chi2_dof);
     r.add(fmt::format("{}points", g), static_cast<long>(f.points));
     r.add(fmt::format("{}ill_conditioned", g), f.ill_conditioned);
+    if (i >= checks.size()) continue;
+    const ClosureCheck& c = checks[i];
+    if (c.solved) {
+      num(g + "kappa_closure_mean", c.kappa_closure, "m v0 / a");
+      num(g + "mu_closure_mean", c.mu_closure, "m v0^3 a");
+      num(g + "kappa_on_closure_profile", c.kappa_fit, "m v0 / a");
+      num(g + "mu_on_closure_profile", c.mu_fit, "m v0^3 a");
+      num(g + "kappa_bias", c.kappa_bias(), "m v0 / a");
+      num(g + "mu_bias", c.mu_bias(), "m v0^3 a");
+      if (c.kappa_closure != 0) num(g + "kappa_bias_relative", c.kappa_bias() / std::abs(c.kappa_closure));
+      if (c.mu_closure != 0) num(g + "mu_bias_relative", c.mu_bias() / std::abs(c.mu_closure));
+    }
+    const AmplitudeFit& a = c.amplitude;
+    num(g + "amplitude_A", a.A), num(g + "amplitude_A_error", a.A_err);
+    num(g + "amplitude_A_error_jackknife", a.A_jk_err);
+    r.add(g + "amplitude_B_defined", a.B_defined);
+    if (a.B_defined) {
+      num(g + "amplitude_B", a.B), num(g + "amplitude_B_error", a.B_err);
+      num(g + "amplitude_B_error_jackknife", a.B_jk_err);
+      num(g + "amplitude_covariance", a.covariance), num(g + "amplitude_correlation", a.correlation);
+    }
+    num(g + "amplitude_chi2_dof", a.chi2_dof);
+    if (c.solved) {
+      num(g + "amplitude_A_bias", c.amplitude_closure.A - 1);
+      if (c.amplitude_closure.B_defined) num(g + "amplitude_B_bias", c.amplitude_closure.B - 1);
+    }
   }
   for (const auto& c : closures) {
     r.add(fmt::format("closures.{}.kappa0", c.name), c.kappa0, "m v0 / a");
     r.add(fmt::format("closures.{}.mu0", c.name), c.mu0, "m v0^3 a");
     r.add(fmt::format("closures.{}.status", c.name), c.status);
+  }
+  if (!checked_closure.empty()) {
+    r.add("check.closure", checked_closure).h5_name = "check_closure";
+    r.add("check.status", check_status).h5_name = "check_status";
+    if (!check_warning.empty()) r.add("check.warning", check_warning).h5_name = "check_warning";
+    r.add("kappa_eff.x", kappa_eff.x, "a").in_h5 = false;
+    r.add("kappa_eff.value", kappa_eff.value, "m v0 / a").in_h5 = false;
+    r.add("kappa_eff.error", kappa_eff.error, "m v0 / a").in_h5 = false;
+    r.add("kappa_eff.closure", kappa_eff.closure, "m v0 / a").in_h5 = false;
+    r.add("kappa_eff.left_out", static_cast<long>(kappa_eff.left_out)).h5_name = "kappa_eff_left_out";
   }
   r.add("feed_back", feed_back);
   return r;
@@ -194,6 +254,45 @@ void RunFit::save(const std::string& path) const {
     h.attr(g, "correlation", f.correlation);
     h.attr(g, "condition", f.condition);
     h.attr(g, "chi2_dof", f.chi2_dof);
+    h.attr(g, "mu_identifiable", static_cast<long>(f.mu_identifiable()));
+  }
+  for (const auto& c : checks) {
+    const std::string g = fmt::format("/fit/{}", c.region);
+    const AmplitudeFit& a = c.amplitude;
+    auto put = [&](const std::string& name, double v) {
+      if (std::isfinite(v)) h.attr(g, name, v);
+    };
+    if (c.solved) {
+      put("kappa_bias", c.kappa_bias()), put("mu_bias", c.mu_bias());
+      put("kappa_closure_mean", c.kappa_closure), put("mu_closure_mean", c.mu_closure);
+      put("kappa_on_closure_profile", c.kappa_fit), put("mu_on_closure_profile", c.mu_fit);
+      put("amplitude_A_bias", c.amplitude_closure.A - 1);
+      if (c.amplitude_closure.B_defined) put("amplitude_B_bias", c.amplitude_closure.B - 1);
+    }
+    const auto finite = [](std::vector<double> v) {
+      for (double x : v)
+        if (!std::isfinite(x)) return false;
+      return true;
+    };
+    const char* what = "value, error (normal equations), error (jackknife; -1: none)";
+    if (finite({a.A, a.A_err})) h.write(g + "/amplitude_A", {a.A, a.A_err, a.A_jk_err}, "1", what);
+    if (a.B_defined && finite({a.B, a.B_err, a.correlation})) {
+      h.write(g + "/amplitude_B", {a.B, a.B_err, a.B_jk_err}, "1", what);
+      put("amplitude_covariance", a.covariance), put("amplitude_correlation", a.correlation);
+    }
+    put("amplitude_chi2_dof", a.chi2_dof);
+  }
+  if (!checked_closure.empty()) {
+    const std::string k = "/fit/kappa_eff";
+    h.write(k + "/x", kappa_eff.x, "a", "centres of the stripes where |dT/dx| > 2 sigma");
+    h.write(k + "/value", kappa_eff.value, "m v0 / a", "-q_x / (dT/dx)");
+    h.write(k + "/error", kappa_eff.error, "m v0 / a", "from the errors of q_x and dT/dx");
+    h.write(k + "/closure", kappa_eff.closure, "m v0 / a", "kappa_cl + mu_cl (dn/dx)/(dT/dx) at the measured n, T");
+    h.attr(k, "closure", checked_closure);
+    h.attr(k, "left_out", static_cast<long>(kappa_eff.left_out));
+    h.attr("/fit", "check_closure", checked_closure);
+    h.attr("/fit", "check_status", check_status);
+    if (!check_warning.empty()) h.attr("/fit", "check_warning", check_warning);
   }
   for (const auto& c : closures) {
     const std::string g = fmt::format("/fit/closures/{}", c.name);

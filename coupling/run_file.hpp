@@ -10,6 +10,7 @@
 #include "core/h5file.hpp"
 #include "core/result_record.hpp"
 #include "core/scene.hpp"
+#include "coupling/stripe_samples.hpp"
 #include "particles/engine.hpp"
 #include "particles/measurement.hpp"
 #include "particles/profiles.hpp"
@@ -111,8 +112,13 @@ struct Observed {
   std::vector<double> f;  // reachable fraction of each stripe
   std::vector<double> T, T_err, n, n_err, q, q_err, zeta, zeta_err, p, p_err;
   double T0 = 0, T0_err = 0, P = 0, P_err = 0;
+  StripeSamples samples;  // jackknife pseudo-values for the covariance (none: the errors as independent)
+  const std::vector<double>& field(size_t f) const;      // by index into kStripeFields
+  const std::vector<double>& field_err(size_t f) const;
 };
 Observed observed_from(const MeasuredProfiles& p);
+// With the jackknife pseudo-values over `groups` groups of the run's blocks (stripe_samples.hpp).
+Observed observed_with_samples(const RunData& run, int groups = 0);
 // Profiles of the run with blocks [b0, b1) left out (values only), for jackknife errors.
 MeasuredProfiles profiles_without(const RunData& run, size_t b0, size_t b1);
 

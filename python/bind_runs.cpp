@@ -149,9 +149,9 @@ void bind_runs(py::module_& m) {
   m.def(
       "_compare",
       [](const RunData& run, const std::string& closure, double wall_layer, const std::vector<std::string>& sets,
-         bool local) {
+         bool local, int groups) {
         if (!(wall_layer >= 0)) throw InputError(fmt::format("wall_layer = {}: must be >= 0", wall_layer));
-        const Observed obs = observed_from(run.profiles);
+        const Observed obs = observed_with_samples(run, groups);
         if (obs.T.empty() || obs.n.empty())
           throw InputError(fmt::format("{}: compare needs the measured T and n (observers n, T)", run.path));
         std::vector<std::string> o = sets;
@@ -179,24 +179,31 @@ void bind_runs(py::module_& m) {
               py::arg("measured") = to_numpy(f.measured), py::arg("error") = to_numpy(f.error),
               py::arg("theory") = to_numpy(f.theory), py::arg("z") = to_numpy(f.z),
               py::arg("chi2_dof_all") = f.chi2_dof_all, py::arg("chi2_dof_bulk") = f.chi2_dof_bulk,
-              py::arg("worst_z_bulk") = f.worst_z_bulk, py::arg("theory_error") = to_numpy(f.theory_error));
+              py::arg("worst_z_bulk") = f.worst_z_bulk, py::arg("theory_error") = to_numpy(f.theory_error),
+              py::arg("p_value") = f.bulk_test.p_value, py::arg("dof") = f.bulk_test.dof,
+              py::arg("p_value_all") = f.all.p_value, py::arg("dof_all") = f.all.dof);
         std::vector<double> bulk(c.bulk.begin(), c.bulk.end());
         return py::dict(py::arg("summary_json") = rec.json().dump(), py::arg("x") = to_numpy(c.x),
                         py::arg("bulk") = to_numpy(bulk), py::arg("fields") = fields, py::arg("local") = local_arrays);
       },
-      py::arg("run"), py::arg("closure"), py::arg("wall_layer"), py::arg("sets"), py::arg("local"));
+      py::arg("run"), py::arg("closure"), py::arg("wall_layer"), py::arg("sets"), py::arg("local"),
+      py::arg("groups") = 0);
 
   m.def(
       "_fit",
-      [](const RunData& run, int groups) {
+      [](const RunData& run, int groups, const std::string& closure) {
         RunFit r;
         {
           py::gil_scoped_release nogil;
           r = fit_run(run, groups);
+          check_closure(r, run, closure);
         }
-        return r.record().json().dump();
+        const EffectiveConductivity& e = r.kappa_eff;
+        const py::dict kappa_eff(py::arg("x") = to_numpy(e.x), py::arg("value") = to_numpy(e.value),
+                                 py::arg("error") = to_numpy(e.error), py::arg("closure") = to_numpy(e.closure));
+        return py::dict(py::arg("summary_json") = r.record().json().dump(), py::arg("kappa_eff") = kappa_eff);
       },
-      py::arg("run"), py::arg("groups"));
+      py::arg("run"), py::arg("groups"), py::arg("closure") = "");
 }
 
 }  // namespace granflux::python

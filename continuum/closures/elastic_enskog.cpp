@@ -12,13 +12,14 @@ class ElasticEnskog : public GenericClosure<ElasticEnskog> {
   explicit ElasticEnskog(const ClosureParams& p) : GenericClosure(p, 1.0) {}
   std::string name() const override { return "elastic-enskog"; }
   std::string status() const override {
-    return "kappa: elastic Enskog (garzo-dufty at alpha = 1); mu = 0; zeta: first order in eps";
+    return "kappa, p: elastic Enskog (garzo-dufty at alpha = 1, derived and tested); mu = 0; "
+           "zeta: first order in eps";
   }
 
   template <class S>
   Transport<S> compute(const S& n, const S& T) const {
     S phi = area_fraction(1.0) * n;
-    auto red = enskog_sonine<S>(phi, params().chi, 1.0, 0.0, true);
+    auto red = enskog_sonine<S>(2, phi, params().chi, 1.0, 0.0, true);
     S k0 = kappa0<S>(T);
     const double eps = 1.0 - alpha() * alpha();
     Transport<S> t;

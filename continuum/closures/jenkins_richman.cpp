@@ -1,5 +1,6 @@
 // Jenkins & Richman (1985) as printed in the paper: kappa of Eq. (8), zeta = -16 eps phi^2 chi (T/pi)^{3/2}.
-// mu is RECONSTRUCTED (docs/design.md §6): the Garzo-Dufty mu with a2 = 0 and zeta* out of the denominators.
+// mu is RECONSTRUCTED (docs/design.md §6): the Garzo-Dufty mu with a2 = 0 and zeta* out of the denominators,
+// whose constants are derived from the Enskog collision integrals and tested (test_enskog_derivation).
 #include "continuum/closure_registry.hpp"
 #include "continuum/enskog_sonine.hpp"
 
@@ -12,7 +13,7 @@ class JenkinsRichman : public GenericClosure<JenkinsRichman> {
   std::string name() const override { return "jenkins-richman"; }
   std::string status() const override {
     return "kappa, zeta: paper Eq. (8) as printed; mu: reconstructed (Garzo-Dufty with a2 = 0, no zeta* in "
-           "denominators)";
+           "denominators; its constants derived and tested)";
   }
 
   template <class S>
@@ -29,7 +30,7 @@ class JenkinsRichman : public GenericClosure<JenkinsRichman> {
     t.kappa_kinetic = 2.0 * kin_reduced * st;  // kappa0 kappa_k,JR*
     t.kappa_collisional = kappa_total - t.kappa_kinetic;
     t.zeta = -16.0 * eps * phi * phi * c * st * st * st;
-    auto red = enskog_sonine<S>(phi, kind, a, 0.0, false);
+    auto red = enskog_sonine<S>(2, phi, kind, a, 0.0, false);
     t.mu = T * kappa0<S>(T) / n * red.mu;
     return t;
   }

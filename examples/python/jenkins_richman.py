@@ -37,7 +37,7 @@ def mu(n, T, alpha):
     nu = 0.5 * c * (1.0 + alpha) * (0.5 + 15.0 / 8.0 * (1.0 - alpha))
     kappa_k = 0.5 * (1.0 + 3.0 / 8.0 * phi * c * (1.0 + alpha) ** 2 * (2.0 * alpha - 1.0)) / nu
     enhancement = 1.0 + 0.75 * phi * c * (1.0 + alpha)
-    b_mu = (1.0 + phi * dlc) * zeta_star * kappa_k - 0.5 * phi * c * (1.0 + 0.5 * phi * dlc) * (1.0 + alpha) * (
+    b_mu = (1.0 + phi * dlc) * zeta_star * kappa_k - 3.0 / 8.0 * phi * c * (1.0 + 0.5 * phi * dlc) * (1.0 + alpha) * (
         alpha * (1.0 - alpha))
     mu_reduced = b_mu / nu * enhancement
     return T * 2.0 * np.sqrt(T / np.pi) / n * mu_reduced

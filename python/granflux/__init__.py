@@ -403,8 +403,10 @@ class Comparison:
     """Theory against a run (granflux compare): x (stripe centres), bulk (stripes at least wall_layer from
     both walls), fields (dict per field T, n, q, zeta, p_xx where measured: measured, error, theory
     (averaged over each stripe as the measurement), z = (measured - theory)/error, chi2_dof_all,
-    chi2_dof_bulk, worst_z_bulk, theory_error: the imposed values' errors propagated, with the measured
-    boundary family only), chi2_dof_all / chi2_dof_bulk (T, n, q together) and summary (the entry of
+    chi2_dof_bulk, worst_z_bulk, p_value, dof (bulk), p_value_all, dof_all, theory_error: the imposed values'
+    errors propagated, with the measured boundary family only), chi2_dof_all / chi2_dof_bulk (T, n, q
+    together, calibrated chi2 with the full covariance), p_value, dof, kappa_resolution (the smallest
+    |kappa_scale - 1| this run rejects at p = 0.01 with probability 1/2), verdict and summary (the entry of
     compare --json). With overrides={"boundary.family": "measured"} the theory lives between two inner
     points with the run's T there and its disks in between (docs/design.md §5)."""
 
@@ -416,48 +418,63 @@ class Comparison:
         self.closure = self.summary.get("closure")
         self.chi2_dof_all = self.summary.get("chi2_dof_all")
         self.chi2_dof_bulk = self.summary.get("chi2_dof_bulk")
+        self.p_value = self.summary.get("p_value")
+        self.dof = self.summary.get("dof")
+        self.kappa_resolution = self.summary.get("kappa_resolution")
+        self.verdict = self.summary.get("verdict")
         self.local = d.get("local")
 
     def __repr__(self):
-        return (f"<granflux.Comparison {self.closure}: chi2/dof {self.chi2_dof_all:.3g} (all), "
-                f"{self.chi2_dof_bulk:.3g} (bulk)>")
+        return (f"<granflux.Comparison {self.closure}: chi2/dof {self.chi2_dof_bulk:.3g} (bulk, {self.dof} dof), "
+                f"{self.verdict}>")
 
 
-def compare(run, closure="jenkins-richman", wall_layer=2.0, overrides=None, local=False):
+def compare(run, closure="jenkins-richman", wall_layer=2.0, overrides=None, local=False, groups=0):
     """Compares a Run (or a run file) with the continuum theory for its own scene and the given closure
     (a name or a PythonClosure), as granflux compare. wall_layer: diameters next to each wall left out of
     the bulk. overrides: closure.*, solver.* or boundary.* keys. local: also the local test of compare
     --local, q_x = -kappa dT/dx - mu dn/dx from the closure at the measured n, T and their gradients
     (Comparison.local: x, q, q_error, predicted, predicted_error, kappa_loc, mu_loc, z; its chi2/dof and
-    predicted/measured ratios per region in summary["local"]). Returns a Comparison."""
+    predicted/measured ratios per region in summary["local"]). groups: block groups of the jackknife
+    covariance (0: automatic). Returns a Comparison."""
     if not isinstance(run, Run):
         run = load_run(run)
     name = _closure_override(closure).get("closure.name", run.scene["closure.name"])
     return Comparison(_core._compare(run._measured("compare"), name, float(wall_layer), _assignments(overrides),
-                                     bool(local)))
+                                     bool(local), int(groups)))
 
 
 class Fit:
     """kappa and mu fitted to a run's measured q, dT/dx and dn/dx (granflux fit), for the regions whole,
     inner (|x| < Lx/4) and outer: regions[name] (or fit[name]) holds kappa, mu (q = -kappa dT/dx - mu dn/dx),
     kappa_error, mu_error (normal equations), kappa_error_jackknife, mu_error_jackknife (over groups of
-    blocks), covariance, correlation, condition, chi2_dof, points and ill_conditioned. summary is the dict
-    of granflux fit --json (also the closures' kappa0, mu0 at the measured T0)."""
+    blocks), covariance, correlation, condition, chi2_dof, points, ill_conditioned, mu_identifiable (|mu|
+    above its error); kappa_bias, mu_bias (the same fit on the closure's own noise-free solution minus the
+    closure's mean over the region; *_relative, kappa_closure_mean, ...); amplitude_A, amplitude_B with
+    _error, _error_jackknife, amplitude_correlation, amplitude_A_bias, amplitude_B_bias (q = -A kappa_cl T'
+    - B mu_cl n' with the closure at the measured n, T). kappa_eff: dict of arrays x, value, error (-q/T'
+    at the stripes where |T'| > 2 sigma) and closure (kappa_cl + mu_cl n'/T'). closure: the closure of
+    these checks. summary is the dict of granflux fit --json (also the closures' kappa0, mu0 at T0)."""
 
-    def __init__(self, summary):
+    def __init__(self, summary, kappa_eff=None):
         self.summary = summary
         self.regions = dict(summary.get("fits", {}))
+        self.closure = summary.get("check", {}).get("closure")
+        self.kappa_eff = kappa_eff
 
     def __getitem__(self, region):
         return self.regions[region]
 
     def __repr__(self):
         w = self.regions.get("whole", {})
-        return f"<granflux.Fit whole: kappa={w.get('kappa')} mu={w.get('mu')}>"
+        return (f"<granflux.Fit whole: kappa={w.get('kappa')} mu={w.get('mu')} "
+                f"A={w.get('amplitude_A')} B={w.get('amplitude_B')} ({self.closure})>")
 
 
-def fit(run, groups=16):
-    """Fits kappa and mu to a Run (or a run file), as granflux fit; groups: jackknife groups (4 to 1024)."""
+def fit(run, groups=16, closure=None):
+    """Fits kappa and mu to a Run (or a run file), as granflux fit; groups: jackknife groups (4 to 1024);
+    closure: the closure of the bias, amplitude and kappa_eff checks (default: the run scene's)."""
     if not isinstance(run, Run):
         run = load_run(run)
-    return Fit(_json.loads(_core._fit(run._measured("fit"), int(groups))))
+    d = _core._fit(run._measured("fit"), int(groups), "" if closure is None else str(closure))
+    return Fit(_json.loads(d["summary_json"]), d["kappa_eff"])

@@ -30,7 +30,7 @@ bad "bad scan" "--scan" solve "$SRC/examples/fig2.toml" -o "$T/b.h5" --scan syst
 check "impossible scene exits 1" '[ $rc -eq 1 ]'
 check "failure json says why" "/usr/bin/python3 -c 'import json,sys; j=json.load(open(\"$T/c.json\")); sys.exit(0 if j[\"converged\"] is False and \"close packing\" in j[\"error\"] else 1)'"
 "$G" closures >"$T/cl" 2>&1
-check "closures lists labels" "grep -q 'reconstructed' \"$T/cl\" && grep -q 'unverified dense mu' \"$T/cl\""
+check "closures lists labels" "grep -q 'reconstructed' \"$T/cl\" && grep -q 'derived and tested' \"$T/cl\""
 "$G" simulate "$SRC/examples/fig2.toml" -o "$T/s.h5" --set simulation.collisions=20000 --json >"$T/s.json" 2>/dev/null; rc=$?
 check "simulate runs (exit 0)" '[ $rc -eq 0 ]'
 for k in collisions cpu_seconds collisions_per_second time kinetic_energy_per_particle wall_power_left wall_power_right collisional_loss_rate pressure energy_bookkeeping_residual; do

@@ -36,13 +36,13 @@ TEST(JenkinsRichman, PaperEquation8AtTabulatedPoints) {
   }
 }
 
-TEST(Sonine, A2MatchesPublishedValue) { EXPECT_NEAR(sonine_a2(0.9), -0.0268616301110, 1e-12); }
+TEST(Sonine, A2MatchesPublishedValue) { EXPECT_NEAR(sonine_a2(0.9, 2), -0.0268616301110, 1e-12); }
 
 TEST(GarzoDufty, ReducesToJenkinsRichmanKappaWithoutA2AndZeta) {
   for (double alpha : {0.6, 0.8, 0.9, 0.99})
     for (double phi : {0.01, 0.2, 0.4, 0.6}) {
       auto jr = closure("jenkins-richman", alpha)->transport(n_of(phi), 1.7);
-      auto red = enskog_sonine<double>(phi, ChiKind::Henderson, alpha, 0.0, false);
+      auto red = enskog_sonine<double>(2, phi, ChiKind::Henderson, alpha, 0.0, false);
       EXPECT_NEAR(kappa0(1.7) * red.kappa, jr.kappa(), 1e-13 * jr.kappa()) << alpha << " " << phi;
       EXPECT_NEAR(kappa0(1.7) * red.kappa_k, jr.kappa_kinetic, 1e-13 * jr.kappa()) << alpha << " " << phi;
     }
@@ -50,7 +50,7 @@ TEST(GarzoDufty, ReducesToJenkinsRichmanKappaWithoutA2AndZeta) {
 
 TEST(GarzoDufty, ZetaWithA2ZeroIsThePapersZeta) {
   for (double phi : {0.05, 0.4}) {
-    auto red = enskog_sonine<double>(phi, ChiKind::Henderson, 0.8, 0.0, true);
+    auto red = enskog_sonine<double>(2, phi, ChiKind::Henderson, 0.8, 0.0, true);
     const double T = 0.3, n = n_of(phi);
     auto jr = closure("jenkins-richman", 0.8)->transport(n, T);
     EXPECT_NEAR(zeta_from_reduced(red.zeta_star, n, T), jr.zeta, 1e-13 * std::abs(jr.zeta));
@@ -73,16 +73,36 @@ TEST(GarzoDufty, ElasticLimitIsEnskogKappa) {
 
 TEST(GarzoDufty, DiluteLimitIsBreyDuftyKimSantos) {
   for (double alpha : {0.5, 0.7, 0.9, 0.99}) {
-    const double a2 = sonine_a2(alpha), eps = 1 - alpha * alpha;
+    const double a2 = sonine_a2(alpha, 2), eps = 1 - alpha * alpha;
     const double zs = 0.5 * eps * (1 + 3 * a2 / 16);
     const double nu = 0.5 * (1 + alpha) * (0.5 + 15.0 / 8 * (1 - alpha) + (7 - 3 * alpha) * a2 / 256);
     const double ks = 0.5 * (1 + 2 * a2) / (nu - 2 * zs);
     const double ms = (2 * zs * ks + a2) / (2 * nu - 3 * zs);
     const double phi = 1e-9;
-    auto red = enskog_sonine<double>(phi, ChiKind::Henderson, alpha, a2, true);
+    auto red = enskog_sonine<double>(2, phi, ChiKind::Henderson, alpha, a2, true);
     EXPECT_NEAR(red.kappa, ks, 1e-7 * ks);
     EXPECT_NEAR(red.mu, ms, 1e-7 * std::abs(ms));
   }
+}
+
+// The closure's mu is the derived 2D form (test_enskog_derivation), written out here with its constants:
+// mu_k* = B_mu/(nu* - 3 zeta*/2), B_mu = (1 + phi dlnchi) zeta* kappa_k* + (a2/2) d(phi p*)/d phi
+//   - (3/8) phi chi (1 + phi dlnchi/2)(1 + alpha)[alpha(1 - alpha) + (1/3 + alpha(1 - alpha)/2) a2].
+TEST(GarzoDufty, MuIsTheDerivedTwoDimensionalForm) {
+  for (double alpha : {0.6, 0.9})
+    for (double phi : {0.1, 0.4, 0.6}) {
+      const double a = alpha, a2 = sonine_a2(a, 2), c = henderson_chi(phi), T = 0.7, n = n_of(phi);
+      const double pdl = phi * dlog_chi(ChiKind::Henderson, phi), pc = phi * c;
+      const double zs = 0.5 * c * (1 - a * a) * (1 + 3 * a2 / 16);
+      const double nu = 0.5 * c * (1 + a) * (0.5 + 15.0 / 8 * (1 - a) + (7 - 3 * a) * a2 / 256);
+      const double kk =
+          0.5 * (1 + 2 * a2 + 3.0 / 8 * pc * (1 + a) * (1 + a) * (2 * a - 1 + a2 * (1 + a))) / (nu - 2 * zs);
+      const double bmu = (1 + pdl) * zs * kk + 0.5 * a2 * (1 + (1 + a) * pc * (2 + pdl)) -
+                         3.0 / 8 * pc * (1 + pdl / 2) * (1 + a) * (a * (1 - a) + (1.0 / 3 + a * (1 - a) / 2) * a2);
+      const double mu = T * kappa0(T) / n * bmu / (nu - 1.5 * zs) * (1 + 0.75 * pc * (1 + a));
+      const auto t = closure("garzo-dufty", alpha)->transport(n, T);
+      EXPECT_NEAR(t.mu, mu, 1e-13 * std::abs(mu)) << alpha << " " << phi;
+    }
 }
 
 TEST(Closures, AutomaticDerivativesMatchFiniteDifferences) {

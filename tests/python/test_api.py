@@ -132,6 +132,19 @@ def test_simulate_compare_fit_equal_the_cli(fig2_path, cli_run, tmp_path):
     assert set(fit.regions) == {"whole", "inner", "outer"}
 
 
+def test_fit_kappa_eff_and_closure_checks(cli_run):
+    path, _ = cli_run
+    fit = granflux.fit(path)
+    k = fit.kappa_eff
+    assert set(k) == {"x", "value", "error", "closure"}
+    assert all(v.shape == k["x"].shape and np.isfinite(v).all() for v in k.values())
+    assert (k["error"] > 0).all()
+    np.testing.assert_array_equal(k["value"], fit.summary["kappa_eff"]["value"])
+    assert fit.closure == "jenkins-richman"
+    assert {"kappa_bias", "mu_bias", "amplitude_A", "amplitude_A_error", "mu_identifiable"} <= set(fit["whole"])
+    assert granflux.fit(path, closure="garzo-dufty").closure == "garzo-dufty"
+
+
 def test_simulate_in_memory_and_unmeasured(fig2_path):
     scene = granflux.Scene.from_toml("[system]\nN = 64\nLx = 10.0\nLy = 10.0\nalpha = 0.95\n")
     run = granflux.simulate(scene, collisions=20000)

@@ -1,0 +1,52 @@
+// A calibrated chi^2 test of residuals r = P (m - E m) with the covariance of the measured components m
+// estimated from G pseudo-values (for G < M + 3 components its correlations shrunk toward zero: Schafer &
+// Strimmer, Stat. Appl. Genet. Mol. Biol. 4, 32 (2005), target D): chi2 = r' (P S P')^+ r on the range of
+// P, dof = its rank.
+// An estimated covariance inflates chi2 (Hotelling); the null distribution of the same estimator is drawn
+// by Monte Carlo from the estimate, matched to a c chi2_nu, and gives the p-value. The power: the
+// smallest step s along an alternative direction that reaches p = 0.01 with probability 1/2.
+#pragma once
+#include <Eigen/Dense>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace granflux {
+
+struct Chi2Problem {
+  Eigen::VectorXd r;          // residuals (p)
+  Eigen::MatrixXd P;          // p x M: residuals as a linear map of the measured components
+  Eigen::MatrixXd Y;          // G x M pseudo-values of the measured components; empty: sigma is exact
+  Eigen::VectorXd sigma;      // M errors, used when Y is empty
+  Eigen::VectorXd direction;  // p: dr/ds of an alternative (empty: no resolution)
+};
+
+struct Chi2Result {
+  int points = 0, dof = 0, groups = 0, draws = 0;
+  double chi2 = 0;      // calibrated: the chi2_dof quantile of p_value (follows chi2_dof under the null)
+  double chi2_raw = 0;  // with the estimated covariance
+  double p_value = 1;
+  double null_mean = 0, null_sd = 0;  // of chi2_raw under the null
+  double shrinkage = 0;               // lambda of the correlations: 0 none, 1 diagonal
+  double resolution = -1;             // |s| rejected at p = 0.01 with probability 1/2 (-1: no direction)
+  double chi2_dof() const { return dof > 0 ? chi2 / dof : 0; }
+  std::string covariance() const;     // how the covariance was obtained, for every result that uses it
+};
+
+// The covariance of the mean of the rows of Y (G x M), shrunk when G < M + 3, and lambda.
+Eigen::MatrixXd shrunk_mean_covariance(const Eigen::MatrixXd& Y, double* lambda = nullptr);
+
+// "rejected (p = ...)" or "consistent within +-x % in kappa (p = ...)": a verdict is never "passes".
+std::string verdict(const Chi2Result& t);
+
+// The noncentrality at which a chi2_dof test at level `alpha` rejects with probability 1/2 (Patnaik's
+// two-moment approximation of the noncentral chi^2): the power of tests combined over independent runs.
+double half_power_noncentrality(int dof, double alpha = 0.01);
+// Several independent tests of the same alternative combined: chi2 and dof add, and so do the
+// noncentralities per unit step, lambda*(dof_k) / resolution_k^2.
+Chi2Result combine_tests(const std::vector<Chi2Result>& tests);
+
+// draws: Monte Carlo samples of the null (fixed seed: same input, same bits). p == 0 gives an empty result.
+Chi2Result chi2_test(const Chi2Problem& problem, int draws = 1000, std::uint64_t seed = 1);
+
+}  // namespace granflux

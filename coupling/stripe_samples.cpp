@@ -1,0 +1,52 @@
+// Jackknife pseudo-values (see stripe_samples.hpp).
+#include "coupling/stripe_samples.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "core/error.hpp"
+#include "coupling/run_file.hpp"
+
+namespace granflux {
+
+namespace {
+// Longer groups carry less of the energy and momentum stored in a stripe, whose change telescopes over
+// the run but not over a group (docs/design.md §7).
+constexpr size_t kDefaultGroups = 32;
+int default_groups(const RunData& run) {
+  size_t g = kDefaultGroups;
+  for (const char* name : {"T", "n", "q_x"})
+    if (const MeasuredValue* m = run.profiles.profile(name))
+      for (const auto& e : m->v)
+        if (e.blocks > 0) g = std::min<size_t>(g, static_cast<size_t>(e.blocks));
+  return static_cast<int>(std::max<size_t>(g, 8));
+}
+}  // namespace
+
+StripeSamples jackknife_samples(const RunData& run, int groups) {
+  const int blocks = static_cast<int>(run.measurement->blocks().blocks());
+  if (groups == 0 && blocks < 8) return {};  // too short for a covariance: the diagonal errors are all there is
+  if (groups == 0) groups = std::min(default_groups(run), blocks);
+  if (groups < 8 || groups > blocks)
+    throw InputError(fmt::format("--groups {}: allowed 8 to the run's {} stored blocks ({})", groups, blocks,
+                                 blocks < 8 ? "too few: the run is too short for a covariance" : run.path));
+  StripeSamples s;
+  s.groups = groups;
+  const Observed full = observed_from(run.profiles);
+  const double G = groups;
+  for (int g = 0; g < groups; ++g) {
+    const size_t b0 = static_cast<size_t>(blocks) * g / groups, b1 = static_cast<size_t>(blocks) * (g + 1) / groups;
+    const Observed part = observed_from(profiles_without(run, b0, b1));
+    for (size_t f = 0; f < kStripeFields.size(); ++f) {
+      const std::vector<double>&a = full.field(f), &b = part.field(f);
+      if (a.empty()) continue;
+      std::vector<double> y(a.size());
+      for (size_t k = 0; k < a.size(); ++k) y[k] = G * a[k] - (G - 1) * b[k];
+      s.field[f].push_back(std::move(y));
+    }
+  }
+  return s;
+}
+
+}  // namespace granflux

@@ -1,0 +1,161 @@
+// Closure verdicts on synthetic runs of known truth: the calibrated chi^2 of compare on replicas drawn
+// from a closure's own solution
+// with a known covariance: chi^2 follows chi2_dof (mean, Kolmogorov-Smirnov), and a closure whose kappa
+// is off by the reported resolution is rejected at p = 0.01 in half of the replicas.
+#include <gtest/gtest.h>
+#include <gsl/gsl_cdf.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "coupling/chi2_test.hpp"
+#include "coupling/compare.hpp"
+
+using namespace granflux;
+
+namespace {
+Scene scene(double alpha, const std::string& extra = "") {
+  return parse_scene(fmt::format(R"(
+[system]
+N = 256
+Lx = 20.0
+Ly = 25.0
+alpha = {}
+[solver]
+tol = 1e-10
+)",
+                                 alpha) + extra,
+                     "synthetic");
+}
+
+// Kolmogorov-Smirnov p-value of values against the uniform distribution (asymptotic series).
+double ks_uniform_p(std::vector<double> u) {
+  std::sort(u.begin(), u.end());
+  const double n = static_cast<double>(u.size());
+  double d = 0;
+  for (size_t i = 0; i < u.size(); ++i) d = std::max({d, (i + 1) / n - u[i], u[i] - i / n});
+  const double t = (std::sqrt(n) + 0.12 + 0.11 / std::sqrt(n)) * d;
+  double p = 0;
+  for (int k = 1; k < 100; ++k) p += 2 * std::pow(-1, k - 1) * std::exp(-2.0 * k * k * t * t);
+  return std::clamp(p, 0.0, 1.0);
+}
+
+// A fixed correlation of M components: half of it shared through M/4 common modes, half independent.
+Eigen::MatrixXd correlation(Eigen::Index M, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> gauss;
+  Eigen::MatrixXd A(M, M / 4);
+  for (Eigen::Index i = 0; i < A.size(); ++i) A.data()[i] = gauss(rng);
+  Eigen::MatrixXd C = A * A.transpose() / static_cast<double>(M / 4) + Eigen::MatrixXd::Identity(M, M);
+  const Eigen::VectorXd d = C.diagonal().cwiseSqrt().cwiseInverse();
+  return d.asDiagonal() * C * d.asDiagonal();
+}
+
+// A run-like measurement of the stripe averages t: G pseudo-values drawn with covariance G D R D around t,
+// the n part of each shifted to conserve the disks exactly (as a run's n does).
+struct Synthetic {
+  const TheoryStripes& t;
+  StripeGrid grid;
+  const Scene& s;
+  int G;
+  Eigen::MatrixXd root;  // of the pseudo-values' covariance
+  Eigen::VectorXd mean, sigma;
+  Synthetic(const TheoryStripes& th, const StripeGrid& g, const Scene& sc, int groups)
+      : t(th), grid(g), s(sc), G(groups) {
+    const int K = g.size();
+    mean.resize(5 * K), sigma.resize(5 * K);
+    double qmax = 0;
+    for (double q : t.q) qmax = std::max(qmax, std::abs(q));
+    const std::vector<double>* fields[] = {&t.T, &t.n, &t.q, &t.zeta, &t.p};
+    const double rel[] = {3e-3, 2e-3, 2e-2, 1e-2, 2e-3};
+    for (int f = 0; f < 5; ++f)
+      for (int k = 0; k < K; ++k) {
+        mean(f * K + k) = (*fields[f])[k];
+        sigma(f * K + k) = rel[f] * (f == 2 ? qmax : std::abs((*fields[f])[k]));
+      }
+    const Eigen::MatrixXd cov = sigma.asDiagonal() * correlation(5 * K, 7) * sigma.asDiagonal() * double(G);
+    root = cov.llt().matrixL();
+  }
+  Observed draw(std::mt19937_64& rng) const {
+    std::normal_distribution<double> gauss;
+    const int K = grid.size();
+    Eigen::MatrixXd Y(G, 5 * K);
+    for (int g = 0; g < G; ++g) {
+      Eigen::VectorXd z(5 * K);
+      for (Eigen::Index i = 0; i < z.size(); ++i) z(i) = gauss(rng);
+      Eigen::VectorXd y = root * z;
+      const double dn = y.segment(K, K).mean();
+      y.segment(K, K).array() -= dn;
+      Y.row(g) = (mean + y).transpose();
+    }
+    const Eigen::VectorXd m = Y.colwise().mean().transpose();
+    const Eigen::VectorXd e = ((Y.rowwise() - m.transpose()).colwise().squaredNorm() / (G - 1.0) / G).cwiseSqrt();
+    Observed o;
+    o.grid = grid;
+    std::vector<double>* v[] = {&o.T, &o.n, &o.q, &o.zeta, &o.p};
+    std::vector<double>* ve[] = {&o.T_err, &o.n_err, &o.q_err, &o.zeta_err, &o.p_err};
+    o.samples.groups = G;
+    for (int f = 0; f < 5; ++f) {
+      for (int k = 0; k < K; ++k) v[f]->push_back(m(f * K + k)), ve[f]->push_back(e(f * K + k));
+      for (int g = 0; g < G; ++g) {
+        std::vector<double> row(K);
+        for (int k = 0; k < K; ++k) row[k] = Y(g, f * K + k);
+        o.samples.field[f].push_back(row);
+      }
+    }
+    for (int k = 0; k < K; ++k) o.f.push_back(grid.accessible_fraction(k, s.x_left(), s.x_right()));
+    o.T0 = t.T0, o.P = t.P;
+    return o;
+  }
+};
+}  // namespace
+
+// Replicas of a run from the closure's own solution: the calibrated chi^2 follows chi2_dof.
+void null_test(const Scene& s, const char* what, int replicas) {
+  const StripeGrid g(s.Lx, 20, false);
+  const TheoryStripes t = theory_on_stripes(s.bc.family == BoundaryFamily::Measured
+                                                ? with_overrides(s, {"boundary.family=\"exact-flux\""})
+                                                : s,
+                                            g);
+  const Synthetic syn(t, g, s, 32);
+  std::mt19937_64 rng(11);
+  std::vector<double> p, chi2;
+  int dof = 0;
+  for (int r = 0; r < replicas; ++r) {
+    const Comparison c = compare_run(s, syn.draw(rng), 2.0, 200);
+    p.push_back(c.p_value()), chi2.push_back(c.bulk_test.chi2), dof = c.bulk_test.dof;
+  }
+  double mean = 0;
+  for (double x : chi2) mean += x / replicas;
+  // Mean of chi2_dof over the replicas: standard error sqrt(2 dof / replicas); 5 % is above 3 of them.
+  EXPECT_NEAR(mean / dof, 1.0, 0.05) << what;
+  EXPECT_GT(ks_uniform_p(p), 0.01) << what;
+  std::printf("%s: mean chi2/dof %.4f over %d replicas (dof %d), KS p %.3f\n", what, mean / dof, replicas, dof, ks_uniform_p(p));
+}
+
+TEST(CalibratedChi2, ExactFluxNullFollowsChiSquare) { null_test(scene(0.99), "exact-flux", 200); }
+
+TEST(CalibratedChi2, MeasuredFamilyNullFollowsChiSquare) {
+  null_test(scene(0.99, "[boundary]\nfamily = \"measured\"\n"), "measured", 200);
+}
+
+// Data made with kappa scaled by 1 + resolution are rejected at p = 0.01 in half of the replicas.
+TEST(CalibratedChi2, ResolutionIsTheHalfPowerStep) {
+  const Scene s = scene(0.99);
+  const StripeGrid g(s.Lx, 20, false);
+  const TheoryStripes t0 = theory_on_stripes(s, g);
+  std::mt19937_64 rng(5);
+  const Comparison first = compare_run(s, Synthetic(t0, g, s, 32).draw(rng), 2.0, 400);
+  const double res = first.kappa_resolution();
+  ASSERT_GT(res, 0);
+  const TheoryStripes t1 =
+      theory_on_stripes(with_overrides(s, {fmt::format("closure.kappa_scale={:.17g}", 1 + res)}), g);
+  const Synthetic alt(t1, g, s, 32);
+  const int replicas = 100;
+  int rejected = 0;
+  for (int r = 0; r < replicas; ++r) rejected += compare_run(s, alt.draw(rng), 2.0, 200).p_value() < 0.01;
+  // Binomial(100, 1/2): standard deviation 5; the resolution itself moves with the estimated covariance.
+  EXPECT_NEAR(rejected / double(replicas), 0.5, 0.17) << "resolution " << res;
+}
