@@ -14,28 +14,38 @@ namespace granflux::app {
 
 namespace {
 
-int print_ranking(const std::vector<std::string>& runs, double wall_layer, const std::string& boundary, int groups,
-                  bool json) {
+int print_ranking(const std::vector<std::string>& runs, double wall_layer,
+                  const std::string& boundary, int groups, bool json) {
   const std::vector<ClosureRank> rows = rank_closures(runs, wall_layer, boundary, groups);
   if (json) {
     nlohmann::json out = nlohmann::json::array();
     for (const auto& r : rows)
-      out.push_back({{"closure", r.name}, {"status", r.status}, {"chi2_dof_bulk", r.chi2_dof_bulk},
-                     {"chi2_dof_bulk_err", r.chi2_dof_bulk_err}, {"error_from", r.error_from},
-                     {"chi2_dof_runs", r.chi2_dof_runs}, {"worst_z_bulk", r.worst_z_bulk}, {"p_value", r.p_value},
-                     {"dof", r.dof}, {"kappa_resolution", r.kappa_resolution}, {"verdict", r.verdict},
-                     {"p_value_runs", r.p_value_runs}, {"kappa_resolution_runs", r.kappa_resolution_runs},
+      out.push_back({{"closure", r.name},
+                     {"status", r.status},
+                     {"chi2_dof_bulk", r.chi2_dof_bulk},
+                     {"chi2_dof_bulk_err", r.chi2_dof_bulk_err},
+                     {"error_from", r.error_from},
+                     {"chi2_dof_runs", r.chi2_dof_runs},
+                     {"worst_z_bulk", r.worst_z_bulk},
+                     {"p_value", r.p_value},
+                     {"dof", r.dof},
+                     {"kappa_resolution", r.kappa_resolution},
+                     {"verdict", r.verdict},
+                     {"p_value_runs", r.p_value_runs},
+                     {"kappa_resolution_runs", r.kappa_resolution_runs},
                      {"error", r.error}});
     fmt::print("{}\n", out.dump(2));
     return 0;
   }
-  fmt::print("{:<16} {:>22} {:>10} {:>6}  {}\n", "closure", "chi2/dof bulk", "p", "dof", "verdict [status]");
+  fmt::print("{:<16} {:>22} {:>10} {:>6}  {}\n", "closure", "chi2/dof bulk", "p", "dof",
+             "verdict [status]");
   for (const auto& r : rows) {
     if (r.error.empty())
       fmt::print("{:<16} {:>22} {:>10.2g} {:>6}  {} [{}]\n", r.name,
-                 fmt::format("{:.4g} ± {:.2g}", r.chi2_dof_bulk, r.chi2_dof_bulk_err), r.p_value, r.dof, r.verdict,
-                 r.status);
-    else fmt::print("{:<16} {:>22} {:>10} {:>6}  [{}] {}\n", r.name, "-", "-", "-", r.status, r.error);
+                 fmt::format("{:.4g} ± {:.2g}", r.chi2_dof_bulk, r.chi2_dof_bulk_err), r.p_value,
+                 r.dof, r.verdict, r.status);
+    else
+      fmt::print("{:<16} {:>22} {:>10} {:>6}  [{}] {}\n", r.name, "-", "-", "-", r.status, r.error);
   }
   if (boundary == "measured")
     fmt::print("(T, n, q_x between the inner points of the measured family, averaged over {} run(s); best first)\n",
@@ -64,7 +74,8 @@ std::function<int()> add_closures(CLI::App& app) {
   cmd->add_option("--boundary", *boundary,
                   "With --against: the theory's boundary family (default: each run's own; measured: the inner test)")
       ->check(CLI::IsMember(choice_names<BoundaryFamily>()));
-  cmd->add_option("--groups", *groups, "With --against: block groups of the jackknife covariance (default: automatic)");
+  cmd->add_option("--groups", *groups,
+                  "With --against: block groups of the jackknife covariance (default: automatic)");
   cmd->footer("Examples:\n  granflux closures\n  granflux closures --against fig2_run.h5 --boundary measured");
   return [cmd, json, against, layer, boundary, groups]() -> int {
     if (!cmd->parsed()) return -1;
@@ -74,7 +85,8 @@ std::function<int()> add_closures(CLI::App& app) {
     const auto list = registered_closures();
     if (*json) {
       nlohmann::json out = nlohmann::json::array();
-      for (const auto& c : list) out.push_back({{"name", c.name}, {"status", c.status}, {"description", c.description}});
+      for (const auto& c : list)
+        out.push_back({{"name", c.name}, {"status", c.status}, {"description", c.description}});
       fmt::print("{}\n", out.dump(2));
       return 0;
     }

@@ -1,6 +1,7 @@
-// `granflux compare RUN.h5 [--closure NAME ...]`: theory for the run's own scene against its measured
-// profiles, stripe-averaged like the measurement; residuals in error bars, calibrated chi^2 tests with
-// p-values and the kappa resolution, whole and bulk, an HDF5 file and optionally a PNG.
+// `granflux compare RUN.h5 [--closure NAME ...]`: theory for the run's own scene against its
+// measured profiles, stripe-averaged like the measurement; residuals in error bars, calibrated
+// chi^2 tests with p-values and the kappa resolution, whole and bulk, an HDF5 file and optionally a
+// PNG.
 #include <fmt/format.h>
 
 #include "app/commands.hpp"
@@ -44,16 +45,20 @@ void print_comparison(const Comparison& c) {
   } else {
     fmt::print("  P   measured {:.6g} ± {:.2g}   theory {:.6g}\n", c.P_measured, c.P_measured_err, c.P_theory);
   }
-  fmt::print("  {:<6} {:>12} {:>9} {:>12} {:>9} {:>5} {:>14}{}\n", "field", "chi2/dof all", "p all", "chi2/dof bulk",
-             "p bulk", "dof", "worst |z| bulk", c.measured_family ? "  imposed-value share of the variance" : "");
+  fmt::print("  {:<6} {:>12} {:>9} {:>12} {:>9} {:>5} {:>14}{}\n", "field", "chi2/dof all", "p all",
+             "chi2/dof bulk", "p bulk", "dof", "worst |z| bulk",
+             c.measured_family ? "  imposed-value share of the variance" : "");
   for (const auto& f : c.fields)
-    fmt::print("  {:<6} {:>12.3g} {:>9} {:>12.3g} {:>9} {:>5} {:>14.3g}{}\n", f.name, f.chi2_dof_all,
-               p_text(f.all.p_value), f.chi2_dof_bulk, p_text(f.bulk_test.p_value), f.bulk_test.dof, f.worst_z_bulk,
+    fmt::print("  {:<6} {:>12.3g} {:>9} {:>12.3g} {:>9} {:>5} {:>14.3g}{}\n", f.name,
+               f.chi2_dof_all, p_text(f.all.p_value), f.chi2_dof_bulk, p_text(f.bulk_test.p_value),
+               f.bulk_test.dof, f.worst_z_bulk,
                c.measured_family ? fmt::format("  {:.2f}", f.theory_error_share) : "");
-  fmt::print("  T, n, q together: chi2/dof {:.3g} (all, {} dof), {:.3g} (bulk, {} dof, p {}); {:.0f} % of the "
-             "diagonal chi2 lies outside the bulk\n",
-             c.chi2_dof_all, c.all.dof, c.chi2_dof_bulk, c.bulk_test.dof,
-             c.p_value() < 1e-300 ? "< 1e-300" : fmt::format("= {:.2g}", c.p_value()), 100 * c.wall_layer_share);
+  fmt::print(
+      "  T, n, q together: chi2/dof {:.3g} (all, {} dof), {:.3g} (bulk, {} dof, p {}); {:.0f} % of "
+      "the diagonal chi2 lies outside the bulk\n",
+      c.chi2_dof_all, c.all.dof, c.chi2_dof_bulk, c.bulk_test.dof,
+      c.p_value() < 1e-300 ? "< 1e-300" : fmt::format("= {:.2g}", c.p_value()),
+      100 * c.wall_layer_share);
   fmt::print("  covariance: {}\n", c.bulk_test.covariance());
   fmt::print("  verdict (bulk): {}\n", c.verdict());
 }
@@ -109,7 +114,8 @@ std::function<int()> add_compare(CLI::App& app) {
   cmd->add_option("-o,--output", args->output, "HDF5 output (default: <run name>_compare.h5)");
   cmd->add_option("--png", args->png, "Also draw theory, measurement and residuals to this PNG");
   cmd->add_option("--groups", args->groups,
-                  "Block groups of the jackknife covariance (default: the blocks at which the errors were read)");
+                  "Block groups of the jackknife covariance (default: the blocks at which the "
+                  "errors were read)");
   cmd->add_flag("--local", args->local,
                 "Also the local test: q_x predicted from the closure at the measured n, T and their gradients");
   cmd->add_flag("--json", args->json, "Print the summary as JSON on stdout");

@@ -1,6 +1,7 @@
-// A null test of the error model on real runs: on a symmetrically driven box T(x) - T(-x), n(x) - n(-x)
-// and q_x(x) + q_x(-x) vanish, so their chi^2 with the jackknife covariance (coupling/chi2_test.hpp)
-// must follow its null distribution. Usage: bench_symmetry_null GROUPS RUN.h5 ... (one line per run).
+// A null test of the error model on real runs: on a symmetrically driven box T(x) - T(-x), n(x) -
+// n(-x) and q_x(x) + q_x(-x) vanish, so their chi^2 with the jackknife covariance
+// (coupling/chi2_test.hpp) must follow its null distribution. Usage: bench_symmetry_null GROUPS
+// RUN.h5 ... (one line per run).
 #include <fmt/format.h>
 
 #include <cstdlib>
@@ -26,7 +27,8 @@ int main(int argc, char** argv) try {
     for (size_t f : {0, 1, 2}) {  // T, n, q_x: symmetric, symmetric, antisymmetric
       const double sign = f == 2 ? 1.0 : -1.0;
       Chi2Problem pr;
-      pr.r.resize(K / 2), pr.P = Eigen::MatrixXd::Zero(K / 2, K), pr.Y.resize(G, K), pr.sigma.resize(K);
+      pr.r.resize(K / 2), pr.P = Eigen::MatrixXd::Zero(K / 2, K), pr.Y.resize(G, K),
+                          pr.sigma.resize(K);
       for (int k = 0; k < K / 2; ++k) {
         pr.r(k) = o.field(f)[K - 1 - k] + sign * o.field(f)[k];
         pr.P(k, K - 1 - k) = 1, pr.P(k, k) = sign;

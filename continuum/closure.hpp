@@ -59,7 +59,8 @@ class Closure {
     if (!s.kappa_collisional) t.kappa_collisional = S(0.0);
     if (!s.mu) t.mu = S(0.0);
     if (!s.zeta) t.zeta = S(0.0);
-    if (s.kappa_scale != 1.0) t.kappa_kinetic *= s.kappa_scale, t.kappa_collisional *= s.kappa_scale;
+    if (s.kappa_scale != 1.0)
+      t.kappa_kinetic *= s.kappa_scale, t.kappa_collisional *= s.kappa_scale;
     return t;
   }
   ClosureParams params_;

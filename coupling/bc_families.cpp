@@ -46,7 +46,7 @@ FamilyComparison compare_families(const Scene& scene, const Observed& obs, doubl
       const BoundaryFamily family = parse_choice<BoundaryFamily>(name, "--family");
       ff.fit = family == BoundaryFamily::ExactFlux ? exact_flux_on_bulk(scene, obs, bulk)
                                                    : optimise_bc(scene, obs, family, bulk, per_wall);
-      const Comparison c = compare_run(ff.fit.fitted, obs, wall_layer);
+      const Comparison c = compare_run(ff.fit.fitted, obs, wall_layer, 1000, false);
       ff.chi2_dof_all = c.chi2_dof_all, ff.wall_layer_share = c.wall_layer_share;
       const double k = static_cast<double>(ff.fit.values.size());
       ff.aic = ff.fit.chi2_dof * (ff.fit.points - k) + 2 * k;

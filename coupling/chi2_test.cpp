@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 #include <gsl/gsl_cdf.h>
+#include <gsl/gsl_randist.h>
 
 #include <algorithm>
 #include <cmath>
@@ -30,8 +31,9 @@ Eigen::MatrixXd shrunk_mean_covariance(const Eigen::MatrixXd& Y, double* lambda)
       num += g / std::pow(g - 1, 3) * std::max(W2(i, j) - g * wbar * wbar, 0.0);
       den += R(i, j) * R(i, j);
     }
-  // With more samples than components the sample covariance is invertible and kept as it is: a common
-  // shrinkage of near-perfect correlations (p_xx across stripes) would invent variance where there is none.
+  // With more samples than components the sample covariance is invertible and kept as it is: a
+  // common shrinkage of near-perfect correlations (p_xx across stripes) would invent variance where
+  // there is none.
   const double lam = G >= M + 3 ? 0.0 : den > 0 ? std::clamp(num / den, 0.0, 1.0) : 1.0;
   if (lambda) *lambda = lam;
   R *= 1 - lam;
@@ -41,8 +43,9 @@ Eigen::MatrixXd shrunk_mean_covariance(const Eigen::MatrixXd& Y, double* lambda)
 
 std::string Chi2Result::covariance() const {
   if (groups == 0) return "diagonal errors (no blocks)";
-  return fmt::format("jackknife over {} block groups, correlations shrunk by {:.3f}; p from {} Monte Carlo draws",
-                     groups, shrinkage, draws);
+  return fmt::format(
+      "jackknife over {} block groups, correlations shrunk by {:.3f}; p from {} Monte Carlo draws",
+      groups, shrinkage, draws);
 }
 
 std::string verdict(const Chi2Result& t) {
@@ -50,10 +53,13 @@ std::string verdict(const Chi2Result& t) {
   if (t.p_value < 1e-300) return "rejected (p < 1e-300)";
   if (t.p_value < 0.01) return fmt::format("rejected (p = {:.2g})", t.p_value);
   if (t.resolution < 0) return fmt::format("consistent (p = {:.2g})", t.p_value);
-  return fmt::format("consistent within ±{:.2g} % in kappa (p = {:.2g})", 100 * t.resolution, t.p_value);
+  return fmt::format("consistent within ±{:.2g} % in kappa (p = {:.2g})", 100 * t.resolution,
+                     t.p_value);
 }
 
 namespace {
+constexpr double kNoPower = 1e3;  // the resolution reported when the direction moves nothing
+
 // A symmetric square root of a positive semi-definite matrix.
 Eigen::MatrixXd sqrt_psd(const Eigen::MatrixXd& A) {
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(A);
@@ -62,16 +68,17 @@ Eigen::MatrixXd sqrt_psd(const Eigen::MatrixXd& A) {
 }
 
 // The smallest eps > 0 with P(a + 2 eps b + eps^2 c > crit) >= 1/2 over the draws, for sign = +-1.
-double half_power_step(const std::vector<double>& a, const std::vector<double>& b, const std::vector<double>& c,
-                       double crit, double sign) {
+double half_power_step(const std::vector<double>& a, const std::vector<double>& b,
+                       const std::vector<double>& c, double crit, double sign) {
   auto power = [&](double eps) {
     size_t hits = 0;
-    for (size_t k = 0; k < a.size(); ++k) hits += a[k] + 2 * sign * eps * b[k] + eps * eps * c[k] > crit;
+    for (size_t k = 0; k < a.size(); ++k)
+      hits += a[k] + 2 * sign * eps * b[k] + eps * eps * c[k] > crit;
     return static_cast<double>(hits) / static_cast<double>(a.size());
   };
   double lo = 0, hi = 1e-3;
-  while (power(hi) < 0.5 && hi < 1e3) lo = hi, hi *= 2;
-  if (power(hi) < 0.5) return 1e3;  // no power along this direction
+  while (power(hi) < 0.5 && hi < kNoPower) lo = hi, hi *= 2;
+  if (power(hi) < 0.5) return kNoPower;
   for (int it = 0; it < 60; ++it) {
     const double mid = 0.5 * (lo + hi);
     (power(mid) >= 0.5 ? hi : lo) = mid;
@@ -103,9 +110,11 @@ Chi2Result chi2_test(const Chi2Problem& pr, int draws, std::uint64_t seed) {
     for (Eigen::Index c = 0; c < M; ++c) v(c) = std::pow(pr.sigma(cols[c]), 2);
     S = v.asDiagonal();
   }
-  // The range of the residual covariance: constraints (an imposed disk count, N itself) leave null directions.
+  // The range of the residual covariance: constraints (an imposed disk count, N itself) leave null
+  // directions.
   const Eigen::MatrixXd C = P * S * P.transpose();
-  const Eigen::VectorXd d = C.diagonal().unaryExpr([](double v) { return v > 0 ? 1.0 / std::sqrt(v) : 0.0; });
+  const Eigen::VectorXd d =
+      C.diagonal().unaryExpr([](double v) { return v > 0 ? 1.0 / std::sqrt(v) : 0.0; });
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(d.asDiagonal() * C * d.asDiagonal());
   const double top = es.eigenvalues().maxCoeff();
   std::vector<Eigen::Index> keep;
@@ -116,36 +125,41 @@ Chi2Result chi2_test(const Chi2Problem& pr, int draws, std::uint64_t seed) {
   Eigen::MatrixXd T(res.dof, res.points);
   Eigen::VectorXd lam(res.dof);
   for (int i = 0; i < res.dof; ++i)
-    T.row(i) = es.eigenvectors().col(keep[i]).transpose() * d.asDiagonal(), lam(i) = es.eigenvalues()(keep[i]);
+    T.row(i) = es.eigenvectors().col(keep[i]).transpose() * d.asDiagonal(),
+    lam(i) = es.eigenvalues()(keep[i]);
   const Eigen::VectorXd u = T * pr.r;
   res.chi2_raw = u.cwiseAbs2().cwiseQuotient(lam).sum();
 
   const bool with_direction = pr.direction.size() == pr.r.size();
   const Eigen::VectorXd td = with_direction ? Eigen::VectorXd(T * pr.direction) : Eigen::VectorXd();
 
-  // The null distribution of the same statistic, drawn from the estimate.
+  if (!estimated) {  // known errors: chi2_dof exactly, and a noncentral chi2 under the alternative
+    res.chi2 = res.chi2_raw, res.p_value = gsl_cdf_chisq_Q(res.chi2, res.dof);
+    res.null_mean = res.dof, res.null_sd = std::sqrt(2.0 * res.dof);
+    if (with_direction) {
+      const double per_step = td.cwiseAbs2().cwiseQuotient(lam).sum();
+      res.resolution =
+          per_step > 0 ? std::min(std::sqrt(half_power_noncentrality(res.dof) / per_step), kNoPower)
+                       : kNoPower;
+    }
+    return res;
+  }
+
+  // The null distribution of the same statistic, with the covariance re-estimated, drawn from the
+  // estimate.
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> normal;
-  const Eigen::MatrixXd root = sqrt_psd(estimated ? Eigen::MatrixXd(S * static_cast<double>(G)) : S);
+  const Eigen::MatrixXd root = sqrt_psd(S * static_cast<double>(G));
   const Eigen::MatrixXd TP = T * P;
   std::vector<double> a(draws), b(draws), c(draws);
   res.draws = draws;
+  Eigen::MatrixXd Z(G, M);
   for (int k = 0; k < draws; ++k) {
-    Eigen::VectorXd uk;
-    Eigen::LLT<Eigen::MatrixXd> llt;
-    if (estimated) {
-      Eigen::MatrixXd Z(G, M);
-      for (Eigen::Index j = 0; j < M; ++j)
-        for (Eigen::Index i = 0; i < G; ++i) Z(i, j) = normal(rng);
-      const Eigen::MatrixXd Yk = Z * root;
-      uk = TP * Yk.colwise().mean().transpose();
-      llt.compute(TP * shrunk_mean_covariance(Yk) * TP.transpose());
-    } else {
-      Eigen::VectorXd z(M);
-      for (Eigen::Index j = 0; j < M; ++j) z(j) = normal(rng);
-      uk = TP * (root * z);
-      llt.compute(Eigen::MatrixXd(lam.asDiagonal()));
-    }
+    for (Eigen::Index j = 0; j < M; ++j)
+      for (Eigen::Index i = 0; i < G; ++i) Z(i, j) = normal(rng);
+    const Eigen::MatrixXd Yk = Z * root;
+    const Eigen::VectorXd uk = TP * Yk.colwise().mean().transpose();
+    const Eigen::LLT<Eigen::MatrixXd> llt(TP * shrunk_mean_covariance(Yk) * TP.transpose());
     const Eigen::VectorXd w = llt.solve(uk);
     a[k] = uk.dot(w);
     if (with_direction) b[k] = td.dot(w), c[k] = td.dot(llt.solve(td));
@@ -154,28 +168,37 @@ Chi2Result chi2_test(const Chi2Problem& pr, int draws, std::uint64_t seed) {
   for (double x : a) mean += x / draws;
   for (double x : a) var += (x - mean) * (x - mean) / (draws - 1);
   res.null_mean = mean, res.null_sd = std::sqrt(var);
-  // The null as c chi2_nu with its first two moments; exact (c = 1, nu = dof) for known errors.
-  const double scale = estimated ? var / (2 * mean) : 1.0, nu = estimated ? 2 * mean * mean / var : res.dof;
+  // The null as c chi2_nu with its first two moments.
+  const double scale = var / (2 * mean), nu = 2 * mean * mean / var;
   res.p_value = gsl_cdf_chisq_Q(res.chi2_raw / scale, nu);
-  res.chi2 = res.p_value > 1e-300 ? gsl_cdf_chisq_Qinv(res.p_value, res.dof) : res.chi2_raw * res.dof / mean;
+  res.chi2 = res.p_value > 1e-300 ? gsl_cdf_chisq_Qinv(res.p_value, res.dof)
+                                  : res.chi2_raw * res.dof / mean;
   if (with_direction) {
     const double crit = scale * gsl_cdf_chisq_Qinv(0.01, nu);
-    res.resolution = std::max(half_power_step(a, b, c, crit, +1), half_power_step(a, b, c, crit, -1));
+    res.resolution =
+        std::max(half_power_step(a, b, c, crit, +1), half_power_step(a, b, c, crit, -1));
   }
   return res;
 }
 
+double noncentral_chi2_Q(double x, int dof, double lambda) {
+  // A Poisson(lambda/2) mixture of central chi2 with dof + 2j degrees of freedom.
+  if (!(lambda > 0)) return gsl_cdf_chisq_Q(x, dof);
+  const double h = lambda / 2;
+  const int last = static_cast<int>(h + 12 * std::sqrt(h) + 30);
+  double q = 0;
+  for (int j = 0; j <= last; ++j)
+    q += gsl_ran_poisson_pdf(static_cast<unsigned>(j), h) * gsl_cdf_chisq_Q(x, dof + 2.0 * j);
+  return q;
+}
+
 double half_power_noncentrality(int dof, double alpha) {
-  const double crit = gsl_cdf_chisq_Qinv(alpha, dof), d = dof;
-  auto power = [&](double lam) {
-    const double h = (d + 2 * lam) / (d + lam), nu = (d + lam) * (d + lam) / (d + 2 * lam);
-    return gsl_cdf_chisq_Q(crit / h, nu);
-  };
+  const double crit = gsl_cdf_chisq_Qinv(alpha, dof);
   double lo = 0, hi = 1;
-  while (power(hi) < 0.5) lo = hi, hi *= 2;
+  while (noncentral_chi2_Q(crit, dof, hi) < 0.5) lo = hi, hi *= 2;
   for (int it = 0; it < 80; ++it) {
     const double mid = 0.5 * (lo + hi);
-    (power(mid) >= 0.5 ? hi : lo) = mid;
+    (noncentral_chi2_Q(crit, dof, mid) >= 0.5 ? hi : lo) = mid;
   }
   return hi;
 }
@@ -185,14 +208,17 @@ Chi2Result combine_tests(const std::vector<Chi2Result>& tests) {
   double per_step = 0;
   bool resolved = true;
   for (const auto& t : tests) {
-    c.points += t.points, c.dof += t.dof, c.chi2 += t.chi2, c.chi2_raw += t.chi2_raw, c.draws += t.draws;
+    c.points += t.points, c.dof += t.dof, c.chi2 += t.chi2, c.chi2_raw += t.chi2_raw,
+        c.draws += t.draws;
     c.groups += t.groups;
     resolved = resolved && t.resolution > 0;
-    if (t.resolution > 0 && t.dof > 0) per_step += half_power_noncentrality(t.dof) / (t.resolution * t.resolution);
+    if (t.resolution > 0 && t.dof > 0)
+      per_step += half_power_noncentrality(t.dof) / (t.resolution * t.resolution);
   }
   if (c.dof == 0) return c;
   c.p_value = gsl_cdf_chisq_Q(c.chi2, c.dof);
-  c.resolution = resolved && per_step > 0 ? std::sqrt(half_power_noncentrality(c.dof) / per_step) : -1;
+  c.resolution =
+      resolved && per_step > 0 ? std::sqrt(half_power_noncentrality(c.dof) / per_step) : -1;
   return c;
 }
 

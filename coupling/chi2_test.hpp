@@ -2,9 +2,10 @@
 // estimated from G pseudo-values (for G < M + 3 components its correlations shrunk toward zero: Schafer &
 // Strimmer, Stat. Appl. Genet. Mol. Biol. 4, 32 (2005), target D): chi2 = r' (P S P')^+ r on the range of
 // P, dof = its rank.
-// An estimated covariance inflates chi2 (Hotelling); the null distribution of the same estimator is drawn
-// by Monte Carlo from the estimate, matched to a c chi2_nu, and gives the p-value. The power: the
-// smallest step s along an alternative direction that reaches p = 0.01 with probability 1/2.
+// With known errors chi2 follows chi2_dof. An estimated covariance inflates it (Hotelling): the null
+// distribution of the same estimator is drawn by Monte Carlo from the estimate, matched to a c chi2_nu,
+// and gives the p-value. The power: the smallest step s along an alternative direction that reaches
+// p = 0.01 with probability 1/2 (noncentral chi^2 for known errors, the same draws otherwise).
 #pragma once
 #include <Eigen/Dense>
 #include <cstdint>
@@ -39,14 +40,17 @@ Eigen::MatrixXd shrunk_mean_covariance(const Eigen::MatrixXd& Y, double* lambda 
 // "rejected (p = ...)" or "consistent within +-x % in kappa (p = ...)": a verdict is never "passes".
 std::string verdict(const Chi2Result& t);
 
-// The noncentrality at which a chi2_dof test at level `alpha` rejects with probability 1/2 (Patnaik's
-// two-moment approximation of the noncentral chi^2): the power of tests combined over independent runs.
+// P(chi'^2_dof(lambda) > x) of the noncentral chi^2, as a Poisson(lambda/2) mixture of central ones.
+double noncentral_chi2_Q(double x, int dof, double lambda);
+// The noncentrality at which a chi2_dof test at level `alpha` rejects with probability 1/2: the power
+// of known errors and of tests combined over independent runs.
 double half_power_noncentrality(int dof, double alpha = 0.01);
 // Several independent tests of the same alternative combined: chi2 and dof add, and so do the
 // noncentralities per unit step, lambda*(dof_k) / resolution_k^2.
 Chi2Result combine_tests(const std::vector<Chi2Result>& tests);
 
-// draws: Monte Carlo samples of the null (fixed seed: same input, same bits). p == 0 gives an empty result.
+// draws: Monte Carlo samples of the null for an estimated covariance (fixed seed: same input, same
+// bits). No residuals give an empty result.
 Chi2Result chi2_test(const Chi2Problem& problem, int draws = 1000, std::uint64_t seed = 1);
 
 }  // namespace granflux

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "core/error.hpp"
 
@@ -55,9 +56,11 @@ struct TestInputs {
   Eigen::VectorXd sigma;
 };
 
-// level_only: the set's mean residual alone (p_xx, flat by the momentum balance: its stripes hold one number).
-Chi2Result run_test(const TestInputs& in, const std::vector<Component>& set, std::uint64_t seed, int draws,
-                    bool level_only = false) {
+// level_only: the set's mean residual alone (p_xx, flat by the momentum balance: its stripes hold
+// one number). power: along the kappa-scaled theory (the resolution is stated for T, n and q in the
+// bulk together).
+Chi2Result run_test(const TestInputs& in, const std::vector<Component>& set, std::uint64_t seed,
+                    int draws, bool level_only, bool power) {
   Chi2Problem pr;
   const Eigen::Index p = static_cast<Eigen::Index>(set.size());
   pr.r.resize(p);
@@ -69,7 +72,8 @@ Chi2Result run_test(const TestInputs& in, const std::vector<Component>& set, std
     pr.P(i, in.lay.offset[f] + k) = 1.0;
     if (!in.measured_family) continue;
     for (int j = 0; j < 3; ++j) {
-      const double J = (theory_field(in.shifted[j], f)[k] - theory_field(in.theory, f)[k]) / errors[j];
+      const double J =
+          (theory_field(in.shifted[j], f)[k] - theory_field(in.theory, f)[k]) / errors[j];
       for (int s = 0; s < in.lay.stripes; ++s) {
         pr.P(i, in.lay.offset[0] + s) -= J * in.imposed.dT[j][s];
         pr.P(i, in.lay.offset[1] + s) -= J * in.imposed.dn[j][s];
@@ -91,11 +95,12 @@ Chi2Result run_test(const TestInputs& in, const std::vector<Component>& set, std
     }
   }
   pr.Y = in.Y, pr.sigma = in.sigma;
-  if (!in.kappa.empty()) {
+  if (power && !in.kappa.empty()) {
     pr.direction.resize(p);
     for (Eigen::Index i = 0; i < p; ++i) {
       const auto [f, k] = set[i];
-      pr.direction(i) = -(theory_field(in.kappa[0], f)[k] - theory_field(in.kappa[1], f)[k]) / (2 * kKappaStep);
+      pr.direction(i) =
+          -(theory_field(in.kappa[0], f)[k] - theory_field(in.kappa[1], f)[k]) / (2 * kKappaStep);
     }
   }
   if (level_only && p > 0) {
@@ -107,7 +112,8 @@ Chi2Result run_test(const TestInputs& in, const std::vector<Component>& set, std
 }
 }  // namespace
 
-Comparison compare_run(const Scene& scene, const Observed& obs, double wall_layer, int draws) {
+Comparison compare_run(const Scene& scene, const Observed& obs, double wall_layer, int draws,
+                       bool with_power) {
   Comparison c;
   c.closure = scene.closure.name;
   c.family = to_string(scene.bc.family);
@@ -137,11 +143,13 @@ Comparison compare_run(const Scene& scene, const Observed& obs, double wall_laye
     for (int which = 0; which < 3; ++which)
       shifted.push_back(theory_on_stripes(with_overrides(scene, c.imposed.overrides_shifted(which)), obs.grid,
                                           &c.theory.guess));
-  for (double s : {1 + kKappaStep, 1 - kKappaStep}) {
-    std::vector<std::string> o = c.measured_family ? c.imposed.overrides() : std::vector<std::string>{};
-    o.push_back(fmt::format("closure.kappa_scale={:.17g}", s * scene.closure.kappa_scale));
-    kappa.push_back(theory_on_stripes(with_overrides(scene, o), obs.grid, &c.theory.guess));
-  }
+  if (with_power)
+    for (double s : {1 + kKappaStep, 1 - kKappaStep}) {
+      std::vector<std::string> o =
+          c.measured_family ? c.imposed.overrides() : std::vector<std::string>{};
+      o.push_back(fmt::format("closure.kappa_scale={:.17g}", s * scene.closure.kappa_scale));
+      kappa.push_back(theory_on_stripes(with_overrides(scene, o), obs.grid, &c.theory.guess));
+    }
 
   const Layout lay(obs);
   TestInputs in{obs, lay, c.theory, c.measured_family, c.imposed, shifted, kappa, {}, {}};
@@ -151,19 +159,22 @@ Comparison compare_run(const Scene& scene, const Observed& obs, double wall_laye
     if (lay.offset[f] < 0) continue;
     for (int k = 0; k < lay.stripes; ++k) {
       in.sigma(lay.offset[f] + k) = obs.field_err(f)[k];
-      for (int g = 0; g < obs.samples.groups; ++g) in.Y(g, lay.offset[f] + k) = obs.samples.field[f][g][k];
+      for (int g = 0; g < obs.samples.groups; ++g)
+        in.Y(g, lay.offset[f] + k) = obs.samples.field[f][g][k];
     }
   }
   std::vector<Component> joint_all, joint_bulk;
   std::uint64_t seed = 1;
   for (size_t f = 0; f < kStripeFields.size(); ++f) {
     if (lay.offset[f] < 0) continue;
-    const std::vector<double>&m = obs.field(f), &e = obs.field_err(f), &t = theory_field(c.theory, f);
+    const std::vector<double>&m = obs.field(f), &e = obs.field_err(f),
+          &t = theory_field(c.theory, f);
     FieldComparison fc{kStripeFields[f], m, e, t, {}, 0, 0, 0, 0, 0, {}, {}, {}, 0};
     if (c.measured_family) {
       fc.theory_error.assign(m.size(), 0.0);
       for (const auto& s : shifted)
-        for (size_t k = 0; k < m.size(); ++k) fc.theory_error[k] += std::pow(theory_field(s, f)[k] - t[k], 2);
+        for (size_t k = 0; k < m.size(); ++k)
+          fc.theory_error[k] += std::pow(theory_field(s, f)[k] - t[k], 2);
       for (double& v : fc.theory_error) v = std::sqrt(v);
     }
     std::vector<Component> all, bulk;
@@ -179,15 +190,14 @@ Comparison compare_run(const Scene& scene, const Observed& obs, double wall_laye
       fc.z.push_back(z);
       share += st * st / var;
       all.push_back({f, k});
-      if (c.bulk[k]) bulk.push_back({f, k}), fc.worst_z_bulk = std::max(fc.worst_z_bulk, std::abs(z));
+      if (c.bulk[k])
+        bulk.push_back({f, k}), fc.worst_z_bulk = std::max(fc.worst_z_bulk, std::abs(z));
     }
     fc.points_all = static_cast<int>(all.size()), fc.points_bulk = static_cast<int>(bulk.size());
     fc.theory_error_share = all.empty() ? 0 : share / static_cast<double>(all.size());
     const bool level = kStripeFields[f] == std::string("p_xx");
-    fc.all = run_test(in, all, seed++, 2 * draws / 5, level);
-    fc.bulk_test = run_test(in, bulk, seed++, 2 * draws / 5, level);
-    fc.bulk_test.resolution = -1;  // stated for T, n and q together
-    fc.all.resolution = -1;
+    fc.all = run_test(in, all, seed++, 2 * draws / 5, level, false);
+    fc.bulk_test = run_test(in, bulk, seed++, 2 * draws / 5, level, false);
     fc.chi2_dof_all = fc.all.chi2_dof(), fc.chi2_dof_bulk = fc.bulk_test.chi2_dof();
     if (f < 3) {
       joint_all.insert(joint_all.end(), all.begin(), all.end());
@@ -196,16 +206,16 @@ Comparison compare_run(const Scene& scene, const Observed& obs, double wall_laye
     }
     c.fields.push_back(std::move(fc));
   }
-  c.all = run_test(in, joint_all, seed++, draws);
-  c.all.resolution = -1;
-  c.bulk_test = run_test(in, joint_bulk, seed++, draws);
+  c.all = run_test(in, joint_all, seed++, draws, false, false);
+  c.bulk_test = run_test(in, joint_bulk, seed++, draws, false, true);
   c.chi2_dof_all = c.all.chi2_dof(), c.chi2_dof_bulk = c.bulk_test.chi2_dof();
   c.points_bulk = static_cast<int>(joint_bulk.size());
   // The share of chi^2 outside the bulk, from the diagonal z (a description, not a test).
   double z_all = 0, z_bulk = 0;
   for (const auto& f : c.fields)
     if (f.name == "T" || f.name == "n" || f.name == "q_x")
-      for (size_t k = 0; k < f.z.size(); ++k) z_all += f.z[k] * f.z[k], z_bulk += c.bulk[k] ? f.z[k] * f.z[k] : 0;
+      for (size_t k = 0; k < f.z.size(); ++k)
+        z_all += f.z[k] * f.z[k], z_bulk += c.bulk[k] ? f.z[k] * f.z[k] : 0;
   c.wall_layer_share = z_all > 0 ? (z_all - z_bulk) / z_all : 0;
   c.T0_measured = obs.T0, c.T0_measured_err = obs.T0_err, c.T0_theory = c.theory.T0;
   if (c.measured_family) {  // the density-weighted T of the inner stripes, like the theory's T0 there

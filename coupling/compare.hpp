@@ -56,7 +56,9 @@ std::vector<bool> bulk_stripes(const StripeGrid& g, double Lx, double wall_layer
 // stripes is carried and the disk count's constraint removes one degree of freedom. The covariance Sigma
 // comes from obs.samples (or the diagonal errors when it has none). The resolution re-solves with
 // closure.kappa_scale = 1 +- 0.02.
-// draws: Monte Carlo draws of the null for T, n, q together (each field alone: 2/5 of them).
-Comparison compare_run(const Scene& scene, const Observed& obs, double wall_layer, int draws = 1000);
+// draws: Monte Carlo draws of the null for T, n, q together (each field alone: 2/5 of them); with_power:
+// the kappa resolution (two more solves).
+Comparison compare_run(const Scene& scene, const Observed& obs, double wall_layer, int draws = 1000,
+                       bool with_power = true);
 
 }  // namespace granflux

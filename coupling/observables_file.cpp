@@ -207,4 +207,9 @@ MeasuredProfiles profiles_without(const RunData& run, size_t b0, size_t b1) {
   return analyse_measurement(m, {symmetric_driving(run.scene), false, false});
 }
 
+Observed observed_without_group(const RunData& run, int g, int groups) {
+  const size_t nb = run.measurement->blocks().blocks(), G = static_cast<size_t>(groups), j = static_cast<size_t>(g);
+  return observed_from(profiles_without(run, nb * j / G, nb * (j + 1) / G));
+}
+
 }  // namespace granflux

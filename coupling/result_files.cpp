@@ -139,7 +139,7 @@ ResultRecord DriveDesign::record() const {
   return r;
 }
 
-RunFit fit_run(const RunData& run, int groups) {
+RunFit fit_run(const RunData& run, int groups, const std::string& closure) {
   if (groups < 4 || groups > 1024) throw InputError(fmt::format("--groups {}: allowed 4 to 1024", groups));
   RunFit r;
   r.run = run.path, r.scene = run.scene, r.groups = groups;
@@ -169,6 +169,7 @@ RunFit fit_run(const RunData& run, int groups) {
       "closure.base={}",
       run.path, whole.kappa, whole.mu,
       run.scene.closure.name == "constant" ? run.scene.closure.base : run.scene.closure.name);
+  check_closure(r, run, closure);
   return r;
 }
 

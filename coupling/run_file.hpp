@@ -121,5 +121,7 @@ Observed observed_from(const MeasuredProfiles& p);
 Observed observed_with_samples(const RunData& run, int groups = 0);
 // Profiles of the run with blocks [b0, b1) left out (values only), for jackknife errors.
 MeasuredProfiles profiles_without(const RunData& run, size_t b0, size_t b1);
+// The run's stripes without group g of `groups` equal groups of its stored blocks (a jackknife sample).
+Observed observed_without_group(const RunData& run, int g, int groups);
 
 }  // namespace granflux

@@ -36,8 +36,7 @@ StripeSamples jackknife_samples(const RunData& run, int groups) {
   const Observed full = observed_from(run.profiles);
   const double G = groups;
   for (int g = 0; g < groups; ++g) {
-    const size_t b0 = static_cast<size_t>(blocks) * g / groups, b1 = static_cast<size_t>(blocks) * (g + 1) / groups;
-    const Observed part = observed_from(profiles_without(run, b0, b1));
+    const Observed part = observed_without_group(run, g, groups);
     for (size_t f = 0; f < kStripeFields.size(); ++f) {
       const std::vector<double>&a = full.field(f), &b = part.field(f);
       if (a.empty()) continue;

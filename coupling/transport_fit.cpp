@@ -225,8 +225,7 @@ TransportFit fit_transport(const RunData& run, const std::string& region, int gr
   if (groups < 4) return r;  // too few blocks for a jackknife
   std::vector<double> kj, mj;
   for (int j = 0; j < groups; ++j) {
-    const size_t b0 = nb * j / groups, b1 = nb * (j + 1) / groups;
-    GradientData gj = gradients(observed_from(profiles_without(run, b0, b1)));
+    GradientData gj = gradients(observed_without_group(run, j, groups));
     // Same weights as the full fit: only the values change between jackknife samples.
     gj.q_err = g.q_err, gj.dT_err = g.dT_err, gj.dn_err = g.dn_err;
     const TransportFit fj = fit_transport(gj, region, run.scene.Lx, false);
@@ -287,7 +286,7 @@ void check_closure(RunFit& r, const RunData& run, const std::string& closure) {
   if (groups < 4) return;
   std::vector<std::vector<double>> a(r.checks.size()), b(r.checks.size());
   for (int j = 0; j < groups; ++j) {
-    const Observed oj = observed_from(profiles_without(run, nb * j / groups, nb * (j + 1) / groups));
+    const Observed oj = observed_without_group(run, j, groups);
     GradientData gj = gradients(oj);
     gj.q_err = g.q_err, gj.dT_err = g.dT_err, gj.dn_err = g.dn_err;
     gj.T_err_stripes = g.T_err_stripes, gj.n_err_stripes = g.n_err_stripes;

@@ -117,10 +117,10 @@ struct RunFit {
   ResultRecord record() const;               // `fit --json`
   void save(const std::string& path) const;  // /fit
 };
-// Throws InputError for groups outside [4, 1024].
-RunFit fit_run(const RunData& run, int groups);
-// Adds the closure checks with `closure` (empty: the run scene's); a closure solution that does not
-// converge leaves checks empty and says why in check_warning.
-void check_closure(RunFit& r, const RunData& run, const std::string& closure = "");
+// Throws InputError for groups outside [4, 1024]. The closure checks use `closure` (empty: the run
+// scene's); a closure solution that does not converge leaves checks empty and says why in check_warning.
+RunFit fit_run(const RunData& run, int groups, const std::string& closure = "");
+// The closure checks of fit_run.
+void check_closure(RunFit& r, const RunData& run, const std::string& closure);
 
 }  // namespace granflux

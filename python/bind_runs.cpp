@@ -195,8 +195,7 @@ void bind_runs(py::module_& m) {
         RunFit r;
         {
           py::gil_scoped_release nogil;
-          r = fit_run(run, groups);
-          check_closure(r, run, closure);
+          r = fit_run(run, groups, closure);
         }
         const EffectiveConductivity& e = r.kappa_eff;
         const py::dict kappa_eff(py::arg("x") = to_numpy(e.x), py::arg("value") = to_numpy(e.value),

@@ -1,5 +1,6 @@
-// Garzo & Dufty, Enskog first Sonine approximation in d = 2 (docs/design.md §6): kappa*, mu*, zeta* with a2(alpha).
-// Every coefficient is derived from the collision integrals and tested (test_enskog_derivation).
+// Garzo & Dufty, Enskog first Sonine approximation in d = 2 (docs/design.md §6): kappa*, mu*, zeta*
+// with a2(alpha). Every coefficient is derived from the collision integrals and tested
+// (test_enskog_derivation).
 #include "continuum/closure_registry.hpp"
 #include "continuum/enskog_sonine.hpp"
 
@@ -8,11 +9,12 @@ namespace {
 
 class GarzoDufty : public GenericClosure<GarzoDufty> {
  public:
-  explicit GarzoDufty(const ClosureParams& p) : GenericClosure(p, p.alpha), a2_(sonine_a2(p.alpha, 2)) {}
+  explicit GarzoDufty(const ClosureParams& p)
+      : GenericClosure(p, p.alpha), a2_(sonine_a2(p.alpha, 2)) {}
   std::string name() const override { return "garzo-dufty"; }
   std::string status() const override {
-    return "kappa, mu, zeta, a2, p: derived from the Enskog collision integrals and tested (d = 2, 3; "
-           "the published 3D form at d = 3)";
+    return "kappa, mu, zeta, a2, p: derived from the Enskog collision integrals and tested "
+           "(d = 2, 3; the published 3D form at d = 3)";
   }
 
   template <class S>

@@ -1,6 +1,7 @@
-// Jenkins & Richman (1985) as printed in the paper: kappa of Eq. (8), zeta = -16 eps phi^2 chi (T/pi)^{3/2}.
-// mu is RECONSTRUCTED (docs/design.md §6): the Garzo-Dufty mu with a2 = 0 and zeta* out of the denominators,
-// whose constants are derived from the Enskog collision integrals and tested (test_enskog_derivation).
+// Jenkins & Richman (1985) as printed in the paper: kappa of Eq. (8), zeta = -16 eps phi^2 chi
+// (T/pi)^{3/2}. mu is RECONSTRUCTED (docs/design.md §6): the Garzo-Dufty mu with a2 = 0 and zeta*
+// out of the denominators, whose constants are derived from the Enskog collision integrals and
+// tested (test_enskog_derivation).
 #include "continuum/closure_registry.hpp"
 #include "continuum/enskog_sonine.hpp"
 
@@ -12,8 +13,8 @@ class JenkinsRichman : public GenericClosure<JenkinsRichman> {
   explicit JenkinsRichman(const ClosureParams& p) : GenericClosure(p, p.alpha) {}
   std::string name() const override { return "jenkins-richman"; }
   std::string status() const override {
-    return "kappa, zeta: paper Eq. (8) as printed; mu: reconstructed (Garzo-Dufty with a2 = 0, no zeta* in "
-           "denominators; its constants derived and tested)";
+    return "kappa, zeta: paper Eq. (8) as printed; mu: reconstructed (Garzo-Dufty with a2 = 0, no "
+           "zeta* in denominators; its constants derived and tested)";
   }
 
   template <class S>

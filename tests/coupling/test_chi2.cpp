@@ -1,7 +1,8 @@
 // The calibrated chi^2 test on fixed inputs against textbook values: the covariance of a mean, the
-// shrinkage of correlations only, chi^2 and its p-value with known errors, constraints, combined runs.
-#include <gtest/gtest.h>
+// shrinkage of correlations only, chi^2 and its p-value with known errors, constraints, combined
+// runs.
 #include <gsl/gsl_cdf.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
@@ -11,7 +12,8 @@
 using namespace granflux;
 
 TEST(Chi2Test, SampleCovarianceIsKeptWithEnoughGroups) {
-  // Textbook: the covariance of the mean of G samples is S/G with S the sample covariance (divisor G - 1).
+  // Textbook: the covariance of the mean of G samples is S/G with S the sample covariance (divisor
+  // G - 1).
   Eigen::MatrixXd Y(6, 2);
   Y << 1, 2, 2, 1, 4, 5, 3, 3, 0, 1, 2, 0;
   double lam = -1;
@@ -36,7 +38,7 @@ TEST(Chi2Test, FewGroupsShrinkTheCorrelationsOnly) {
   EXPECT_LE(lam, 1.0);
   for (int i = 0; i < 20; ++i) EXPECT_NEAR(C(i, i), S(i, i), 1e-14);
   EXPECT_NEAR(C(0, 1), (1 - lam) * S(0, 1), 1e-14);
-  EXPECT_GT(C.llt().info() == Eigen::Success, 0);  // invertible although G < M
+  EXPECT_EQ(C.llt().info(), Eigen::Success);  // invertible although G < M
 }
 
 TEST(Chi2Test, KnownErrorsGiveTheTextbookChiSquare) {
@@ -62,9 +64,35 @@ TEST(Chi2Test, CombinedRunsAddChiSquareAndNoncentrality) {
   EXPECT_EQ(c.dof, 40);
   EXPECT_NEAR(c.p_value, gsl_cdf_chisq_Q(48, 40), 1e-12);
   // Four runs carry four times the noncentrality per step; the larger dof costs some of it back.
-  EXPECT_NEAR(c.resolution, 0.1 / 2 * std::sqrt(half_power_noncentrality(40) / half_power_noncentrality(10)), 1e-12);
+  EXPECT_NEAR(c.resolution,
+              0.1 / 2 * std::sqrt(half_power_noncentrality(40) / half_power_noncentrality(10)),
+              1e-12);
   EXPECT_GT(c.resolution, 0.1 / 2);
-  // One dof: chi'^2 = (Z + sqrt(lambda))^2 exceeds 6.635 (p = 0.01) half the time at sqrt(lambda) = 2.576.
-  EXPECT_NEAR(half_power_noncentrality(1) / 6.635, 1.0, 0.05);
+  // One dof: chi'^2 = (Z + sqrt(lambda))^2 exceeds z^2 (z = 2.5758, p = 0.01) half the time at
+  // sqrt(lambda) = z, up to P(Z < -2z) = 1.3e-7.
+  const double z = gsl_cdf_ugaussian_Qinv(0.005);
+  EXPECT_NEAR(half_power_noncentrality(1), z * z, 1e-5);
 }
 
+TEST(Chi2Test, NoncentralChiSquareIsAShiftedNormalInOneDof) {
+  for (double lam : {0.0, 1.0, 9.0, 40.0})
+    for (double x : {0.5, 4.0, 20.0}) {
+      const double exact = gsl_cdf_ugaussian_Q(std::sqrt(x) - std::sqrt(lam)) +
+                           gsl_cdf_ugaussian_P(-std::sqrt(x) - std::sqrt(lam));
+      EXPECT_NEAR(noncentral_chi2_Q(x, 1, lam), exact, 1e-12) << lam << " " << x;
+    }
+  EXPECT_NEAR(noncentral_chi2_Q(7.0, 5, 0.0), gsl_cdf_chisq_Q(7.0, 5), 1e-15);
+}
+
+TEST(Chi2Test, KnownErrorsGiveTheNoncentralResolution) {
+  // One residual of known error 2 and a direction moving it by 4 per unit step: noncentrality 4
+  // s^2.
+  Chi2Problem pr;
+  pr.r = Eigen::VectorXd::Constant(1, 0.3);
+  pr.P = Eigen::MatrixXd::Identity(1, 1);
+  pr.sigma = Eigen::VectorXd::Constant(1, 2.0);
+  pr.direction = Eigen::VectorXd::Constant(1, 4.0);
+  const Chi2Result r = chi2_test(pr);
+  EXPECT_EQ(r.draws, 0);
+  EXPECT_NEAR(r.resolution, gsl_cdf_ugaussian_Qinv(0.005) / 2, 1e-6);
+}

@@ -19,22 +19,12 @@
 #include "coupling/drive_design.hpp"
 #include "coupling/local_flux.hpp"
 #include "coupling/transport_fit.hpp"
+#include "tests/coupling/synthetic_runs.hpp"
 
 using namespace granflux;
 
 namespace {
-Scene fig2_scene(const std::string& extra = "") {
-  return parse_scene(R"(
-[system]
-N = 256
-Lx = 20.0
-Ly = 25.0
-alpha = 0.9
-[solver]
-tol = 1e-10
-)" + extra,
-                     "synthetic");
-}
+Scene fig2_scene(const std::string& extra = "") { return synthetic_runs::fig2_scene(0.9, extra); }
 // 99.9 % bounds of chi^2/dof for `dof` degrees of freedom (Wilson-Hilferty).
 bool chi2_plausible(double chi2_dof, int dof) {
   const double s = std::sqrt(2.0 / (9.0 * dof)), z = 3.29;
@@ -44,20 +34,7 @@ bool chi2_plausible(double chi2_dof, int dof) {
 // Measured-like data from the theory's stripe averages, with relative noise rel (q: relative to max |q|).
 Observed noisy(const TheoryStripes& t, const StripeGrid& g, const Scene& s, double rel, unsigned seed) {
   std::mt19937_64 rng(seed);
-  std::normal_distribution<double> gauss;
-  Observed o;
-  o.grid = g;
-  double qmax = 0;
-  for (double q : t.q) qmax = std::max(qmax, std::abs(q));
-  for (int k = 0; k < g.size(); ++k) {
-    o.f.push_back(g.accessible_fraction(k, s.x_left(), s.x_right()));
-    const double eT = rel * t.T[k], en = rel * t.n[k], eq = rel * qmax;
-    o.T.push_back(t.T[k] + eT * gauss(rng)), o.T_err.push_back(eT);
-    o.n.push_back(t.n[k] + en * gauss(rng)), o.n_err.push_back(en);
-    o.q.push_back(t.q[k] + eq * gauss(rng)), o.q_err.push_back(eq);
-  }
-  o.T0 = t.T0, o.P = t.P;
-  return o;
+  return synthetic_runs::noisy_stripes(t, g, s, rel, rel, &rng);
 }
 }  // namespace
 

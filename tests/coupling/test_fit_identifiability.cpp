@@ -12,52 +12,19 @@
 #include "continuum/closure_registry.hpp"
 #include "coupling/theory_stripes.hpp"
 #include "coupling/transport_fit.hpp"
+#include "tests/coupling/synthetic_runs.hpp"
 
 using namespace granflux;
 
 namespace {
-// The Fig. 2 scene of the runs: jenkins-richman between two sawtooth walls.
-Scene fig2_scene(double alpha, const std::string& extra = "") {
-  return parse_scene(fmt::format(R"(
-[system]
-N = 256
-Lx = 20.0
-Ly = 25.0
-alpha = {}
-[walls.left]
-kind = "sawtooth"
-[walls.right]
-kind = "sawtooth"
-[closure]
-name = "jenkins-richman"
-{}
-[solver]
-tol = 1e-10
-)",
-                                 alpha, extra),
-                     "synthetic");
-}
+Scene fig2_scene(double alpha, const std::string& extra = "") { return synthetic_runs::fig2_scene(alpha, extra); }
 // Relative noise: sigma_T = rel T, sigma_n = rel n, sigma_q = rel_q max|q|, independent per stripe.
 struct Noise {
   double rel = 0.003, rel_q = 0.01;
 };
 // Stripe averages of the theory with the error bars of `noise`; values noisy when rng is given.
 Observed synthetic(const TheoryStripes& t, const StripeGrid& g, const Scene& s, Noise noise, std::mt19937_64* rng) {
-  std::normal_distribution<double> gauss;
-  auto draw = [&]() { return rng ? gauss(*rng) : 0.0; };
-  Observed o;
-  o.grid = g;
-  double qmax = 0;
-  for (double q : t.q) qmax = std::max(qmax, std::abs(q));
-  for (int k = 0; k < g.size(); ++k) {
-    o.f.push_back(g.accessible_fraction(k, s.x_left(), s.x_right()));
-    const double eT = noise.rel * t.T[k], en = noise.rel * t.n[k], eq = noise.rel_q * qmax;
-    o.T.push_back(t.T[k] + eT * draw()), o.T_err.push_back(eT);
-    o.n.push_back(t.n[k] + en * draw()), o.n_err.push_back(en);
-    o.q.push_back(t.q[k] + eq * draw()), o.q_err.push_back(eq);
-  }
-  o.T0 = t.T0, o.P = t.P;
-  return o;
+  return synthetic_runs::noisy_stripes(t, g, s, noise.rel, noise.rel_q, rng);
 }
 struct Stats {
   double mean = 0, var = 0, sem = 0;  // mean, sample variance, standard error of the mean
@@ -122,7 +89,7 @@ TEST(FitIdentifiability, AmplitudesRecoverTheClosureAndAScaledKappa) {
   const Scene s = fig2_scene(0.9);
   const StripeGrid g(s.Lx, 20, false);
   for (const double scale : {1.0, 1.2}) {
-    const Scene data = fig2_scene(0.9, fmt::format("kappa_scale = {}", scale));
+    const Scene data = fig2_scene(0.9, fmt::format("[closure]\nkappa_scale = {}\n", scale));
     const TheoryStripes t = theory_on_stripes(data, g);
     std::mt19937_64 rng(7);
     const Observed o = synthetic(t, g, s, Noise{}, &rng);
