@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "core/output_file.hpp"
 #include "coupling/compare.hpp"
+#include "coupling/local_eos.hpp"
 #include "coupling/local_flux.hpp"
 
 namespace granflux::app {
@@ -32,6 +33,13 @@ void print_local(const LocalFluxTest& t) {
 
 std::string p_text(double p) { return p < 1e-300 ? "<1e-300" : fmt::format("{:.2g}", p); }
 
+void print_eos(const LocalEosTest& t) {
+  fmt::print("  EOS (bulk): p_xx/(n T) against p*(phi) of {} in {} stripes: chi2/dof {:.3g} ({} dof, p {}); "
+             "collisional pressure measured/closure {:.4f} ± {:.4f}; {}\n",
+             t.eos_from, t.x.size(), t.test.chi2_dof(), t.test.dof, p_text(t.test.p_value), t.amplitude,
+             t.amplitude_err, t.verdict());
+}
+
 void print_comparison(const Comparison& c) {
   fmt::print("closure {} [{}]\n", c.closure, c.closure_status);
   fmt::print("  T0  measured {:.6g} ± {:.2g}   theory {:.6g}\n", c.T0_measured, c.T0_measured_err, c.T0_theory);
@@ -54,10 +62,11 @@ void print_comparison(const Comparison& c) {
                f.bulk_test.dof, f.worst_z_bulk,
                c.measured_family ? fmt::format("  {:.2f}", f.theory_error_share) : "");
   fmt::print(
-      "  T, n, q together: chi2/dof {:.3g} (all, {} dof), {:.3g} (bulk, {} dof, p {}); {:.0f} % of "
+      "  T, n, q together: chi2/dof {:.3g} (all, {} dof), {:.3g} (bulk, {} dof, p {}; raw {:.4g}); {:.0f} % of "
       "the diagonal chi2 lies outside the bulk\n",
       c.chi2_dof_all, c.all.dof, c.chi2_dof_bulk, c.bulk_test.dof,
       c.p_value() < 1e-300 ? "< 1e-300" : fmt::format("= {:.2g}", c.p_value()),
+      c.bulk_test.dof > 0 ? c.bulk_test.chi2_raw / c.bulk_test.dof : 0.0,
       100 * c.wall_layer_share);
   fmt::print("  covariance: {}\n", c.bulk_test.covariance());
   fmt::print("  verdict (bulk): {}\n", c.verdict());
@@ -84,6 +93,11 @@ int run_compare(const CompareArgs& a) {
     all.push_back(compare_run(scene, obs, a.wall_layer));
     ResultRecord rec = all.back().record();
     if (!a.json) print_comparison(all.back());
+    if (!obs.p.empty()) {
+      const LocalEosTest t = local_eos_test(scene, obs, a.wall_layer);
+      t.add_to(rec);
+      if (!a.json) print_eos(t);
+    }
     if (a.local) {
       const LocalFluxTest t = local_flux_test(scene, obs);
       t.add_to(rec);

@@ -6,6 +6,7 @@
 #include <map>
 #include <mutex>
 
+#include "continuum/array_closure.hpp"
 #include "core/error.hpp"
 
 namespace granflux {
@@ -55,7 +56,8 @@ void unregister_closure(const std::string& name) {
   runtime_entries().erase(name);
 }
 
-std::unique_ptr<Closure> make_closure(const ClosureParams& p) {
+namespace {
+std::unique_ptr<Closure> make_named(const ClosureParams& p, const char* key) {
   std::vector<std::string> names;
   for (const auto& e : entries()) {
     ClosureInfo info = e.info();
@@ -68,8 +70,25 @@ std::unique_ptr<Closure> make_closure(const ClosureParams& p) {
     if (auto it = runtime_entries().find(p.spec.name); it != runtime_entries().end()) runtime = it->second.make;
   }
   if (runtime) return runtime(p);
-  throw InputError(fmt::format("scene: closure.name = \"{}\" is not a registered closure (allowed: {})", p.spec.name,
+  throw InputError(fmt::format("scene: {} = \"{}\" is not a registered closure (allowed: {})", key, p.spec.name,
                                fmt::join(names, ", ")));
+}
+}  // namespace
+
+std::unique_ptr<Closure> make_closure(const ClosureParams& p) {
+  auto c = make_named(p, "closure.name");
+  if (p.spec.eos.empty() || p.spec.eos == p.spec.name) return c;
+  if (dynamic_cast<const ArrayClosure*>(c.get()))
+    throw InputError(fmt::format("scene: closure.eos = \"{}\": closure '{}' has its own pressure function (closure.eos "
+                                 "applies to the built-in closures)",
+                                 p.spec.eos, p.spec.name));
+  if (p.spec.eos == "constant")
+    throw InputError("scene: closure.eos = \"constant\": the constant closure takes its EOS from closure.base (name "
+                     "that closure)");
+  ClosureParams q = p;
+  q.spec.name = p.spec.eos, q.spec.eos.clear();
+  c->use_eos_of(*make_named(q, "closure.eos"));
+  return c;
 }
 
 std::unique_ptr<Closure> make_closure(const Scene& scene) {

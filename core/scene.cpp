@@ -220,6 +220,7 @@ Scene parse_scene(const std::string& text, const std::string& origin, const std:
   s.closure.kappa_scale = cl.real("kappa_scale", 1.0);
   require(s.closure.kappa_scale > 0.0 && s.closure.kappa_scale <= 100.0, "closure.kappa_scale", s.closure.kappa_scale,
           "(0, 100]");
+  s.closure.eos = cl.string("eos", "");
   s.closure.kappa = cl.real("kappa", 0.0);
   s.closure.mu_value = cl.real("mu_value", 0.0);
   s.closure.base = cl.string("base", s.closure.base);

@@ -30,6 +30,8 @@ struct ClosureSpec {
   bool zeta = true;
   // kappa -> kappa_scale kappa (both parts): the alternative a comparison's resolution is stated in.
   double kappa_scale = 1.0;
+  // The closure whose equation of state p*(phi) replaces this closure's ("": its own).
+  std::string eos;
   // 'constant' closure: given kappa and mu; zeta and the equation of state from `base`.
   double kappa = 0.0;
   double mu_value = 0.0;

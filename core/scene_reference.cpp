@@ -73,6 +73,7 @@ const std::map<std::string, Meaning>& meanings() {
       {"closure.kappa_collisional", {"keep the collisional part of kappa", nullptr}},
       {"closure.mu", {"keep mu (the density-gradient heat flux)", nullptr}},
       {"closure.zeta", {"keep the collisional energy loss zeta", nullptr}},
+      {"closure.eos", {"a registered closure whose equation of state p*(phi) this closure uses: a common EOS ranks closures by transport alone", "\"\" (its own)"}},
       {"closure.kappa_scale", {"multiplies kappa (both parts): the alternative in which a comparison states its resolution", nullptr}},
       {"closure.kappa", {"constant closure: kappa (required for it)", nullptr}},
       {"closure.mu_value", {"constant closure: mu", nullptr}},

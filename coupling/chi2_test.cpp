@@ -48,13 +48,12 @@ std::string Chi2Result::covariance() const {
       groups, shrinkage, draws);
 }
 
-std::string verdict(const Chi2Result& t) {
+std::string verdict(const Chi2Result& t, const std::string& in) {
   if (t.dof == 0) return "no degrees of freedom";
   if (t.p_value < 1e-300) return "rejected (p < 1e-300)";
   if (t.p_value < 0.01) return fmt::format("rejected (p = {:.2g})", t.p_value);
   if (t.resolution < 0) return fmt::format("consistent (p = {:.2g})", t.p_value);
-  return fmt::format("consistent within ±{:.2g} % in kappa (p = {:.2g})", 100 * t.resolution,
-                     t.p_value);
+  return fmt::format("consistent within ±{:.2g} % in {} (p = {:.2g})", 100 * t.resolution, in, t.p_value);
 }
 
 namespace {
@@ -168,13 +167,34 @@ Chi2Result chi2_test(const Chi2Problem& pr, int draws, std::uint64_t seed) {
   for (double x : a) mean += x / draws;
   for (double x : a) var += (x - mean) * (x - mean) / (draws - 1);
   res.null_mean = mean, res.null_sd = std::sqrt(var);
-  // The null as c chi2_nu with its first two moments.
-  const double scale = var / (2 * mean), nu = 2 * mean * mean / var;
-  res.p_value = gsl_cdf_chisq_Q(res.chi2_raw / scale, nu);
+  // Without shrinkage the statistic is Hotelling's T^2 of G pseudo-values in dof dimensions, exactly
+  // dof (G - 1)/(G - dof) F(dof, G - dof) for Gaussian ones. With shrinkage, the null as the same
+  // family, c F(dof, nu2), matched to the draws' first two moments (var/mean^2 = 2 (dof + nu2 - 2) /
+  // (dof (nu2 - 4))), or as c chi2_nu when the draws are lighter-tailed than any F.
+  const double d1 = res.dof, R = var / (mean * mean);
+  double c_scale = 0, d2 = 0, nu = 0;
+  if (res.shrinkage == 0 && G > res.dof) {
+    d2 = static_cast<double>(G - res.dof), c_scale = d1 * (G - 1.0) / d2;
+  } else if (R * d1 > 2 * (1 + 1e-9)) {
+    d2 = (4 * R * d1 + 2 * d1 - 4) / (R * d1 - 2), c_scale = mean * (d2 - 2) / d2;
+  } else {
+    c_scale = var / (2 * mean), nu = 2 * mean * mean / var;
+  }
+  auto tail_Q = [&](double x) {
+    return d2 > 0 ? gsl_cdf_fdist_Q(x / c_scale, d1, d2) : gsl_cdf_chisq_Q(x / c_scale, nu);
+  };
+  if (res.shrinkage == 0 && G > res.dof) {
+    res.p_value = tail_Q(res.chi2_raw);
+  } else {
+    // The draws' own fraction above chi2_raw where at least 10 of them lie there; the matched tail beyond.
+    const auto above = std::count_if(a.begin(), a.end(), [&](double x) { return x >= res.chi2_raw; });
+    res.p_value = above >= 10 ? static_cast<double>(above) / draws : tail_Q(res.chi2_raw);
+  }
   res.chi2 = res.p_value > 1e-300 ? gsl_cdf_chisq_Qinv(res.p_value, res.dof)
                                   : res.chi2_raw * res.dof / mean;
   if (with_direction) {
-    const double crit = scale * gsl_cdf_chisq_Qinv(0.01, nu);
+    const double crit = d2 > 0 ? c_scale * gsl_cdf_fdist_Qinv(0.01, d1, d2)
+                               : c_scale * gsl_cdf_chisq_Qinv(0.01, nu);
     res.resolution =
         std::max(half_power_step(a, b, c, crit, +1), half_power_step(a, b, c, crit, -1));
   }

@@ -2,9 +2,10 @@
 // estimated from G pseudo-values (for G < M + 3 components its correlations shrunk toward zero: Schafer &
 // Strimmer, Stat. Appl. Genet. Mol. Biol. 4, 32 (2005), target D): chi2 = r' (P S P')^+ r on the range of
 // P, dof = its rank.
-// With known errors chi2 follows chi2_dof. An estimated covariance inflates it (Hotelling): the null
-// distribution of the same estimator is drawn by Monte Carlo from the estimate, matched to a c chi2_nu,
-// and gives the p-value. The power: the smallest step s along an alternative direction that reaches
+// With known errors chi2 follows chi2_dof. An estimated covariance inflates it: unshrunk, it is
+// Hotelling's T^2 and its F distribution gives the p-value; shrunk, the null distribution of the same
+// estimator is drawn by Monte Carlo from the estimate (the draws' fraction above the value, or in the
+// far tail a c F(dof, nu2) matched to their moments). The power: the smallest step s along an alternative direction that reaches
 // p = 0.01 with probability 1/2 (noncentral chi^2 for known errors, the same draws otherwise).
 #pragma once
 #include <Eigen/Dense>
@@ -37,8 +38,9 @@ struct Chi2Result {
 // The covariance of the mean of the rows of Y (G x M), shrunk when G < M + 3, and lambda.
 Eigen::MatrixXd shrunk_mean_covariance(const Eigen::MatrixXd& Y, double* lambda = nullptr);
 
-// "rejected (p = ...)" or "consistent within +-x % in kappa (p = ...)": a verdict is never "passes".
-std::string verdict(const Chi2Result& t);
+// "rejected (p = ...)" or "consistent within +-x % in <in> (p = ...)": a verdict is never "passes".
+// in: what the resolution's step scales (kappa for the bulk tests).
+std::string verdict(const Chi2Result& t, const std::string& in = "kappa");
 
 // P(chi'^2_dof(lambda) > x) of the noncentral chi^2, as a Poisson(lambda/2) mixture of central ones.
 double noncentral_chi2_Q(double x, int dof, double lambda);

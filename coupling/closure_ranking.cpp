@@ -9,6 +9,7 @@
 #include "continuum/closure_registry.hpp"
 #include "core/error.hpp"
 #include "coupling/compare.hpp"
+#include "coupling/local_eos.hpp"
 
 namespace granflux {
 
@@ -26,13 +27,14 @@ double chi2_dof_error(const std::vector<double>& values, int points) {
 }
 
 std::vector<ClosureRank> rank_closures(const std::vector<std::string>& runs, double wall_layer,
-                                       const std::string& boundary, int groups) {
+                                       const std::string& boundary, int groups, const std::string& eos) {
   if (wall_layer < 0) throw InputError(fmt::format("--wall-layer {}: must be >= 0", wall_layer));
   std::vector<ClosureRank> rows;
-  std::vector<std::vector<Chi2Result>> tests;
+  std::vector<std::vector<Chi2Result>> tests, eos_tests;
+  std::vector<double> amp_w, amp_wy;
   for (const auto& info : registered_closures()) {
     if (info.name == "constant") continue;
-    rows.push_back({}), tests.emplace_back();
+    rows.push_back({}), tests.emplace_back(), eos_tests.emplace_back(), amp_w.push_back(0), amp_wy.push_back(0);
     rows.back().name = info.name, rows.back().status = info.status;
   }
   std::vector<int> points(rows.size(), 0);
@@ -43,10 +45,20 @@ std::vector<ClosureRank> rank_closures(const std::vector<std::string>& runs, dou
       ClosureRank& r = rows[i];
       std::vector<std::string> o = {"closure.name=" + r.name};
       if (!boundary.empty()) o.push_back("boundary.family=\"" + boundary + "\"");
+      if (!eos.empty()) o.push_back("closure.eos=\"" + eos + "\"");
       try {
-        const Comparison c = compare_run(theory_scene(run, o), obs, wall_layer);
+        const Scene scene = theory_scene(run, o);
+        if (!obs.p.empty()) {
+          const LocalEosTest e = local_eos_test(scene, obs, wall_layer);
+          r.eos_from = e.eos_from;
+          eos_tests[i].push_back(e.test);
+          if (e.amplitude_err > 0)
+            amp_w[i] += std::pow(e.amplitude_err, -2), amp_wy[i] += e.amplitude * std::pow(e.amplitude_err, -2);
+        }
+        const Comparison c = compare_run(scene, obs, wall_layer);
         r.worst_z_bulk = std::max(r.worst_z_bulk, c.worst_z_bulk);
         r.chi2_dof_runs.push_back(c.chi2_dof_bulk);
+        if (c.bulk_test.dof > 0) r.chi2_raw_dof += c.bulk_test.chi2_raw / c.bulk_test.dof;
         r.p_value_runs.push_back(c.p_value()), r.kappa_resolution_runs.push_back(c.kappa_resolution());
         tests[i].push_back(c.bulk_test);
         points[i] = c.bulk_test.dof;
@@ -58,11 +70,17 @@ std::vector<ClosureRank> rank_closures(const std::vector<std::string>& runs, dou
   for (size_t i = 0; i < rows.size(); ++i) {
     ClosureRank& r = rows[i];
     for (double v : r.chi2_dof_runs) r.chi2_dof_bulk += v / static_cast<double>(r.chi2_dof_runs.size());
+    if (!r.chi2_dof_runs.empty()) r.chi2_raw_dof /= static_cast<double>(r.chi2_dof_runs.size());
     r.chi2_dof_bulk_err = chi2_dof_error(r.chi2_dof_runs, points[i]);
     r.error_from = r.chi2_dof_runs.size() >= 2 ? "run-to-run scatter" : "noncentral chi2 (lower bound)";
     const Chi2Result all = combine_tests(tests[i]);
     r.p_value = all.p_value, r.kappa_resolution = all.resolution, r.dof = all.dof;
     r.verdict = verdict(all);
+    if (!eos_tests[i].empty()) {
+      r.eos = combine_tests(eos_tests[i]);
+      r.eos_verdict = verdict(r.eos, "p* - 1");
+      if (amp_w[i] > 0) r.eos_amplitude = amp_wy[i] / amp_w[i], r.eos_amplitude_err = 1 / std::sqrt(amp_w[i]);
+    }
   }
   std::stable_sort(rows.begin(), rows.end(), [](const ClosureRank& a, const ClosureRank& b) {
     if (a.error.empty() != b.error.empty()) return a.error.empty();

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "coupling/chi2_test.hpp"
+
 namespace granflux {
 
 struct ClosureRank {
@@ -20,8 +22,17 @@ struct ClosureRank {
   std::vector<double> chi2_dof_runs;  // per run, in the order given
   std::vector<double> p_value_runs, kappa_resolution_runs;
   double p_value = 1, kappa_resolution = -1;
+  // chi2/dof with the estimated covariance, before calibration: the size of the misfit (the calibrated
+  // value is bounded by what G groups can show), averaged over the runs.
+  double chi2_raw_dof = 0;
   int dof = 0;
   std::string verdict;
+  // The local EOS test (local_eos.hpp) combined over the runs the same way; the amplitude of the
+  // collisional pressure, measured over the closure's, averaged with inverse-variance weights.
+  std::string eos_from;
+  Chi2Result eos;
+  double eos_amplitude = 0, eos_amplitude_err = 0;
+  std::string eos_verdict;
   std::string error;  // non-empty: no solution for some run
 };
 
@@ -30,8 +41,10 @@ double chi2_dof_error(const std::vector<double>& values, int points);
 
 // Every registered closure except `constant` (it needs fitted numbers, see `granflux fit`). boundary: the
 // theory's boundary family ("" = each run's own); "measured" ranks by the inner-interval test.
-// groups: of the covariance (stripe_samples.hpp; 0 = its default).
+// groups: of the covariance (stripe_samples.hpp; 0 = its default). eos: a closure whose equation of state
+// every closure uses (closure.eos; "" = each its own), so that the ranking is by transport alone.
 std::vector<ClosureRank> rank_closures(const std::vector<std::string>& runs, double wall_layer,
-                                       const std::string& boundary = "", int groups = 0);
+                                       const std::string& boundary = "", int groups = 0,
+                                       const std::string& eos = "");
 
 }  // namespace granflux

@@ -125,6 +125,7 @@ Comparison compare_run(const Scene& scene, const Observed& obs, double wall_laye
   }
   const SteadySolution sol = SteadySolution::solve(theory_scene);
   c.closure_status = sol.closure().status();
+  c.closure_eos = sol.closure().eos_from();
   c.theory = theory_on_stripes(sol, obs.grid);
   for (int k = 0; k < obs.grid.size(); ++k) c.x.push_back(obs.grid.centre(k));
   if (c.measured_family) {

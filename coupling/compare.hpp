@@ -23,7 +23,7 @@ struct FieldComparison {
 };
 
 struct Comparison {
-  std::string closure, closure_status;
+  std::string closure, closure_status, closure_eos;  // closure_eos: whose p*(phi) the theory used
   std::vector<double> x;
   std::vector<bool> bulk;
   std::vector<FieldComparison> fields;  // T, n, q, zeta, p_xx where measured

@@ -17,6 +17,7 @@ ResultRecord Comparison::record() const {
   ResultRecord r;
   r.add("closure", closure, "", "closure");
   r.add("closure_status", closure_status, "", "status");
+  r.add("closure_eos", closure_eos, "", "equation of state from");
   r.add("verdict", verdict(), "", "T, n, q in the bulk");
   r.add("p_value", bulk_test.p_value, "1", "T, n, q together: p-value (bulk)");
   r.add("dof", static_cast<long>(bulk_test.dof), "", "T, n, q together: degrees of freedom (bulk)");

@@ -12,6 +12,7 @@
 #include "core/file_header.hpp"
 #include "core/output_file.hpp"
 #include "coupling/compare.hpp"
+#include "coupling/local_eos.hpp"
 #include "coupling/local_flux.hpp"
 #include "coupling/simulation_run.hpp"
 #include "coupling/transport_fit.hpp"
@@ -163,7 +164,14 @@ void bind_runs(py::module_& m) {
           c = compare_run(scene, obs, wall_layer);
         }
         ResultRecord rec = c.record();
-        py::object local_arrays = py::none();
+        py::object local_arrays = py::none(), eos_arrays = py::none();
+        if (!obs.p.empty()) {
+          const LocalEosTest t = local_eos_test(scene, obs, wall_layer);
+          t.add_to(rec);
+          eos_arrays = py::dict(py::arg("x") = to_numpy(t.x), py::arg("phi") = to_numpy(t.phi),
+                                py::arg("ratio") = to_numpy(t.ratio), py::arg("ratio_error") = to_numpy(t.ratio_err),
+                                py::arg("pstar") = to_numpy(t.pstar));
+        }
         if (local) {
           const LocalFluxTest t = local_flux_test(scene, obs);
           t.add_to(rec);
@@ -184,7 +192,8 @@ void bind_runs(py::module_& m) {
               py::arg("p_value_all") = f.all.p_value, py::arg("dof_all") = f.all.dof);
         std::vector<double> bulk(c.bulk.begin(), c.bulk.end());
         return py::dict(py::arg("summary_json") = rec.json().dump(), py::arg("x") = to_numpy(c.x),
-                        py::arg("bulk") = to_numpy(bulk), py::arg("fields") = fields, py::arg("local") = local_arrays);
+                        py::arg("bulk") = to_numpy(bulk), py::arg("fields") = fields, py::arg("local") = local_arrays,
+                        py::arg("eos") = eos_arrays);
       },
       py::arg("run"), py::arg("closure"), py::arg("wall_layer"), py::arg("sets"), py::arg("local"),
       py::arg("groups") = 0);

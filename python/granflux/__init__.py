@@ -408,7 +408,10 @@ class Comparison:
     together, calibrated chi2 with the full covariance), p_value, dof, kappa_resolution (the smallest
     |kappa_scale - 1| this run rejects at p = 0.01 with probability 1/2), verdict and summary (the entry of
     compare --json). With overrides={"boundary.family": "measured"} the theory lives between two inner
-    points with the run's T there and its disks in between (docs/design.md §5)."""
+    points with the run's T there and its disks in between (docs/design.md §5). eos: the local
+    equation-of-state test where p_xx is measured (dict of arrays x, phi, ratio = p_xx/(n T), ratio_error,
+    pstar of the closure or of closure.eos; its chi2, p-value, resolution in p* - 1 and the collisional
+    pressure's amplitude in summary["eos"]), else None."""
 
     def __init__(self, d):
         self.summary = _json.loads(d["summary_json"])
@@ -423,6 +426,7 @@ class Comparison:
         self.kappa_resolution = self.summary.get("kappa_resolution")
         self.verdict = self.summary.get("verdict")
         self.local = d.get("local")
+        self.eos = d.get("eos")
 
     def __repr__(self):
         return (f"<granflux.Comparison {self.closure}: chi2/dof {self.chi2_dof_bulk:.3g} (bulk, {self.dof} dof), "

@@ -87,6 +87,11 @@ check "optimise-bc fits two wall efficiencies" "[ $rc -eq 0 ] && /usr/bin/python
 check "design finds a drive" "[ $rc -eq 0 ] && /usr/bin/python3 -c 'import json,sys; j=json.load(open(\"$T/des.json\")); sys.exit(0 if abs(j[\"achieved\"]/0.01-1) < 1e-6 else 1)'"
 "$G" closures --against "$T/m.h5" >"$T/rank" 2>&1; rc=$?
 check "closures --against ranks" "[ $rc -eq 0 ] && grep -q garzo-dufty \"$T/rank\" && grep -q 'best first' \"$T/rank\""
+check "compare json carries the local EOS test" "/usr/bin/python3 -c 'import json,sys; e=json.load(open(\"$T/cmp.json\"))[0][\"eos\"]; sys.exit(0 if e[\"dof\"] > 0 and 0 <= e[\"p_value\"] <= 1 and e[\"amplitude_error\"] > 0 else 1)'"
+"$G" closures --against "$T/m.h5" --eos garzo-dufty --json >"$T/rank_eos.json" 2>/dev/null; rc=$?
+check "closures --against --eos gives every closure that EOS" "[ $rc -eq 0 ] && /usr/bin/python3 -c 'import json,sys; j=json.load(open(\"$T/rank_eos.json\")); sys.exit(0 if len(j) >= 3 and all(r[\"eos\"][\"from\"] == \"garzo-dufty\" for r in j) else 1)'"
+bad "closures --eos not a closure" "--eos nope" closures --against "$T/m.h5" --eos nope
+bad "compare with an unknown closure.eos" "closure.eos" compare "$T/m.h5" --set 'closure.eos="nope"'
 bad "compare a file without profiles" "/observables" compare "$T/a.h5"
 bad "compare with a changed system" "--set system.N" compare "$T/m.h5" --set system.N=100
 bad "optimise-bc unknown family" "--family" optimise-bc "$T/m.h5" --family robin

@@ -1,6 +1,6 @@
 // Synthetic measurements for the coupling tests: the Fig. 2 scene (N = 256, Lx = 20, Ly = 25,
-// sawtooth walls, jenkins-richman) and a closure's stripe averages with independent Gaussian errors
-// of known size.
+// sawtooth walls, jenkins-richman), a closure's stripe averages with independent Gaussian errors
+// of known size, and the Kolmogorov-Smirnov check of p-values.
 #pragma once
 #include <fmt/format.h>
 
@@ -8,6 +8,7 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "coupling/run_file.hpp"
 #include "coupling/theory_stripes.hpp"
@@ -41,6 +42,18 @@ inline Observed noisy_stripes(const TheoryStripes& t, const StripeGrid& g, const
   }
   o.T0 = t.T0, o.P = t.P;
   return o;
+}
+
+// Kolmogorov-Smirnov p-value of values against the uniform distribution (asymptotic series).
+inline double ks_uniform_p(std::vector<double> u) {
+  std::sort(u.begin(), u.end());
+  const double n = static_cast<double>(u.size());
+  double d = 0;
+  for (size_t i = 0; i < u.size(); ++i) d = std::max({d, (i + 1) / n - u[i], u[i] - i / n});
+  const double t = (std::sqrt(n) + 0.12 + 0.11 / std::sqrt(n)) * d;
+  double p = 0;
+  for (int k = 1; k < 100; ++k) p += 2 * std::pow(-1, k - 1) * std::exp(-2.0 * k * k * t * t);
+  return std::clamp(p, 0.0, 1.0);
 }
 
 }  // namespace granflux::synthetic_runs

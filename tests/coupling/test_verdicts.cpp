@@ -21,18 +21,6 @@ Scene scene(double alpha, const std::string& extra = "") {
   return synthetic_runs::fig2_scene(alpha, extra);
 }
 
-// Kolmogorov-Smirnov p-value of values against the uniform distribution (asymptotic series).
-double ks_uniform_p(std::vector<double> u) {
-  std::sort(u.begin(), u.end());
-  const double n = static_cast<double>(u.size());
-  double d = 0;
-  for (size_t i = 0; i < u.size(); ++i) d = std::max({d, (i + 1) / n - u[i], u[i] - i / n});
-  const double t = (std::sqrt(n) + 0.12 + 0.11 / std::sqrt(n)) * d;
-  double p = 0;
-  for (int k = 1; k < 100; ++k) p += 2 * std::pow(-1, k - 1) * std::exp(-2.0 * k * k * t * t);
-  return std::clamp(p, 0.0, 1.0);
-}
-
 // A fixed correlation of M components: half of it shared through M/4 common modes, half
 // independent.
 Eigen::MatrixXd correlation(Eigen::Index M, unsigned seed) {
@@ -128,9 +116,9 @@ void null_test(const Scene& s, const char* what, int replicas) {
   // The mean of chi2/dof over the replicas has standard error sqrt(2 / (dof replicas)): 5 % is 3.5
   // of them at 48 dof (exact-flux) and 2.7 at 29 (measured).
   EXPECT_NEAR(mean / dof, 1.0, 0.05) << what;
-  EXPECT_GT(ks_uniform_p(p), 0.01) << what;
+  EXPECT_GT(synthetic_runs::ks_uniform_p(p), 0.01) << what;
   std::printf("%s: mean chi2/dof %.4f over %d replicas (dof %d), KS p %.3f\n", what, mean / dof,
-              replicas, dof, ks_uniform_p(p));
+              replicas, dof, synthetic_runs::ks_uniform_p(p));
 }
 
 TEST(CalibratedChi2, ExactFluxNullFollowsChiSquare) { null_test(scene(0.99), "exact-flux", 200); }
