@@ -34,10 +34,11 @@ void print_local(const LocalFluxTest& t) {
 std::string p_text(double p) { return p < 1e-300 ? "<1e-300" : fmt::format("{:.2g}", p); }
 
 void print_eos(const LocalEosTest& t) {
+  const std::string amp =
+      t.amplitude_err > 0 ? fmt::format("{:.4f} ± {:.4f}", t.amplitude, t.amplitude_err) : std::string("-");
   fmt::print("  EOS (bulk): p_xx/(n T) against p*(phi) of {} in {} stripes: chi2/dof {:.3g} ({} dof, p {}); "
-             "collisional pressure measured/closure {:.4f} ± {:.4f}; {}\n",
-             t.eos_from, t.x.size(), t.test.chi2_dof(), t.test.dof, p_text(t.test.p_value), t.amplitude,
-             t.amplitude_err, t.verdict());
+             "collisional pressure measured/closure {}; {}\n",
+             t.eos_from, t.x.size(), t.test.chi2_dof(), t.test.dof, p_text(t.test.p_value), amp, t.verdict());
 }
 
 void print_comparison(const Comparison& c) {

@@ -87,7 +87,12 @@ std::unique_ptr<Closure> make_closure(const ClosureParams& p) {
                      "that closure)");
   ClosureParams q = p;
   q.spec.name = p.spec.eos, q.spec.eos.clear();
-  c->use_eos_of(*make_named(q, "closure.eos"));
+  const auto source = make_named(q, "closure.eos");
+  if (dynamic_cast<const ArrayClosure*>(source.get()))
+    throw InputError(fmt::format("scene: closure.eos = \"{}\": a closure given as functions has no p*(phi) to lend "
+                                 "(name a built-in closure)",
+                                 p.spec.eos));
+  c->use_eos_of(*source);
   return c;
 }
 

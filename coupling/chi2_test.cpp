@@ -188,7 +188,7 @@ Chi2Result chi2_test(const Chi2Problem& pr, int draws, std::uint64_t seed) {
   } else {
     // The draws' own fraction above chi2_raw where at least 10 of them lie there; the matched tail beyond.
     const auto above = std::count_if(a.begin(), a.end(), [&](double x) { return x >= res.chi2_raw; });
-    res.p_value = above >= 10 ? static_cast<double>(above) / draws : tail_Q(res.chi2_raw);
+    res.p_value = above >= 10 ? static_cast<double>(above) / draws : std::min(tail_Q(res.chi2_raw), 10.0 / draws);
   }
   res.chi2 = res.p_value > 1e-300 ? gsl_cdf_chisq_Qinv(res.p_value, res.dof)
                                   : res.chi2_raw * res.dof / mean;

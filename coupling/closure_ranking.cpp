@@ -37,7 +37,7 @@ std::vector<ClosureRank> rank_closures(const std::vector<std::string>& runs, dou
     rows.push_back({}), tests.emplace_back(), eos_tests.emplace_back(), amp_w.push_back(0), amp_wy.push_back(0);
     rows.back().name = info.name, rows.back().status = info.status;
   }
-  std::vector<int> points(rows.size(), 0);
+  std::vector<int> points(rows.size(), 0), raw_runs(rows.size(), 0);
   for (const auto& path : runs) {
     const RunData run = load_run(path);
     const Observed obs = observed_with_samples(run, groups);
@@ -58,7 +58,7 @@ std::vector<ClosureRank> rank_closures(const std::vector<std::string>& runs, dou
         const Comparison c = compare_run(scene, obs, wall_layer);
         r.worst_z_bulk = std::max(r.worst_z_bulk, c.worst_z_bulk);
         r.chi2_dof_runs.push_back(c.chi2_dof_bulk);
-        if (c.bulk_test.dof > 0) r.chi2_raw_dof += c.bulk_test.chi2_raw / c.bulk_test.dof;
+        if (c.bulk_test.dof > 0) r.chi2_raw_dof += c.bulk_test.chi2_raw / c.bulk_test.dof, ++raw_runs[i];
         r.p_value_runs.push_back(c.p_value()), r.kappa_resolution_runs.push_back(c.kappa_resolution());
         tests[i].push_back(c.bulk_test);
         points[i] = c.bulk_test.dof;
@@ -70,7 +70,7 @@ std::vector<ClosureRank> rank_closures(const std::vector<std::string>& runs, dou
   for (size_t i = 0; i < rows.size(); ++i) {
     ClosureRank& r = rows[i];
     for (double v : r.chi2_dof_runs) r.chi2_dof_bulk += v / static_cast<double>(r.chi2_dof_runs.size());
-    if (!r.chi2_dof_runs.empty()) r.chi2_raw_dof /= static_cast<double>(r.chi2_dof_runs.size());
+    if (raw_runs[i] > 0) r.chi2_raw_dof /= raw_runs[i];
     r.chi2_dof_bulk_err = chi2_dof_error(r.chi2_dof_runs, points[i]);
     r.error_from = r.chi2_dof_runs.size() >= 2 ? "run-to-run scatter" : "noncentral chi2 (lower bound)";
     const Chi2Result all = combine_tests(tests[i]);

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "continuum/array_closure.hpp"
 #include "continuum/closure_registry.hpp"
 #include "core/error.hpp"
 #include "core/units.hpp"
@@ -17,6 +18,12 @@ LocalEosTest local_eos_test(const Scene& scene, const Observed& obs, double wall
     throw InputError("the local EOS test needs the measured T, n and p_xx (observers n, T, p_xx)");
   const auto closure = make_closure(scene);
   const EquationOfState& eos = closure->eos();
+  // A closure given as functions has its own pressure p(n, T): p* = p/(n T), derivatives by central
+  // differences; the built-in ones p*(phi) of their equation of state.
+  const auto* array = dynamic_cast<const ArrayClosure*>(closure.get());
+  auto pstar = [&](double n, double T) {
+    return array ? array->pressure(n, T) / (n * T) : eos.pstar(area_fraction(n));
+  };
   LocalEosTest t;
   t.closure = closure->name(), t.eos_from = closure->eos_from();
   const std::vector<bool> bulk = bulk_stripes(obs.grid, scene.Lx, wall_layer);
@@ -36,11 +43,20 @@ LocalEosTest local_eos_test(const Scene& scene, const Observed& obs, double wall
   for (Eigen::Index i = 0; i < K; ++i) {
     const int k = used[i];
     const double T = obs.T[k], n = obs.n[k], p = obs.p[k], phi = area_fraction(n);
-    const double ps = eos.pstar(phi), R = p / (n * T);
+    const double ps = pstar(n, T), R = p / (n * T);
     // d p*/d n = (pi/4) d p*/d phi, with d(phi p*)/d phi = p* + phi p*'
-    const double dps_dn = area_fraction(1.0) * (eos.dphi_pstar(phi) - ps) / phi;
+    double dps_dn = area_fraction(1.0) * (eos.dphi_pstar(phi) - ps) / phi, dps_dT = 0;
+    if (array) {
+      const double hn = 1e-5 * n, hT = 1e-5 * T;
+      dps_dn = (pstar(n + hn, T) - pstar(n - hn, T)) / (2 * hn);
+      dps_dT = (pstar(n, T + hT) - pstar(n, T - hT)) / (2 * hT);
+    }
+    if (!std::isfinite(ps) || !std::isfinite(dps_dn) || !std::isfinite(dps_dT))
+      throw InputError(fmt::format("closure '{}': its pressure is not finite at n = {:.6g}, T = {:.6g} (stripe at x = "
+                                   "{:.4g})",
+                                   t.closure, n, T, obs.grid.centre(k)));
     pr.r(i) = R - ps;
-    pr.P(i, 3 * i) = -R / T, pr.P(i, 3 * i + 1) = -R / n - dps_dn, pr.P(i, 3 * i + 2) = 1 / (n * T);
+    pr.P(i, 3 * i) = -R / T - dps_dT, pr.P(i, 3 * i + 1) = -R / n - dps_dn, pr.P(i, 3 * i + 2) = 1 / (n * T);
     pr.direction(i) = -(ps - 1);
     t.x.push_back(obs.grid.centre(k)), t.phi.push_back(phi), t.ratio.push_back(R), t.pstar.push_back(ps);
     for (int c = 0; c < 3; ++c) {
@@ -56,12 +72,15 @@ LocalEosTest local_eos_test(const Scene& scene, const Observed& obs, double wall
   // The residual covariance, for the errors of p_xx/(n T) and the amplitude of p* - 1.
   const Eigen::MatrixXd C = G > 0 ? shrunk_mean_covariance(pr.Y)
                                   : Eigen::MatrixXd(pr.P * pr.sigma.cwiseAbs2().asDiagonal() * pr.P.transpose());
-  for (Eigen::Index i = 0; i < K; ++i) t.ratio_err.push_back(std::sqrt(C(i, i)));
-  const Eigen::LDLT<Eigen::MatrixXd> ldlt(C);
+  for (Eigen::Index i = 0; i < K; ++i) t.residual_err.push_back(std::sqrt(C(i, i)));
+  // On the range of C, as the chi^2 (a stripe without spread leaves a null direction).
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(C);
+  const double top = es.eigenvalues().maxCoeff();
+  const Eigen::VectorXd inv = es.eigenvalues().unaryExpr([top](double v) { return v > 1e-12 * top ? 1 / v : 0.0; });
   const Eigen::VectorXd d = -pr.direction, y = pr.r + d;  // y = R - 1
-  const Eigen::VectorXd w = ldlt.solve(d);
+  const Eigen::VectorXd w = es.eigenvectors() * inv.asDiagonal() * (es.eigenvectors().transpose() * d);
   const double info = d.dot(w);
-  if (info > 0 && std::isfinite(info)) t.amplitude = w.dot(y) / info, t.amplitude_err = 1 / std::sqrt(info);
+  if (top > 0 && info > 0 && std::isfinite(info)) t.amplitude = w.dot(y) / info, t.amplitude_err = 1 / std::sqrt(info);
   return t;
 }
 

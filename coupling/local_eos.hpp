@@ -16,7 +16,9 @@ namespace granflux {
 
 struct LocalEosTest {
   std::string closure, eos_from;  // eos_from: the closure whose p* was tested (closure.eos)
-  std::vector<double> x, phi, ratio, ratio_err, pstar;  // per scored stripe: p_xx/(n T) and p*(phi)
+  // per scored stripe: p_xx/(n T), p* (of phi; for a closure given as functions p(n, T)/(n T)) and the
+  // error of the residual p_xx/(n T) - p*
+  std::vector<double> x, phi, ratio, pstar, residual_err;
   Chi2Result test;
   // The measured collisional pressure over the closure's, (p_xx/(n T) - 1)/(p* - 1), fitted as one
   // amplitude with the full covariance (generalised least squares), and its error.

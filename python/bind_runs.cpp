@@ -169,7 +169,7 @@ void bind_runs(py::module_& m) {
           const LocalEosTest t = local_eos_test(scene, obs, wall_layer);
           t.add_to(rec);
           eos_arrays = py::dict(py::arg("x") = to_numpy(t.x), py::arg("phi") = to_numpy(t.phi),
-                                py::arg("ratio") = to_numpy(t.ratio), py::arg("ratio_error") = to_numpy(t.ratio_err),
+                                py::arg("ratio") = to_numpy(t.ratio), py::arg("residual_error") = to_numpy(t.residual_err),
                                 py::arg("pstar") = to_numpy(t.pstar));
         }
         if (local) {

@@ -409,8 +409,8 @@ class Comparison:
     |kappa_scale - 1| this run rejects at p = 0.01 with probability 1/2), verdict and summary (the entry of
     compare --json). With overrides={"boundary.family": "measured"} the theory lives between two inner
     points with the run's T there and its disks in between (docs/design.md §5). eos: the local
-    equation-of-state test where p_xx is measured (dict of arrays x, phi, ratio = p_xx/(n T), ratio_error,
-    pstar of the closure or of closure.eos; its chi2, p-value, resolution in p* - 1 and the collisional
+    equation-of-state test where p_xx is measured (dict of arrays x, phi, ratio = p_xx/(n T), pstar of the
+    closure or of closure.eos, residual_error: the error of ratio - pstar; its chi2, p-value, resolution in p* - 1 and the collisional
     pressure's amplitude in summary["eos"]), else None."""
 
     def __init__(self, d):

@@ -6,8 +6,10 @@
 #include <gsl/gsl_cdf.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <random>
 
 #include "continuum/closure_registry.hpp"
@@ -96,7 +98,7 @@ TEST(LocalEos, DeltaMethodErrorsMatchFiniteDifferences) {
       const double d = (residual(up[0], up[1], up[2]) - residual(dn[0], dn[1], dn[2])) / (2 * h);
       var += d * d * e[c] * e[c];
     }
-    EXPECT_NEAR(t.ratio_err[i], std::sqrt(var), 1e-6 * std::sqrt(var));
+    EXPECT_NEAR(t.residual_err[i], std::sqrt(var), 1e-6 * std::sqrt(var));
   }
 }
 
@@ -122,11 +124,12 @@ TEST(LocalEos, ChiSquareFollowsItsNullWithKnownErrors) {
 
 TEST(LocalEos, CalibratedPValuesAreUniformWithJackknifeSamples) {
   // 16 residuals. 32 groups: Hotelling's F gives the p-value; 12 groups: the correlations between
-  // stripes are shrunk and the p-value comes from the Monte Carlo null. 200 replicas each, KS p > 0.01,
-  // and the calibrated chi2/dof within 4 sd of 1.
+  // stripes are shrunk and the p-value comes from the Monte Carlo null. 200 replicas each (or
+  // GRANFLUX_NULL_REPLICAS), KS p > 0.01, and the calibrated chi2/dof within 4 sd of 1.
+  const char* env = std::getenv("GRANFLUX_NULL_REPLICAS");
+  const int R = env ? std::max(20, std::atoi(env)) : 200;
   for (int groups : {32, 12}) {
     std::mt19937_64 rng(5);
-    const int R = 200;
     std::vector<double> p;
     double mean = 0;
     int dof = 0;
