@@ -3,6 +3,8 @@
 // into one HDF5 file with a group per point and a summary table (coupling/sweep.hpp).
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
@@ -30,16 +32,40 @@ void print_table(const SweepSpec& spec, const SweepTable& t, bool json) {
     fmt::print("{}\n", j.dump(2));
     return;
   }
-  std::vector<std::string> show;
-  for (const char* c : {"theory.pressure", "theory.T0_mean", "sim.mean_kinetic_energy_per_particle", "sim.pressure",
-                        "sim.collisions", "sim.cpu_seconds"})
-    if (t.columns.count(c)) show.push_back(c);
-  fmt::print("{:<40}", "point");
-  for (const auto& c : show) fmt::print(" {:>16}", c.substr(c.find('.') + 1).substr(0, 16));
+  // The keys whose values differ between points (all keys for one point), each its own column, and the
+  // quantities named by their source.
+  auto value_of = [&](size_t i, const std::string& key) -> std::string {
+    for (const auto& [k, v] : spec.points[i].overrides)
+      if (k == key) return v;
+    return "-";
+  };
+  std::vector<std::string> keys;
+  for (const auto& key : spec.keys) {
+    bool varies = spec.points.size() < 2;
+    for (size_t i = 1; i < spec.points.size(); ++i) varies = varies || value_of(i, key) != value_of(0, key);
+    if (varies) keys.push_back(key);
+  }
+  std::vector<size_t> width;
+  for (const auto& key : keys) {
+    size_t w = key.size();
+    for (size_t i = 0; i < spec.points.size(); ++i) w = std::max(w, value_of(i, key).size());
+    width.push_back(w);
+  }
+  const std::pair<const char*, const char*> quantities[] = {
+      {"theory.pressure", "P theory"},       {"theory.T0_mean", "T0 theory"},
+      {"sim.mean_kinetic_energy_per_particle", "KE/N simulated"}, {"sim.pressure", "P simulated"},
+      {"sim.collisions", "collisions"},      {"sim.cpu_seconds", "CPU s"}};
+  std::vector<std::pair<std::string, std::string>> show;
+  for (const auto& [column, title] : quantities)
+    if (t.columns.count(column)) show.emplace_back(column, title);
+  fmt::print("{:>5}", "point");
+  for (size_t k = 0; k < keys.size(); ++k) fmt::print("  {:<{}}", keys[k], width[k]);
+  for (const auto& q : show) fmt::print(" {:>14}", q.second);
   fmt::print("\n");
   for (size_t i = 0; i < spec.points.size(); ++i) {
-    fmt::print("{:<40}", spec.points[i].label().substr(0, 40));
-    for (const auto& c : show) fmt::print(" {:>16.6g}", t.sums[i].count(c) ? t.sums[i].at(c) : 0.0);
+    fmt::print("{:>5}", spec.points[i].index);
+    for (size_t k = 0; k < keys.size(); ++k) fmt::print("  {:<{}}", value_of(i, keys[k]), width[k]);
+    for (const auto& q : show) fmt::print(" {:>14.6g}", t.sums[i].count(q.first) ? t.sums[i].at(q.first) : 0.0);
     fmt::print("\n");
   }
 }

@@ -1,7 +1,7 @@
 """What the Python module costs: granflux.solve against the C++ solve inside it, and a PythonClosure
 (the numpy Jenkins-Richman) against the built-in closure, for the Fig. 2 scene at tol = 1e-6.
 
-    PYTHONPATH=build/release/python python3 bench/python_overhead.py [REPEATS]
+    PYTHONPATH=build/release/python /usr/bin/python3 bench/python_overhead.py [REPEATS]
 
 Medians of REPEATS (default 50) solves in this process, the two kinds alternating so that host noise hits
 both alike. Prints one table; writes out/python_overhead.csv.

@@ -127,6 +127,48 @@ void check_theory_overrides(const std::vector<std::string>& extra, const std::st
 }
 }  // namespace
 
+namespace {
+// The stored /observables against the profiles recomputed from the blocks: the same stripes, one
+// entry per stripe (or one per global), finite values, finite non-negative errors, whole block counts
+// and 0/1 plateau flags. A reader of the file (h5py, a plot) would otherwise take a damaged one as true.
+void check_observables(const H5File& f, const RunData& r) {
+  const std::string g = run_paths::kObservables, path = r.path;
+  auto refuse = [&](const std::string& d, const std::string& why) {
+    throw InputError(fmt::format("{}: {} {} (the file is damaged)", path, d, why));
+  };
+  auto read = [&](const std::string& d, size_t n) {
+    if (!f.exists(d)) refuse(d, "is missing");
+    std::vector<double> v = f.read(d);
+    if (v.size() != n) refuse(d, fmt::format("holds {} values, the stripes and blocks give {}", v.size(), n));
+    for (size_t i = 0; i < n; ++i)
+      if (!std::isfinite(v[i])) refuse(d, fmt::format("holds a non-finite value at entry {}", i));
+    return v;
+  };
+  const StripeGrid& grid = r.profiles.grid;
+  const size_t K = static_cast<size_t>(grid.size());
+  read(g + "/stripes/edges", K + 1);
+  const std::vector<double> centres = read(g + "/stripes/centres", K), reach = read(g + "/stripes/accessible_fraction", K);
+  for (size_t k = 0; k < K; ++k) {
+    if (std::abs(centres[k] - grid.centre(static_cast<int>(k))) > 1e-9 * (1 + std::abs(grid.centre(0))))
+      refuse(g + "/stripes/centres", fmt::format("entry {} = {} is not the stripe centre {}", k, centres[k],
+                                                 grid.centre(static_cast<int>(k))));
+    if (!(reach[k] >= 0 && reach[k] <= 1)) refuse(g + "/stripes/accessible_fraction", "is outside [0, 1]");
+  }
+  auto check_value = [&](const std::string& base, size_t n) {
+    if (!f.exists(base)) return;
+    read(base + "/value", n);
+    for (double e : read(base + "/error", n))
+      if (e < 0) refuse(base + "/error", fmt::format("holds a negative error {}", e));
+    for (double b : read(base + "/blocks", n))
+      if (b < 0 || b != std::floor(b)) refuse(base + "/blocks", fmt::format("holds {} (allowed: whole numbers >= 0)", b));
+    for (double c : read(base + "/converged", n))
+      if (c != 0 && c != 1) refuse(base + "/converged", fmt::format("holds {} (allowed: 0 or 1)", c));
+  };
+  for (const MeasuredValue& v : r.profiles.profiles) check_value(g + "/" + v.name, v.v.size());
+  for (const MeasuredValue& v : r.profiles.globals) check_value(g + "/global/" + v.name, v.v.size());
+}
+}  // namespace
+
 Scene theory_scene(const RunData& run, const std::vector<std::string>& extra) {
   check_theory_overrides(extra, run.path);
   return with_overrides(run.scene, extra);
@@ -165,6 +207,7 @@ RunData load_run(const std::string& path, const std::vector<std::string>& extra)
           throw InputError(fmt::format("{}: the measured {} is not finite at entry {} (the stored blocks are "
                                        "damaged)",
                                        path, v.name, k));
+  check_observables(f, r);
   return r;
 }
 

@@ -37,6 +37,10 @@ SnapshotSeries read_snapshots(const std::string& path) {
   if (ps.size() != 3 || ps[2] != 2 || ps[0] != s.time.size() || vs != ps || s.time.empty())
     throw InputError(fmt::format("{}: {}/value and {}/value must be (frames, disks, 2) with one time per frame", file,
                                  pos, vel));
+  for (size_t k = 0; k < s.time.size(); ++k)
+    if (!std::isfinite(s.time[k]) || (k > 0 && s.time[k] < s.time[k - 1]))
+      throw InputError(fmt::format("{}: {}/time entry {} = {} (allowed: finite and non-decreasing)", file, pos, k,
+                                   s.time[k]));
   s.disks = ps[1];
   const std::vector<double> edges = f.read(std::string(run_paths::kParticles) + "/box/edges");
   if (edges.size() != 2 || !(edges[0] > 0) || !(edges[1] > 0))

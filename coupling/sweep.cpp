@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -159,21 +161,28 @@ void run_point(const SweepSpec& s, const SweepPoint& p, const PointRunner& run) 
     out << "# " << p.label() << "\n";
     if (!p.fingerprint.empty()) out << "# fingerprint " << p.fingerprint << "\n";
     out.precision(17);
-    for (const auto& [k, v] : sum) out << k << " " << v << "\n";
+    for (const auto& [k, v] : sum)
+      if (std::isfinite(v)) out << k << " " << v << "\n";  // a number a point did not report stays absent
   }
   fs::rename(tmp, fs::path(dir) / "done");
 }
 
 PointSummary read_done(const SweepSpec& s, int index) {
-  std::ifstream in(fs::path(point_dir(s, index)) / "done");
+  const fs::path file = fs::path(point_dir(s, index)) / "done";
+  std::ifstream in(file);
   PointSummary sum;
   std::string line;
-  while (std::getline(in, line)) {
+  for (int number = 1; std::getline(in, line); ++number) {
     if (line.empty() || line[0] == '#') continue;
     std::istringstream ls(line);
-    std::string k;
-    double v;
-    if (ls >> k >> v) sum[k] = v;
+    std::string k, rest;
+    double v = 0;
+    // Every line is "key value" with a finite value: a damaged summary would drop or poison a column.
+    if (!(ls >> k >> v) || !std::isfinite(v) || (ls >> rest))
+      throw InputError(fmt::format("{}: line {} is not \"key finite-number\" ({:.60}); the point's summary is "
+                                   "damaged (delete the file to run the point again)",
+                                   file.string(), number, line));
+    sum[k] = v;
   }
   return sum;
 }

@@ -18,8 +18,12 @@ namespace {
 // (or a scalar for all); an exception, a wrong shape or (for kappa) a value <= 0 is an InputError.
 // A Python object that may be copied and released without the GIL (the solver runs without it).
 using PyRef = std::shared_ptr<py::object>;
+// A Python callable owned from C++ (the closure registry, a closure's functions). Released under the
+// GIL while the interpreter lives; after it has finalised (a process-wide registry emptied by the C++
+// exit handlers) the object is left to the process's end, since taking the GIL then waits for ever.
 PyRef hold(py::object o) {
   return PyRef(new py::object(std::move(o)), [](py::object* p) {
+    if (!Py_IsInitialized()) return;
     py::gil_scoped_acquire gil;
     delete p;
   });
@@ -34,6 +38,7 @@ ArrayFunction array_function(PyRef held, const std::string& closure, const std::
       r = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure((*held)(to_numpy(n), to_numpy(T), alpha));
       if (!r) throw py::error_already_set();
     } catch (py::error_already_set& e) {
+      if (e.matches(PyExc_KeyboardInterrupt)) throw PythonInterrupt(fmt::format("PythonClosure '{}': interrupted", closure));
       throw InputError(fmt::format("PythonClosure '{}': {}(n, T, alpha) raised {}", closure, what, e.what()));
     }
     const size_t m = n.size();

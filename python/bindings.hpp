@@ -6,9 +6,17 @@
 
 #include <vector>
 
+#include "core/error.hpp"
+
 namespace granflux::python {
 
 namespace py = pybind11;
+
+// A KeyboardInterrupt raised inside a Python callable that the C++ side called (a PythonClosure): it
+// ends the computation as an input error would and reaches Python again as KeyboardInterrupt.
+struct PythonInterrupt : InputError {
+  using InputError::InputError;
+};
 
 void bind_scene(py::module_& m);
 void bind_continuum(py::module_& m);

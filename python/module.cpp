@@ -16,6 +16,8 @@ PYBIND11_MODULE(_core, m) {
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
+    } catch (const granflux::python::PythonInterrupt&) {
+      PyErr_SetNone(PyExc_KeyboardInterrupt);
     } catch (const granflux::InputError& e) {
       input_error(e.what());
     } catch (const granflux::ComputeError& e) {

@@ -44,7 +44,8 @@ add_test(NAME examples_quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/test_e
 set_tests_properties(examples_quick PROPERTIES LABELS long)
 if(GRANFLUX_PYTHON)
   # The Python module (pytest), against the command-line program of the same build.
-  add_test(NAME python COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  add_test(NAME python COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python
+                                ${CMAKE_CURRENT_SOURCE_DIR}/app/test_reliability.py)
   set_tests_properties(python PROPERTIES LABELS quick TIMEOUT 600 ENVIRONMENT
                        "PYTHONPATH=${CMAKE_BINARY_DIR}/python;GRANFLUX_EXE=$<TARGET_FILE:granflux>;MPLBACKEND=Agg")
 endif()

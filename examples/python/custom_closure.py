@@ -1,6 +1,6 @@
 """A closure defined in Python: the Jenkins-Richman kappa times a factor c fitted to a short simulation.
 
-    PYTHONPATH=build/release/python python3 examples/python/custom_closure.py [OUT_DIR] [COLLISIONS]
+    PYTHONPATH=build/release/python /usr/bin/python3 examples/python/custom_closure.py [OUT_DIR] [COLLISIONS]
 
 Simulates the Fig. 2 scene, then chooses c so that the theory's centre temperature matches the measured
 bulk (stripes more than two diameters from the walls, weighted by their errors), solves with c kappa_JR,

@@ -17,14 +17,32 @@ dissipative gas), so dq/dx = zeta in the steady state.
 Every function is the library call behind the command of the same name (granflux solve, simulate,
 compare, fit) and gives the same numbers; summaries are the dicts of their --json output.
 """
+import atexit as _atexit
 import json as _json
 import os as _os
 import tempfile as _tempfile
 import weakref as _weakref
 
-import numpy as _np
+import sys as _sys
 
-from . import _core
+from . import _build
+
+
+def _wrong_interpreter(cause):
+    # One line: which interpreter the compiled module needs, and how to build it for this one.
+    here = f"{_sys.executable} (Python {_sys.version_info.major}.{_sys.version_info.minor})"
+    return ImportError(
+        f"granflux was built for {_build.executable} (Python {_build.version}, {_build.soabi}), not for {here}: "
+        f"run it with {_build.executable}, or build it for this interpreter with cmake --preset release "
+        f"-DPython3_EXECUTABLE={_sys.executable} (which also needs numpy there) [{cause}]")
+
+
+try:
+    import numpy as _np
+
+    from . import _core
+except ImportError as _e:
+    raise _wrong_interpreter(_e) from None
 from ._core import InputError, NoSolution
 
 __version__ = _core.__version__
@@ -279,6 +297,15 @@ class Closure:
 
 
 _python_closures = {}
+
+
+@_atexit.register
+def _release_python_closures():
+    # The registry is a C++ static: its Python callables must go while the interpreter lives, whatever
+    # still refers to the PythonClosure objects (a traceback, a module global).
+    for name in list(_python_closures):
+        _core._unregister_python_closure(name)
+    _python_closures.clear()
 
 
 class PythonClosure:

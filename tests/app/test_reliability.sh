@@ -37,6 +37,29 @@ damage t.h5 "del f['/scene'].attrs['text']; f['/scene'].attrs['text'] = 5"
 bad "a scene attribute that is not text" 2 "/scene" simulate "$F" -o "$T/b.h5" $R --resume "$T/t.h5"
 cp "$T/run.h5" "$T/m.h5"; $PY -c "import h5py; f = h5py.File('$T/m.h5', 'r+'); d = f['/checkpoint/measure/state'][()]; d[len(d)//2] = float('nan'); f['/checkpoint/measure/state'][...] = d"
 bad "damaged measurement blocks" 2 "non-finite" compare "$T/m.h5" -o "$T/b.h5"
+cp "$T/run.h5" "$T/allnan.h5"; $PY -c "import h5py; f = h5py.File('$T/allnan.h5', 'r+'); f['/checkpoint/measure/state'][...] = float('nan')"
+bad "measurement blocks all NaN, ranked" 2 "non-finite" closures --against "$T/allnan.h5"
+damage_run() {  # out, python statements on f (h5py.File of a copy of run.h5 opened r+)
+  cp "$T/run.h5" "$T/$1"; $PY -c "import h5py, numpy as np; f = h5py.File('$T/$1', 'r+'); $2"
+}
+shorten() { echo "d = f['$1'][()]; del f['$1']; f['$1'] = d[:-3]"; }
+damage_run shortT.h5 "$(shorten /observables/T/value)"
+bad "a T profile shorter than its stripes" 2 "/observables/T/value" compare "$T/shortT.h5" -o "$T/b.h5"
+damage_run nanq.h5 "f['/observables/q_x/error'][3] = np.nan"
+bad "a NaN error bar, ranked" 2 "/observables/q_x/error" closures --against "$T/nanq.h5"
+damage_run negerr.h5 "f['/observables/n/error'][0] = -1e-3"
+bad "a negative error bar" 2 "negative error" fit "$T/negerr.h5" -o "$T/b.h5"
+damage_run shift.h5 "f['/observables/stripes/centres'][...] = f['/observables/stripes/centres'][()] + 0.5"
+bad "shifted stripe centres" 2 "/observables/stripes/centres" compare "$T/shift.h5" -o "$T/b.h5"
+damage_run glob.h5 "f['/observables/global/pressure/value'][0] = np.inf"
+bad "a non-finite global" 2 "/observables/global/pressure/value" compare "$T/glob.h5" -o "$T/b.h5"
+damage_run ts.h5 "$(shorten /simulation/timeseries/wall_energy_left)"
+[ -d "$(dirname "$G")/../python/granflux" ] && check "a short time series refused by Python's reader (InputError naming it)" "$PY -c 'import sys; sys.path.insert(0, \"$(dirname "$G")/../python\"); import granflux
+try:
+    granflux.load_run(\"$T/ts.h5\")
+except granflux.InputError as e:
+    sys.exit(0 if \"wall_energy_left\" in str(e) else 1)
+sys.exit(1)'"
 head -c 3000 "$T/run.h5" >"$T/cut.h5"
 bad "a truncated file" 2 "cut.h5" compare "$T/cut.h5" -o "$T/b.h5"
 echo "not hdf5" >"$T/text.h5"
@@ -107,6 +130,10 @@ check "an edited base scene reruns its points" "grep -q '2 run now, 0 from earli
 sed -i 's/"system.Ly" = 30.0/"system.Ly" = 31.0/' "$T/pts.toml"
 run sweep "$T/pts.toml" >/dev/null
 check "an edited point reruns that point only" "grep -q '1 run now, 1 from earlier' \"$T/e\""
+check "the table names each varying key's values in full" "grep -q 'system.alpha' \"$T/o\" && grep -q 'system.Ly' \"$T/o\" && grep -q 'P theory' \"$T/o\""
+done1=$(ls -d "$T"/pts.d/point_00001 2>/dev/null || ls -d "$T"/*/point_00001 | head -1)
+sed -i 's/^\([a-z_.]*\) .*/\1 nan/' "$done1/done"
+bad "a damaged point summary" 2 "point_00001/done" sweep "$T/pts.toml"
 
 # A full disk: exit 1, no file that looks complete, the previous checkpoint kept.
 mkdir -p "$T/full"

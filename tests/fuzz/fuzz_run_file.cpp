@@ -2,11 +2,12 @@
 // damages (an op byte, a target byte, then the op's bytes) applied to a copy of its contents (replace
 // a dataset by a group, truncate or extend it, set an element to any double, delete it, make the scene
 // text anything or not text), written as a new file and read by load_run (compare, fit) and by
-// --resume followed by one sample interval. Errors must be InputError/ComputeError; anything else is a
-// finding.
+// --resume followed by one sample interval, and its time series by the reader Python uses. Errors must be
+// InputError/ComputeError; anything else, or a non-finite value in what a reader accepted, is a finding.
 #include <hdf5.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <map>
@@ -15,7 +16,9 @@
 
 #include "core/error.hpp"
 #include "core/file_header.hpp"
+#include "coupling/run_file.hpp"
 #include "coupling/simulation_run.hpp"
+#include "coupling/stripe_samples.hpp"
 
 using namespace granflux;
 
@@ -147,10 +150,22 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string path = dir + "/damaged.h5";
   write_raw(path, m, groups, text_as_number);
   try {
+    // A file that load_run accepts must give finite profiles with non-negative errors: a damaged value
+    // let through is a finding like a crash.
     const RunData r = load_run(path);
-    (void)observed_from(r.profiles);
+    const Observed o = observed_from(r.profiles);
+    for (size_t f = 0; f < kStripeFields.size(); ++f)
+      for (size_t k = 0; k < o.field(f).size(); ++k)
+        if (!std::isfinite(o.field(f)[k]) || !(o.field_err(f)[k] >= 0)) __builtin_trap();
   } catch (const InputError&) {
   } catch (const ComputeError&) {
+  }
+  try {  // the time series, as the Python reader takes it
+    const H5File f(path, H5File::Mode::Read);
+    const TimeSeries ts = read_series(f, run_paths::kTimeseries);
+    for (double t : ts.time)
+      if (!std::isfinite(t)) __builtin_trap();
+  } catch (const InputError&) {
   }
   try {
     SimulationRun run(parse_scene(kScene, "fuzz"));
