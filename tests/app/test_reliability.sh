@@ -76,6 +76,10 @@ check "the scene is intact" "cmp -s \"$F\" \"$T/s.toml\""
 bad "fit onto its run" 2 "overwrite the input" fit "$T/keep.h5" -o "$T/keep.h5"
 bad "compare onto its run" 2 "overwrite the input" compare "$T/keep.h5" -o "$T/keep.h5"
 check "the run is intact" "cmp -s \"$T/run.h5\" \"$T/keep.h5\""
+ln -s "$T/nowhere/r.h5" "$T/dangling.h5"; ln -s "$T/keep.h5" "$T/link.h5"
+bad "an output that is a dangling symbolic link" 2 "symbolic link" solve "$F" -o "$T/dangling.h5"
+bad "an output that is a link to another file" 2 "symbolic link" simulate "$F" -o "$T/link.h5" --set simulation.collisions=1000
+check "... which stays as it was" "cmp -s \"$T/run.h5\" \"$T/keep.h5\" && [ -L \"$T/link.h5\" ]"
 start=$(date +%s)
 bad "an output directory that does not exist" 2 "-o" simulate "$F" -o "$T/no/such/dir/r.h5" --set simulation.collisions=100000000
 check "... refused before the run" "[ \$(( \$(date +%s) - start )) -lt 5 ]"
