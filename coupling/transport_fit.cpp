@@ -89,14 +89,14 @@ Wls weighted_fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& b, const Resid
   return r;
 }
 
+}  // namespace
+
 double jackknife_error(const std::vector<double>& v) {
   double mean = 0, s = 0;
   for (double x : v) mean += x / v.size();
   for (double x : v) s += (x - mean) * (x - mean);
   return std::sqrt((v.size() - 1.0) / v.size() * s);
 }
-
-}  // namespace
 
 bool TransportFit::mu_identifiable() const { return std::abs(mu) > std::max(mu_err, mu_jk_err); }
 

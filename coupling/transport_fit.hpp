@@ -27,6 +27,10 @@ struct GradientData {
 // Central differences at stripes whose neighbours are fully reachable; needs T, n and q_x.
 GradientData gradients(const Observed& o);
 
+// The jackknife error of an estimate from its G leave-one-group-out values theta_(g):
+// sqrt((G - 1)/G sum (theta_(g) - mean)^2) (Efron & Stein 1981).
+double jackknife_error(const std::vector<double>& leave_one_out);
+
 struct TransportFit {
   std::string region;  // whole | inner (|x| < Lx/4) | outer
   int points = 0;

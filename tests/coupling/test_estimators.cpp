@@ -1,0 +1,94 @@
+// The statistics and file layers on fixed inputs: the jackknife of a linear estimator equals s/sqrt(n)
+// exactly; the measured family's edge temperature and its error from known weights
+// (-1, 7, 7, -1)/12; and the run file's per-wall datasets of an asymmetric box (a driven left wall,
+// an elastic right one: no energy can enter on the right) written and read back on the right side.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+#include <vector>
+
+#include "core/h5file.hpp"
+#include "coupling/measured_boundary.hpp"
+#include "coupling/run_file.hpp"
+#include "coupling/simulation_run.hpp"
+#include "coupling/transport_fit.hpp"
+#include "tests/coupling/synthetic_runs.hpp"
+
+using namespace granflux;
+
+TEST(Estimators, JackknifeOfTheMeanIsTheStandardError) {
+  const std::vector<double> x = {0.3, 1.7, -0.4, 2.2, 0.9, 1.1, -1.3, 0.6, 0.05, 1.45};
+  const double n = static_cast<double>(x.size()), sum = std::accumulate(x.begin(), x.end(), 0.0), mean = sum / n;
+  double ss = 0;
+  for (double v : x) ss += (v - mean) * (v - mean);
+  std::vector<double> loo;
+  for (double v : x) loo.push_back((sum - v) / (n - 1));
+  EXPECT_NEAR(jackknife_error(loo), std::sqrt(ss / (n - 1) / n), 1e-15);
+}
+
+TEST(Estimators, MeasuredFamilyEdgeTemperatureFromKnownWeights) {
+  // Constant n and errors: T at the edge is sum w_i T_i with w = (-1, 7, 7, -1)/12 of the four nearest
+  // stripes, and its error sigma sqrt(sum w^2) = sigma 10/12.
+  const Scene s = synthetic_runs::fig2_scene(0.9);
+  Observed o;
+  o.grid = StripeGrid(s.Lx, 20, false);
+  const double sigma = 2e-5;
+  for (int k = 0; k < 20; ++k) {
+    o.f.push_back(1.0);
+    o.T.push_back(0.005 + 1e-4 * k * k), o.T_err.push_back(sigma);
+    o.n.push_back(0.5), o.n_err.push_back(1e-3);
+  }
+  const MeasuredBoundary m = measured_boundary(s, o);  // x_left = -Lx/4 = -5: the edge of stripe 5
+  ASSERT_EQ(m.first, 5);
+  const double w[4] = {-1.0 / 12, 7.0 / 12, 7.0 / 12, -1.0 / 12};
+  double T = 0;
+  for (int i = 0; i < 4; ++i) T += w[i] * o.T[3 + i];
+  EXPECT_NEAR(m.T_left, T, 1e-15);
+  EXPECT_NEAR(m.T_left_err, sigma * 10.0 / 12.0, 1e-18);
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(m.dT[0][3 + i], w[i], 1e-15);
+  // The disks between the edges: the stripes' n times their area; their error from the n errors.
+  EXPECT_NEAR(m.disks, 0.5 * 10 * s.Ly, 1e-9);
+  EXPECT_NEAR(m.disks_err, 1e-3 * s.Ly * std::sqrt(10.0), 1e-12);
+}
+
+TEST(Estimators, PerWallDatasetsOfAnAsymmetricBoxKeepTheirSides) {
+  const Scene s = parse_scene(R"([system]
+N = 64
+Lx = 10.0
+Ly = 10.0
+alpha = 0.9
+[walls.left]
+kind = "sawtooth"
+[walls.right]
+kind = "elastic"
+[simulation]
+collisions = 30000
+sample_interval = 0.5
+[measure]
+observers = "all"
+warmup = 2.0
+)",
+                              "asymmetric");
+  SimulationRun run(s);
+  run.run();
+  const std::string path = ::testing::TempDir() + "granflux_asymmetric.h5";
+  run.write(path, run.result());
+  const H5File f(path, H5File::Mode::Read);
+  const TimeSeries ts = read_series(f, run_paths::kTimeseries);
+  ASSERT_GT(ts.time.size(), 2u);
+  ASSERT_EQ(ts.wall_left.size(), ts.time.size());
+  ASSERT_EQ(ts.wall_right.size(), ts.time.size());
+  EXPECT_GT(ts.wall_left.back(), 0.0);   // the sawtooth delivers energy
+  EXPECT_EQ(ts.wall_right.back(), 0.0);  // an elastic wall cannot
+  // The datasets by their names, as any other reader (h5py) takes them.
+  const std::string g = run_paths::kTimeseries;
+  EXPECT_EQ(f.read(g + "/wall_energy_right").back(), 0.0);
+  EXPECT_GT(f.read(g + "/wall_energy_left").back(), 0.0);
+  const RunData r = load_run(path);
+  const MeasuredValue* left = r.profiles.global("wall_power_left");
+  const MeasuredValue* right = r.profiles.global("wall_power_right");
+  ASSERT_TRUE(left && right);
+  EXPECT_GT(left->v[0].value, 0.0);
+  EXPECT_EQ(right->v[0].value, 0.0);
+}
