@@ -48,6 +48,9 @@ if(GRANFLUX_PYTHON)
   # The Python module (pytest), against the command-line program of the same build.
   add_test(NAME python COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python
                                 ${CMAKE_CURRENT_SOURCE_DIR}/app/test_reliability.py)
+  # The mutation tool's list still applies to the code (the tool itself is slow: docs/testing.md).
+  add_test(NAME mutants_apply COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mutation/run.py --check)
+  set_tests_properties(mutants_apply PROPERTIES LABELS quick TIMEOUT 60)
   set_tests_properties(python PROPERTIES LABELS quick TIMEOUT 600 ENVIRONMENT
                        "PYTHONPATH=${CMAKE_BINARY_DIR}/python;GRANFLUX_EXE=$<TARGET_FILE:granflux>;MPLBACKEND=Agg")
 endif()
