@@ -52,11 +52,14 @@ def mutated(tree, m):
     return text, ""
 
 
-def run(cmd, cwd, timeout):
+def run(cmd, cwd, timeout, log=None):
     try:
-        return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout).returncode
+        r = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout)
     except subprocess.TimeoutExpired:
         return "timeout"
+    if log is not None:
+        log.extend(line for line in r.stdout.splitlines() if "***" in line or "(Failed)" in line)
+    return r.returncode
 
 
 def main():
@@ -83,8 +86,9 @@ def main():
     print(f"tree: {work}", flush=True)
     if run(["cmake", "--preset", "release"], work, 600) != 0 or run(["cmake", "--build", "--preset", "release"], work, 3600) != 0:
         sys.exit("the unmutated tree does not build")
-    if run(["ctest", "--preset", "release", "-L", a.label, "-j", a.jobs], work, 3600) != 0:
-        sys.exit(f"the unmutated tree fails its {a.label} tests")
+    failed = []
+    if run(["ctest", "--preset", "release", "-L", a.label, "-j", a.jobs], work, 3600, failed) != 0:
+        sys.exit(f"the unmutated tree fails its {a.label} tests: " + "; ".join(failed))
     results = []
     for i in chosen:
         m = mutants[i]
@@ -99,12 +103,15 @@ def main():
             rc = run(["cmake", "--build", "--preset", "release"], work, 3600)
             how = "build" if rc != 0 else None
             if how is None:
-                rc = run(["ctest", "--preset", "release", "-L", a.label, "-j", a.jobs, "--stop-on-failure"], work, 3600)
-                how = None if rc == 0 else ("timeout" if rc == "timeout" else "test")
+                failed = []
+                rc = run(["ctest", "--preset", "release", "-L", a.label, "-j", a.jobs, "--stop-on-failure"], work,
+                         3600, failed)
+                how = None if rc == 0 else ("timeout" if rc == "timeout" else "test: " + (failed[0].split()[3]
+                                                                                          if failed else "?"))
         finally:
             target.write_text(original)
         results.append((m, how))
-        print(f"[{i:2d}] {m['layer']:<10} {'killed (' + how + ')' if how else 'SURVIVED':<16} {m['what']} "
+        print(f"[{i:2d}] {m['layer']:<10} {'killed (' + how + ')' if how else 'SURVIVED':<40} {m['what']} "
               f"({time.time() - start:.0f} s)", flush=True)
     run(["cmake", "--build", "--preset", "release"], work, 3600)  # back to the unmutated binaries
     print(f"\n{'layer':<10} {'mutants':>7} {'killed':>7} {'rate':>6}")
