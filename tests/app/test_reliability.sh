@@ -84,7 +84,7 @@ start=$(date +%s)
 bad "an output directory that does not exist" 2 "-o" simulate "$F" -o "$T/no/such/dir/r.h5" --set simulation.collisions=100000000
 check "... refused before the run" "[ \$(( \$(date +%s) - start )) -lt 5 ]"
 "$G" simulate "$F" -o "$T/busy.h5" --set simulation.collisions=2000000000 >/dev/null 2>&1 &
-pid=$!; sleep 1
+pid=$!; for i in $(seq 100); do [ -e "$T/busy.h5.lock" ] && break; sleep 0.1; done; sleep 0.2  # the first holds the lock
 bad "a second writer of one output" 2 "another granflux process" simulate "$F" -o "$T/busy.h5" --set simulation.collisions=1000
 kill -TERM $pid; wait $pid
 { cat "$F"; for i in $(seq 700); do echo "# padding line $i ......................................................................................"; done; } >"$T/big.toml"
