@@ -35,7 +35,11 @@ void run_plot_script(const std::string& script, const std::vector<std::string>& 
   const fs::path path = exe.parent_path().parent_path() / "share" / "granflux" / script;
   if (ec || !fs::exists(path))
     throw ComputeError(fmt::format("the plot script {} is not installed beside the program ({})", script, path.string()));
-  std::vector<std::string> argv_s = {"python3", path.string()};
+  // Debian's interpreter first: the scripts need its python3-matplotlib and python3-h5py. Its argv[0] is
+  // its own path: Python finds its prefix from argv[0], and a bare "python3" would be looked up in PATH,
+  // where an active pyenv, venv or conda puts another one with other packages.
+  const bool debian = fs::exists("/usr/bin/python3");
+  std::vector<std::string> argv_s = {debian ? "/usr/bin/python3" : "python3", path.string()};
   argv_s.insert(argv_s.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (auto& s : argv_s) argv.push_back(s.data());
@@ -44,8 +48,6 @@ void run_plot_script(const std::string& script, const std::vector<std::string>& 
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, STDERR_FILENO, STDOUT_FILENO);
   pid_t pid = 0;
-  // Debian's interpreter first: the scripts need its python3-matplotlib and python3-h5py.
-  const bool debian = fs::exists("/usr/bin/python3");
   const int rc = debian ? posix_spawn(&pid, "/usr/bin/python3", &actions, nullptr, argv.data(), environ)
                         : posix_spawnp(&pid, "python3", &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);

@@ -20,6 +20,12 @@ F="$SRC/examples/fig2.toml"
 (cd "$T" && "$G" compare run.h5 -o c.h5 --png "x';touch PWNED;'.png" >/dev/null 2>&1)
 check "a hostile --png name runs nothing" "[ ! -e \"$T/PWNED\" ] && [ -s \"$T/x';touch PWNED;'.png\" ]"
 
+# A plot under an active venv (its python3 first in PATH, without matplotlib): Debian's interpreter draws it.
+if $PY -m venv --without-pip "$T/venv" 2>/dev/null; then
+  (PATH="$T/venv/bin:$PATH" "$G" compare "$T/run.h5" -o "$T/vc.h5" --png "$T/vc.png" >/dev/null 2>"$T/e"); rc=$?
+  check "a plot with another python3 first in PATH (exit $rc)" "[ $rc -eq 0 ] && [ -s \"$T/vc.png\" ]"
+fi
+
 # Damaged HDF5 inputs: exit 2 naming the path.
 damage() {  # out, python statements on f (h5py.File opened r+)
   cp "$T/short.h5" "$T/$1"; $PY -c "import h5py, numpy as np; f = h5py.File('$T/$1', 'r+'); $2"

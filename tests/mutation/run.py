@@ -4,7 +4,7 @@ replacements) is applied alone to a copy of the committed tree, rebuilt, and the
 mutant is killed when the build or a test fails. Prints the kill rate per layer. Slow (a rebuild and
 the quick label per mutant): a tool for contributors, not part of the test command.
 
-    python3 tests/mutation/run.py [--check] [--only N,M,...] [--label quick] [--jobs 2] [--keep DIR]
+    /usr/bin/python3 tests/mutation/run.py [--check] [--only N,M,...] [--label quick] [--jobs 2] [--keep DIR]
 
 --check only verifies that every mutant still applies (each OLD text occurs once), in seconds.
 """
