@@ -104,8 +104,9 @@ def main():
             how = "build" if rc != 0 else None
             if how is None:
                 failed = []
-                rc = run(["ctest", "--preset", "release", "-L", a.label, "-j", a.jobs, "--stop-on-failure"], work,
-                         3600, failed)
+                # mutants_apply fails on every mutant by design (its OLD text is gone): not a kill.
+                rc = run(["ctest", "--preset", "release", "-L", a.label, "-E", "^mutants_apply$", "-j", a.jobs,
+                          "--stop-on-failure"], work, 3600, failed)
                 how = None if rc == 0 else ("timeout" if rc == "timeout" else "test: " + (failed[0].split()[3]
                                                                                           if failed else "?"))
         finally:
