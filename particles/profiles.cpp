@@ -249,7 +249,9 @@ struct CheckSpec {
   bool exact = false;
 };
 
-void evaluate(BalanceCheck& c, const std::vector<BlockEstimate>& r, int dof_offset) {
+}  // namespace
+
+void score_check(BalanceCheck& c, const std::vector<BlockEstimate>& r, int dof_offset) {
   c.residual = r;
   c.dof = std::max(1, static_cast<int>(r.size()) - dof_offset);
   double chi2 = 0;
@@ -261,8 +263,6 @@ void evaluate(BalanceCheck& c, const std::vector<BlockEstimate>& r, int dof_offs
   c.chi2_per_dof = chi2 / c.dof;
   c.pass = c.max_abs_z < 4.0;
 }
-
-}  // namespace
 
 const MeasuredValue* MeasuredProfiles::profile(const std::string& name) const {
   for (const auto& p : profiles)
@@ -409,7 +409,7 @@ MeasuredProfiles analyse_measurement(const Measurement& m, const ProfileOptions&
     ch.where = specs[i].where;
     ch.exact = specs[i].exact;
     const size_t len = specs[i].where.empty() ? 1 : specs[i].where.size();
-    evaluate(ch,
+    score_check(ch,
              std::vector<BlockEstimate>(est.begin() + check_offset[i],
                                         est.begin() + check_offset[i] + len),
              specs[i].dof_offset);

@@ -29,6 +29,10 @@ struct BalanceCheck {
   bool pass = false;
 };
 
+// Scores residuals r (value, error) of a check: z = value/error, dof = |r| - dof_offset (at least 1),
+// chi2/dof = sum z^2 / dof, pass when every |z| < 4.
+void score_check(BalanceCheck& c, const std::vector<BlockEstimate>& r, int dof_offset);
+
 struct MeasuredProfiles {
   StripeGrid grid;
   std::vector<double> accessible;  // fraction of each stripe disk centres can reach

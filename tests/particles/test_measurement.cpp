@@ -221,3 +221,21 @@ TEST(Measurement, ObserversNeverChangeTheDynamics) {
   EXPECT_GT(plain.totals().collisions, 100000);
   EXPECT_EQ(plain.state(), observed.state());
 }
+
+// A balance check's score on fixed residuals: z = value/error, chi2/dof = sum z^2 / dof.
+TEST(BalanceCheckScore, TextbookChiSquarePerDegreeOfFreedom) {
+  const std::vector<BlockEstimate> r = {{1.0, 1.0, 10, true}, {-2.0, 1.0, 10, true}, {0.5, 0.5, 10, true}};
+  BalanceCheck c;
+  score_check(c, r, 0);
+  EXPECT_EQ(c.dof, 3);
+  EXPECT_DOUBLE_EQ(c.chi2_per_dof, 6.0 / 3);
+  EXPECT_DOUBLE_EQ(c.max_abs_z, 2.0);
+  EXPECT_TRUE(c.pass);
+  BalanceCheck d;  // a subtracted mean removes one degree of freedom
+  score_check(d, r, 1);
+  EXPECT_EQ(d.dof, 2);
+  EXPECT_DOUBLE_EQ(d.chi2_per_dof, 6.0 / 2);
+  BalanceCheck e;
+  score_check(e, {{5.0, 1.0, 10, true}}, 0);
+  EXPECT_FALSE(e.pass);  // |z| = 5 >= 4
+}
