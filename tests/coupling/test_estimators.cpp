@@ -1,5 +1,5 @@
 // The statistics and file layers on fixed inputs: the jackknife of a linear estimator equals s/sqrt(n)
-// exactly; the measured family's edge temperature and its error from known weights
+// exactly, and the stripes' jackknife pseudo-values of a density are its group means; the measured family's edge temperature and its error from known weights
 // (-1, 7, 7, -1)/12; and the run file's per-wall datasets of an asymmetric box (a driven left wall,
 // an elastic right one: no energy can enter on the right) written and read back on the right side.
 #include <gtest/gtest.h>
@@ -11,6 +11,10 @@
 #include "core/h5file.hpp"
 #include "coupling/measured_boundary.hpp"
 #include "coupling/run_file.hpp"
+#include "coupling/run_setup.hpp"
+#include "coupling/stripe_samples.hpp"
+#include "particles/measurement.hpp"
+#include "particles/profiles.hpp"
 #include "coupling/simulation_run.hpp"
 #include "coupling/transport_fit.hpp"
 #include "tests/coupling/synthetic_runs.hpp"
@@ -91,4 +95,47 @@ warmup = 2.0
   ASSERT_TRUE(left && right);
   EXPECT_GT(left->v[0].value, 0.0);
   EXPECT_EQ(right->v[0].value, 0.0);
+}
+
+TEST(Estimators, JackknifePseudoValuesOfADensityAreItsGroupMeans) {
+  // n is linear in the block sums: with equal groups, the pseudo-values G theta - (G - 1) theta_(g)
+  // deviate from their mean exactly as the groups' own means do (a partial last block shifts both
+  // means alike). The group means come from the blocks of each group alone.
+  SimulationRun run(parse_scene(R"([system]
+N = 64
+Lx = 10.0
+Ly = 10.0
+alpha = 0.9
+[simulation]
+collisions = 60000
+sample_interval = 0.5
+[measure]
+observers = ["n", "T"]
+warmup = 2.0
+)",
+                                "jackknife"));
+  run.run();
+  const std::string path = ::testing::TempDir() + "granflux_jackknife.h5";
+  run.write(path, run.result());
+  const RunData r = load_run(path);
+  const size_t nb = r.measurement->blocks().blocks();
+  int G = 0;
+  for (size_t g = 8; g <= nb / 2 && !G; ++g)
+    if (nb % g == 0) G = static_cast<int>(g);
+  if (!G) GTEST_SKIP() << nb << " blocks have no divisor in [8, blocks/2]";
+  const StripeSamples s = jackknife_samples(r, G);
+  const size_t per = nb / static_cast<size_t>(G);
+  std::vector<std::vector<double>> m(G);
+  for (int g = 0; g < G; ++g) {
+    Measurement only = *r.measurement;
+    only.replace_blocks(r.measurement->blocks().without((g + 1) * per, nb).without(0, g * per));
+    m[g] = observed_from(analyse_measurement(only, {symmetric_driving(r.scene), false, false})).n;
+  }
+  const size_t K = m[0].size();
+  for (size_t k = 0; k < K; ++k) {
+    double ym = 0, mm = 0;
+    for (int g = 0; g < G; ++g) ym += s.field[1][g][k] / G, mm += m[g][k] / G;
+    for (int g = 0; g < G; ++g)
+      EXPECT_NEAR(s.field[1][g][k] - ym, m[g][k] - mm, 1e-9 * std::abs(mm)) << "stripe " << k << " group " << g;
+  }
 }
