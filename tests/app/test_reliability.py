@@ -59,6 +59,26 @@ def test_a_script_with_a_python_closure_exits(case):
         assert "KeyboardInterrupt" in r.stderr
 
 
+def test_a_closures_callables_are_released_while_the_interpreter_lives():
+    # A traceback keeps the PythonClosure alive to the end; its callables must still be released (their
+    # finalizer runs) before the interpreter finalises, not left to C++ exit handlers.
+    body = textwrap.dedent("""
+        class Kappa:
+            def __call__(self, n, T, a):
+                return [1.0, 2.0]
+            def __del__(self):
+                print('released', flush=True)
+        c = granflux.PythonClosure(**dict(good, kappa=Kappa()), name='held')
+        try:
+            granflux.solve(S, closure=c)
+        except granflux.InputError as e:
+            kept = e
+    """)
+    r = subprocess.run(child(body), capture_output=True, text=True, timeout=10, env=os.environ.copy())
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert r.stdout.split() == ["end", "released"], (r.stdout, r.stderr[-2000:])
+
+
 def test_an_interrupted_simulate_exits(tmp_path):
     body = textwrap.dedent(f"""
         c = granflux.PythonClosure(**good, name='held')

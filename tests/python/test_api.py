@@ -124,6 +124,11 @@ def test_simulate_compare_fit_equal_the_cli(fig2_path, cli_run, tmp_path):
     assert rc == 0, err
     assert without_timing(cmp.summary) == without_timing(json.loads(out)[0])
     assert set(cmp.fields) >= {"T", "n"} and cmp.fields["T"]["theory"].shape == run.x.shape
+    # The attributes are the CLI's numbers under the same names.
+    c = json.loads(out)[0]
+    for name in ("p_value", "dof", "kappa_resolution", "verdict", "chi2_dof_bulk", "chi2_dof_all"):
+        assert getattr(cmp, name) == c[name], name
+    assert cmp.eos is not None and cmp.eos["ratio"].shape == cmp.eos["pstar"].shape
 
     fit = granflux.fit(path)
     rc, out, err = cli("fit", path, "--json", "-o", str(tmp_path / "f.h5"))
