@@ -17,8 +17,6 @@ namespace granflux::app {
 
 namespace {
 
-std::string p_text(double p) { return p < 1e-300 ? "<1e-300" : fmt::format("{:.2g}", p); }
-
 int print_ranking(const std::vector<std::string>& runs, double wall_layer, const std::string& boundary,
                   int groups, const std::string& eos, bool json) {
   const std::vector<ClosureRank> rows = rank_closures(runs, wall_layer, boundary, groups, eos);
@@ -56,8 +54,7 @@ int print_ranking(const std::vector<std::string>& runs, double wall_layer, const
              "EOS p", "EOS amplitude", "verdict [status]");
   for (const auto& r : rows) {
     const std::string eos_p = r.eos.dof > 0 ? p_text(r.eos.p_value) : "-";
-    const std::string amp =
-        r.eos_amplitude_err > 0 ? fmt::format("{:.4f} ± {:.4f}", r.eos_amplitude, r.eos_amplitude_err) : "-";
+    const std::string amp = amplitude_text(r.eos_amplitude, r.eos_amplitude_err);
     if (r.error.empty())
       fmt::print("{:<16} {:>22} {:>9.4g} {:>10} {:>6} {:>9} {:>17}  {} [{}]\n", r.name,
                  fmt::format("{:.4g} ± {:.2g}", r.chi2_dof_bulk, r.chi2_dof_bulk_err), r.chi2_raw_dof,

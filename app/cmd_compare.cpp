@@ -31,11 +31,8 @@ void print_local(const LocalFluxTest& t) {
     fmt::print("  {:<6} {:>5} {:>14.3g} {:>16.4f} ± {:.4f}\n", r.region, r.points, r.chi2_dof, r.ratio, r.ratio_err);
 }
 
-std::string p_text(double p) { return p < 1e-300 ? "<1e-300" : fmt::format("{:.2g}", p); }
-
 void print_eos(const LocalEosTest& t) {
-  const std::string amp =
-      t.amplitude_err > 0 ? fmt::format("{:.4f} ± {:.4f}", t.amplitude, t.amplitude_err) : std::string("-");
+  const std::string amp = amplitude_text(t.amplitude, t.amplitude_err);
   fmt::print("  EOS (bulk): p_xx/(n T) against p*(phi) of {} in {} stripes: chi2/dof {:.3g} ({} dof, p {}); "
              "collisional pressure measured/closure {}; {}\n",
              t.eos_from, t.x.size(), t.test.chi2_dof(), t.test.dof, p_text(t.test.p_value), amp, t.verdict());

@@ -173,7 +173,8 @@ Chi2Result chi2_test(const Chi2Problem& pr, int draws, std::uint64_t seed) {
   // (dof (nu2 - 4))), or as c chi2_nu when the draws are lighter-tailed than any F.
   const double d1 = res.dof, R = var / (mean * mean);
   double c_scale = 0, d2 = 0, nu = 0;
-  if (res.shrinkage == 0 && G > res.dof) {
+  const bool hotelling = res.shrinkage == 0 && G > res.dof;
+  if (hotelling) {
     d2 = static_cast<double>(G - res.dof), c_scale = d1 * (G - 1.0) / d2;
   } else if (R * d1 > 2 * (1 + 1e-9)) {
     d2 = (4 * R * d1 + 2 * d1 - 4) / (R * d1 - 2), c_scale = mean * (d2 - 2) / d2;
@@ -183,7 +184,7 @@ Chi2Result chi2_test(const Chi2Problem& pr, int draws, std::uint64_t seed) {
   auto tail_Q = [&](double x) {
     return d2 > 0 ? gsl_cdf_fdist_Q(x / c_scale, d1, d2) : gsl_cdf_chisq_Q(x / c_scale, nu);
   };
-  if (res.shrinkage == 0 && G > res.dof) {
+  if (hotelling) {
     res.p_value = tail_Q(res.chi2_raw);
   } else {
     // The draws' own fraction above chi2_raw where at least 10 of them lie there; the matched tail beyond.

@@ -45,12 +45,10 @@ LocalEosTest local_eos_test(const Scene& scene, const Observed& obs, double wall
     const double T = obs.T[k], n = obs.n[k], p = obs.p[k], phi = area_fraction(n);
     const double ps = pstar(n, T), R = p / (n * T);
     // d p*/d n = (pi/4) d p*/d phi, with d(phi p*)/d phi = p* + phi p*'
-    double dps_dn = area_fraction(1.0) * (eos.dphi_pstar(phi) - ps) / phi, dps_dT = 0;
-    if (array) {
-      const double hn = 1e-5 * n, hT = 1e-5 * T;
-      dps_dn = (pstar(n + hn, T) - pstar(n - hn, T)) / (2 * hn);
-      dps_dT = (pstar(n, T + hT) - pstar(n, T - hT)) / (2 * hT);
-    }
+    const double hn = 1e-5 * n, hT = 1e-5 * T;
+    const double dps_dn = array ? (pstar(n + hn, T) - pstar(n - hn, T)) / (2 * hn)
+                                : area_fraction(1.0) * (eos.dphi_pstar(phi) - ps) / phi;
+    const double dps_dT = array ? (pstar(n, T + hT) - pstar(n, T - hT)) / (2 * hT) : 0.0;
     if (!std::isfinite(ps) || !std::isfinite(dps_dn) || !std::isfinite(dps_dT))
       throw InputError(fmt::format("closure '{}': its pressure is not finite at n = {:.6g}, T = {:.6g} (stripe at x = "
                                    "{:.4g})",
