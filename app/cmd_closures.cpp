@@ -1,24 +1,23 @@
 // `granflux closures`: the registered closures with their status labels; with --against RUN...,
 // ranked by their bulk chi^2/dof against measured runs (coupling/closure_ranking.hpp).
 #include <fmt/format.h>
-
 #include <fmt/ranges.h>
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
+#include "continuum/closure_registry.hpp"
 #include "core/choices.hpp"
 #include "core/error.hpp"
-#include "continuum/closure_registry.hpp"
 #include "coupling/closure_ranking.hpp"
 
 namespace granflux::app {
 
 namespace {
 
-int print_ranking(const std::vector<std::string>& runs, double wall_layer, const std::string& boundary,
-                  int groups, const std::string& eos, bool json) {
+int print_ranking(const std::vector<std::string>& runs, double wall_layer,
+                  const std::string& boundary, int groups, const std::string& eos, bool json) {
   const std::vector<ClosureRank> rows = rank_closures(runs, wall_layer, boundary, groups, eos);
   if (json) {
     nlohmann::json out = nlohmann::json::array();
@@ -50,24 +49,28 @@ int print_ranking(const std::vector<std::string>& runs, double wall_layer, const
     fmt::print("{}\n", out.dump(2));
     return 0;
   }
-  fmt::print("{:<16} {:>22} {:>9} {:>10} {:>6} {:>9} {:>17}  {}\n", "closure", "chi2/dof bulk", "raw", "p", "dof",
-             "EOS p", "EOS amplitude", "verdict [status]");
+  fmt::print("{:<16} {:>22} {:>9} {:>10} {:>6} {:>9} {:>17}  {}\n", "closure", "chi2/dof bulk",
+             "raw", "p", "dof", "EOS p", "EOS amplitude", "verdict [status]");
   for (const auto& r : rows) {
     const std::string eos_p = r.eos.dof > 0 ? p_text(r.eos.p_value) : "-";
     const std::string amp = amplitude_text(r.eos_amplitude, r.eos_amplitude_err);
     if (r.error.empty())
       fmt::print("{:<16} {:>22} {:>9.4g} {:>10} {:>6} {:>9} {:>17}  {} [{}]\n", r.name,
-                 fmt::format("{:.4g} ± {:.2g}", r.chi2_dof_bulk, r.chi2_dof_bulk_err), r.chi2_raw_dof,
-                 p_text(r.p_value), r.dof, eos_p, amp, r.verdict, r.status);
+                 fmt::format("{:.4g} ± {:.2g}", r.chi2_dof_bulk, r.chi2_dof_bulk_err),
+                 r.chi2_raw_dof, p_text(r.p_value), r.dof, eos_p, amp, r.verdict, r.status);
     else
-      fmt::print("{:<16} {:>22} {:>9} {:>10} {:>6} {:>9} {:>17}  [{}] {}\n", r.name, "-", "-", "-", "-", eos_p,
-                 amp, r.status, r.error);
+      fmt::print("{:<16} {:>22} {:>9} {:>10} {:>6} {:>9} {:>17}  [{}] {}\n", r.name, "-", "-", "-",
+                 "-", eos_p, amp, r.status, r.error);
   }
   if (!eos.empty())
-    fmt::print("(every closure with the equation of state of {}: ranked by transport alone)\n", eos);
-  fmt::print("(chi2/dof: calibrated, the chi2_dof quantile of p; raw: with the estimated covariance, the misfit's "
-             "size)\n(EOS: p_xx/(n T) against p*(phi) in the bulk stripes; amplitude: measured collisional pressure "
-             "over the closure's)\n");
+    fmt::print("(every closure with the equation of state of {}: ranked by transport alone)\n",
+               eos);
+  fmt::print(
+      "(chi2/dof: calibrated, the chi2_dof quantile of p; raw: with the estimated covariance, the "
+      "misfit's "
+      "size)\n(EOS: p_xx/(n T) against p*(phi) in the bulk stripes; amplitude: measured "
+      "collisional pressure "
+      "over the closure's)\n");
   if (boundary == "measured")
     fmt::print("(T, n, q_x between the inner points of the measured family, averaged over {} run(s); best first)\n",
                runs.size());
@@ -98,25 +101,29 @@ std::function<int()> add_closures(CLI::App& app) {
       ->check(CLI::IsMember(choice_names<BoundaryFamily>()));
   cmd->add_option("--groups", *groups,
                   "With --against: block groups of the jackknife covariance (default: automatic)");
-  cmd->add_option("--eos", *eos,
-                  "With --against: every closure uses this closure's equation of state (closure.eos), so that "
-                  "transport is ranked alone");
+  cmd->add_option(
+      "--eos", *eos,
+      "With --against: every closure uses this closure's equation of state (closure.eos), so that "
+      "transport is ranked alone");
   cmd->footer(
-      "Examples:\n  granflux closures\n  granflux closures --against fig2_run.h5 --boundary measured\n"
+      "Examples:\n  granflux closures\n  granflux closures --against fig2_run.h5 --boundary "
+      "measured\n"
       "  granflux closures --against run1.h5 run2.h5 --eos garzo-dufty");
   return [cmd, json, against, layer, boundary, groups, eos]() -> int {
     if (!cmd->parsed()) return -1;
     if (!boundary->empty() && against->empty())
       throw InputError(fmt::format("--boundary {}: only with --against RUN...", *boundary));
-    if (!eos->empty() && against->empty()) throw InputError(fmt::format("--eos {}: only with --against RUN...", *eos));
+    if (!eos->empty() && against->empty())
+      throw InputError(fmt::format("--eos {}: only with --against RUN...", *eos));
     const auto list = registered_closures();
     if (!eos->empty()) {
       std::vector<std::string> names;
       for (const auto& c : list)
         if (c.name != "constant") names.push_back(c.name);
       if (std::find(names.begin(), names.end(), *eos) == names.end())
-        throw InputError(fmt::format("--eos {}: not a closure with its own equation of state (allowed: {})", *eos,
-                                     fmt::join(names, ", ")));
+        throw InputError(
+            fmt::format("--eos {}: not a closure with its own equation of state (allowed: {})",
+                        *eos, fmt::join(names, ", ")));
     }
     if (!against->empty()) return print_ranking(*against, *layer, *boundary, *groups, *eos, *json);
     if (*json) {

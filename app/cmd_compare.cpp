@@ -33,9 +33,12 @@ void print_local(const LocalFluxTest& t) {
 
 void print_eos(const LocalEosTest& t) {
   const std::string amp = amplitude_text(t.amplitude, t.amplitude_err);
-  fmt::print("  EOS (bulk): p_xx/(n T) against p*(phi) of {} in {} stripes: chi2/dof {:.3g} ({} dof, p {}); "
-             "collisional pressure measured/closure {}; {}\n",
-             t.eos_from, t.x.size(), t.test.chi2_dof(), t.test.dof, p_text(t.test.p_value), amp, t.verdict());
+  fmt::print(
+      "  EOS (bulk): p_xx/(n T) against p*(phi) of {} in {} stripes: chi2/dof {:.3g} ({} dof, p "
+      "{}); "
+      "collisional pressure measured/closure {}; {}\n",
+      t.eos_from, t.x.size(), t.test.chi2_dof(), t.test.dof, p_text(t.test.p_value), amp,
+      t.verdict());
 }
 
 void print_comparison(const Comparison& c) {
@@ -60,12 +63,12 @@ void print_comparison(const Comparison& c) {
                f.bulk_test.dof, f.worst_z_bulk,
                c.measured_family ? fmt::format("  {:.2f}", f.theory_error_share) : "");
   fmt::print(
-      "  T, n, q together: chi2/dof {:.3g} (all, {} dof), {:.3g} (bulk, {} dof, p {}; raw {:.4g}); {:.0f} % of "
+      "  T, n, q together: chi2/dof {:.3g} (all, {} dof), {:.3g} (bulk, {} dof, p {}; raw {:.4g}); "
+      "{:.0f} % of "
       "the diagonal chi2 lies outside the bulk\n",
       c.chi2_dof_all, c.all.dof, c.chi2_dof_bulk, c.bulk_test.dof,
       c.p_value() < 1e-300 ? "< 1e-300" : fmt::format("= {:.2g}", c.p_value()),
-      c.bulk_test.dof > 0 ? c.bulk_test.chi2_raw / c.bulk_test.dof : 0.0,
-      100 * c.wall_layer_share);
+      c.bulk_test.dof > 0 ? c.bulk_test.chi2_raw / c.bulk_test.dof : 0.0, 100 * c.wall_layer_share);
   fmt::print("  covariance: {}\n", c.bulk_test.covariance());
   fmt::print("  verdict (bulk): {}\n", c.verdict());
 }

@@ -4,15 +4,14 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
 #include "app/interrupt.hpp"
-#include "coupling/sweep_ranks.hpp"
 #include "core/error.hpp"
 #include "core/output_file.hpp"
 #include "core/scene.hpp"
+#include "coupling/sweep_ranks.hpp"
 
 namespace granflux::app {
 
@@ -32,8 +31,8 @@ void print_table(const SweepSpec& spec, const SweepTable& t, bool json) {
     fmt::print("{}\n", j.dump(2));
     return;
   }
-  // The keys whose values differ between points (all keys for one point), each its own column, and the
-  // quantities named by their source.
+  // The keys whose values differ between points (all keys for one point), each its own column, and
+  // the quantities named by their source.
   auto value_of = [&](size_t i, const std::string& key) -> std::string {
     for (const auto& [k, v] : spec.points[i].overrides)
       if (k == key) return v;
@@ -42,7 +41,8 @@ void print_table(const SweepSpec& spec, const SweepTable& t, bool json) {
   std::vector<std::string> keys;
   for (const auto& key : spec.keys) {
     bool varies = spec.points.size() < 2;
-    for (size_t i = 1; i < spec.points.size(); ++i) varies = varies || value_of(i, key) != value_of(0, key);
+    for (size_t i = 1; i < spec.points.size(); ++i)
+      varies = varies || value_of(i, key) != value_of(0, key);
     if (varies) keys.push_back(key);
   }
   std::vector<size_t> width;
@@ -52,9 +52,12 @@ void print_table(const SweepSpec& spec, const SweepTable& t, bool json) {
     width.push_back(w);
   }
   const std::pair<const char*, const char*> quantities[] = {
-      {"theory.pressure", "P theory"},       {"theory.T0_mean", "T0 theory"},
-      {"sim.mean_kinetic_energy_per_particle", "KE/N simulated"}, {"sim.pressure", "P simulated"},
-      {"sim.collisions", "collisions"},      {"sim.cpu_seconds", "CPU s"}};
+      {"theory.pressure", "P theory"},
+      {"theory.T0_mean", "T0 theory"},
+      {"sim.mean_kinetic_energy_per_particle", "KE/N simulated"},
+      {"sim.pressure", "P simulated"},
+      {"sim.collisions", "collisions"},
+      {"sim.cpu_seconds", "CPU s"}};
   std::vector<std::pair<std::string, std::string>> show;
   for (const auto& [column, title] : quantities)
     if (t.columns.count(column)) show.emplace_back(column, title);
@@ -65,7 +68,8 @@ void print_table(const SweepSpec& spec, const SweepTable& t, bool json) {
   for (size_t i = 0; i < spec.points.size(); ++i) {
     fmt::print("{:>5}", spec.points[i].index);
     for (size_t k = 0; k < keys.size(); ++k) fmt::print("  {:<{}}", value_of(i, keys[k]), width[k]);
-    for (const auto& q : show) fmt::print(" {:>14.6g}", t.sums[i].count(q.first) ? t.sums[i].at(q.first) : 0.0);
+    for (const auto& q : show)
+      fmt::print(" {:>14.6g}", t.sums[i].count(q.first) ? t.sums[i].at(q.first) : 0.0);
     fmt::print("\n");
   }
 }

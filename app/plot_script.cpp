@@ -35,9 +35,9 @@ void run_plot_script(const std::string& script, const std::vector<std::string>& 
   const fs::path path = exe.parent_path().parent_path() / "share" / "granflux" / script;
   if (ec || !fs::exists(path))
     throw ComputeError(fmt::format("the plot script {} is not installed beside the program ({})", script, path.string()));
-  // Debian's interpreter first: the scripts need its python3-matplotlib and python3-h5py. Its argv[0] is
-  // its own path: Python finds its prefix from argv[0], and a bare "python3" would be looked up in PATH,
-  // where an active pyenv, venv or conda puts another one with other packages.
+  // Debian's interpreter first: the scripts need its python3-matplotlib and python3-h5py. Its
+  // argv[0] is its own path: Python finds its prefix from argv[0], and a bare "python3" would be
+  // looked up in PATH, where an active pyenv, venv or conda puts another one with other packages.
   const bool debian = fs::exists("/usr/bin/python3");
   std::vector<std::string> argv_s = {debian ? "/usr/bin/python3" : "python3", path.string()};
   argv_s.insert(argv_s.end(), args.begin(), args.end());

@@ -41,8 +41,8 @@ class Closure {
   Transport<AD> transport(const AD& n, const AD& T) const { return switched(raw(n, T)); }
 
   const EquationOfState& eos() const { return eos_; }
-  // The closure whose p*(phi) this one uses: its own name, or closure.eos's (a common equation of state,
-  // so that closures are ranked by their transport alone).
+  // The closure whose p*(phi) this one uses: its own name, or closure.eos's (a common equation of
+  // state, so that closures are ranked by their transport alone).
   std::string eos_from() const { return eos_from_.empty() ? name() : eos_from_; }
   void use_eos_of(const Closure& other) { eos_ = other.eos_, eos_from_ = other.eos_from(); }
   const ClosureParams& params() const { return params_; }

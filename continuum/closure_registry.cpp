@@ -70,8 +70,8 @@ std::unique_ptr<Closure> make_named(const ClosureParams& p, const char* key) {
     if (auto it = runtime_entries().find(p.spec.name); it != runtime_entries().end()) runtime = it->second.make;
   }
   if (runtime) return runtime(p);
-  throw InputError(fmt::format("scene: {} = \"{}\" is not a registered closure (allowed: {})", key, p.spec.name,
-                               fmt::join(names, ", ")));
+  throw InputError(fmt::format("scene: {} = \"{}\" is not a registered closure (allowed: {})", key,
+                               p.spec.name, fmt::join(names, ", ")));
 }
 }  // namespace
 
@@ -79,19 +79,23 @@ std::unique_ptr<Closure> make_closure(const ClosureParams& p) {
   auto c = make_named(p, "closure.name");
   if (p.spec.eos.empty() || p.spec.eos == p.spec.name) return c;
   if (dynamic_cast<const ArrayClosure*>(c.get()))
-    throw InputError(fmt::format("scene: closure.eos = \"{}\": closure '{}' has its own pressure function (closure.eos "
-                                 "applies to the built-in closures)",
-                                 p.spec.eos, p.spec.name));
+    throw InputError(fmt::format(
+        "scene: closure.eos = \"{}\": closure '{}' has its own pressure function (closure.eos "
+        "applies to the built-in closures)",
+        p.spec.eos, p.spec.name));
   if (p.spec.eos == "constant")
-    throw InputError("scene: closure.eos = \"constant\": the constant closure takes its EOS from closure.base (name "
-                     "that closure)");
+    throw InputError(
+        "scene: closure.eos = \"constant\": the constant closure takes its EOS from closure.base "
+        "(name "
+        "that closure)");
   ClosureParams q = p;
   q.spec.name = p.spec.eos, q.spec.eos.clear();
   const auto source = make_named(q, "closure.eos");
   if (dynamic_cast<const ArrayClosure*>(source.get()))
-    throw InputError(fmt::format("scene: closure.eos = \"{}\": a closure given as functions has no p*(phi) to lend "
-                                 "(name a built-in closure)",
-                                 p.spec.eos));
+    throw InputError(fmt::format(
+        "scene: closure.eos = \"{}\": a closure given as functions has no p*(phi) to lend "
+        "(name a built-in closure)",
+        p.spec.eos));
   c->use_eos_of(*source);
   return c;
 }

@@ -20,11 +20,11 @@ OutputGuard::OutputGuard(const std::string& path, const std::vector<std::string>
     if (!in.empty() && fs::exists(path, ec) && fs::exists(in, ec) && fs::equivalent(path, in, ec))
       throw InputError(fmt::format("{} {}: the output would overwrite the input {} (choose another name)", option,
                                    path, in));
-  // A finished output is renamed into place, which would replace a link rather than write its target,
-  // and two names of one file would take two locks: a link is refused.
+  // A finished output is renamed into place, which would replace a link rather than write its
+  // target, and two names of one file would take two locks: a link is refused.
   if (fs::is_symlink(path, ec))
-    throw InputError(fmt::format("{} {}: is a symbolic link (to {}); give the file's own path", option, path,
-                                 fs::read_symlink(path, ec).string()));
+    throw InputError(fmt::format("{} {}: is a symbolic link (to {}); give the file's own path",
+                                 option, path, fs::read_symlink(path, ec).string()));
   if (fs::is_directory(path, ec)) throw InputError(fmt::format("{} {}: is a directory (give a file name)", option, path));
   const fs::path dir = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
   if (!fs::is_directory(dir, ec) || access(dir.c_str(), W_OK) != 0)
