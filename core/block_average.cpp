@@ -90,23 +90,25 @@ std::vector<BlockEstimate> BlockSeries::analyse(Mode mode, const Estimator& f, s
     sigma.push_back(s), delta.push_back(ds), nblocks.push_back(static_cast<int>(nb));
     if (nb < 16) break;
   }
+  // The plateau is found from the coarse end: levels are pooled (weights nb - 1, as for variances)
+  // while the next finer one agrees with the pool within 2 of their combined errors. A curve that
+  // still rises at the fine levels (correlations) or falls there (a bounded time integral, as a
+  // flux in a closed box) leaves those levels out; pooling, not the largest sigma, keeps the
+  // estimate unbiased on the plateau.
   const size_t L = sigma.size();
   for (size_t c = 0; c < dim; ++c) {
-    size_t chosen = L - 1;
-    bool converged = false;
-    for (size_t l = 0; l + 2 < L; ++l) {
-      bool flat = true;
-      for (size_t m = l + 1; m <= l + 2; ++m) flat = flat && sigma[m][c] <= sigma[l][c] + 2.0 * delta[m][c];
-      if (flat) {
-        chosen = l, converged = true;
-        break;
-      }
+    double weight = nblocks[L - 1] - 1.0, pooled = weight * sigma[L - 1][c] * sigma[L - 1][c];
+    size_t finest = L - 1;
+    while (finest > 0) {
+      const size_t l = finest - 1;
+      const double s = std::sqrt(pooled / weight), ds = s / std::sqrt(2.0 * weight);
+      if (std::abs(sigma[l][c] - s) > 2.0 * std::hypot(delta[l][c], ds)) break;
+      weight += nblocks[l] - 1.0, pooled += (nblocks[l] - 1.0) * sigma[l][c] * sigma[l][c];
+      finest = l;
     }
-    double err = 0;
-    for (size_t m = chosen; m < L; ++m) err = std::max(err, sigma[m][c]);
-    est[c].error = err;
-    est[c].blocks = nblocks[chosen];
-    est[c].converged = converged;
+    est[c].error = std::sqrt(pooled / weight);
+    est[c].blocks = nblocks[finest];
+    est[c].converged = L - finest >= 3;
   }
   return est;
 }

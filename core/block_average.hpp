@@ -1,6 +1,7 @@
-// Error bars by block averaging (Flyvbjerg & Petersen, J. Chem. Phys. 91, 461 (1989)): extensive sums are
-// kept per time block; blocks are merged pairwise level by level, and the error of a derived quantity is
-// read where its blocking curve sigma(level) has reached a plateau (no rise beyond 2 of its own errors).
+// Error bars by block averaging (Flyvbjerg & Petersen, J. Chem. Phys. 91, 461 (1989)): extensive
+// sums are kept per time block; blocks are merged pairwise level by level, and the error of a
+// derived quantity is the pooled sigma of the plateau of its blocking curve sigma(level), found
+// from the coarsest level down.
 #pragma once
 #include <cstddef>
 #include <functional>
@@ -10,8 +11,8 @@ namespace granflux {
 
 struct BlockEstimate {
   double value = 0, error = 0;
-  int blocks = 0;          // blocks at the level the error was read from
-  bool converged = false;  // a plateau was found with at least 8 blocks beyond it
+  int blocks = 0;          // blocks at the finest level of the plateau
+  bool converged = false;  // the plateau spans at least three levels (a factor 4 in block length)
 };
 
 class BlockSeries {

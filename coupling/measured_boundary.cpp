@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <vector>
 
 #include "core/error.hpp"
 
@@ -47,6 +48,27 @@ void edge_temperature(const Observed& o, int j, double& T, double& err, std::vec
     dn[k] = kEdgeWeights[i] * (o.T[k] - T) / n;
   }
 }
+// With the run's jackknife pseudo-values the three errors follow from the linear maps dT, dn
+// applied to each group's T and n: the stripes' mutual correlations (neighbours share their slow
+// fluctuations) count.
+void jackknife_errors(const Observed& o, MeasuredBoundary& m) {
+  const auto& yT = o.samples.field[0];
+  const auto& yn = o.samples.field[1];
+  const int G = o.samples.groups;
+  if (static_cast<int>(yT.size()) != G || static_cast<int>(yn.size()) != G) return;
+  double* err[3] = {&m.T_left_err, &m.T_right_err, &m.disks_err};
+  for (int i = 0; i < 3; ++i) {
+    std::vector<double> z(G, 0.0);
+    double mean = 0;
+    for (int g = 0; g < G; ++g) {
+      for (size_t k = 0; k < o.T.size(); ++k) z[g] += m.dT[i][k] * yT[g][k] + m.dn[i][k] * yn[g][k];
+      mean += z[g] / G;
+    }
+    double ss = 0;
+    for (double v : z) ss += (v - mean) * (v - mean);
+    *err[i] = std::sqrt(ss / ((G - 1.0) * G));
+  }
+}
 }  // namespace
 
 std::vector<std::string> MeasuredBoundary::overrides() const {
@@ -84,6 +106,7 @@ MeasuredBoundary measured_boundary(const Scene& scene, const Observed& obs) {
     var += std::pow(obs.n_err[k] * obs.grid.width() * scene.Ly, 2);
   }
   m.disks_err = std::sqrt(var);
+  if (obs.samples.groups > 0) jackknife_errors(obs, m);
   return m;
 }
 

@@ -24,8 +24,10 @@ struct MeasuredBoundary {
   std::vector<std::string> overrides_shifted(int which) const;
 };
 
-// From the scene's boundary.x_left/x_right (the stripe edges at or inside them, with two fully reachable
-// stripes on each side). Errors combine the stripes' as independent. Throws InputError when the points do not fit.
+// From the scene's boundary.x_left/x_right (the stripe edges at or inside them, with two fully
+// reachable stripes on each side). Errors: from the jackknife pseudo-values through dT, dn when obs
+// has them, else the stripes' errors combined as independent. Throws InputError when the points do
+// not fit.
 MeasuredBoundary measured_boundary(const Scene& scene, const Observed& obs);
 
 }  // namespace granflux

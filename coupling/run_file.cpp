@@ -75,6 +75,8 @@ Checkpoint read_checkpoint(const H5File& f, const std::string& origin) {
     throw InputError(fmt::format("--resume {}: the file holds no /checkpoint group", origin));
   Checkpoint c;
   c.engine_state = read_finite(f, kEngineState, origin);
+  c.time = f.read_attr_double(kCheckpoint, "time");
+  c.collisions = static_cast<long>(f.read_attr_double(kCheckpoint, "collisions"));
   c.has_measure = f.exists(kMeasureControl);
   if (c.has_measure) {
     MeasureCheckpoint& m = c.measure;

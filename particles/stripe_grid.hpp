@@ -30,7 +30,8 @@ class StripeGrid {
   // Fraction of stripe k that disk centres can reach, [x_lo, x_hi].
   double accessible_fraction(int k, double x_lo, double x_hi) const {
     const double a = std::max(edge(k), x_lo), b = std::min(edge(k + 1), x_hi);
-    return std::max(0.0, b - a) / w_;
+    // Edges differ from k w by round-off: 1 + 2e-16 is 1.
+    return std::clamp((b - a) / w_, 0.0, 1.0);
   }
 
   // Calls f(k, fraction) for each stripe the interval from xa to xb touches.

@@ -34,8 +34,10 @@ granflux_test(test_verdicts long granflux_coupling coupling/test_verdicts.cpp)
 granflux_test(test_chi2 quick granflux_coupling coupling/test_chi2.cpp)
 granflux_test(test_local_eos quick granflux_coupling coupling/test_local_eos.cpp)
 granflux_test(test_estimators quick granflux_coupling coupling/test_estimators.cpp)
+granflux_test(test_round_trips quick granflux_coupling coupling/test_round_trips.cpp)
 granflux_test(test_fit_honesty long granflux_coupling coupling/test_fit_honesty.cpp)
 granflux_test(test_measured_family long granflux_coupling coupling/test_measured_family.cpp)
+granflux_test(test_error_pulls long granflux_coupling coupling/test_error_pulls.cpp)
 granflux_test(test_snapshots quick granflux_coupling coupling/test_snapshots.cpp)
 if(NOT GRANFLUX_SANITIZE)  # the sanitizer build's libraries need its runtime in every consumer
   add_test(NAME install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/test_install.sh ${CMAKE_BINARY_DIR}

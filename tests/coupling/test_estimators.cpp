@@ -56,6 +56,33 @@ TEST(Estimators, MeasuredFamilyEdgeTemperatureFromKnownWeights) {
   EXPECT_NEAR(m.disks_err, 1e-3 * s.Ly * std::sqrt(10.0), 1e-12);
 }
 
+TEST(Estimators, MeasuredFamilyErrorsFromPseudoValuesKeepTheCorrelations) {
+  // Four jackknife groups whose T moves by +-a in every stripe at once and n by +-b: the edge T
+  // moves by
+  // +-a (its weights sum to 1), so its error is sqrt(4 a^2 / (3 * 4)) = a/sqrt(3), not the
+  // independent a sqrt(sum w^2); the disks move by +-b times the 10 stripes' area, error 10 b Ly /
+  // sqrt(3).
+  const Scene s = synthetic_runs::fig2_scene(0.9);
+  Observed o;
+  o.grid = StripeGrid(s.Lx, 20, false);
+  for (int k = 0; k < 20; ++k) {
+    o.f.push_back(1.0);
+    o.T.push_back(0.005 + 1e-4 * k * k), o.T_err.push_back(1.0);
+    o.n.push_back(0.5), o.n_err.push_back(1.0);
+  }
+  const double a = 3e-4, b = 2e-3, sign[4] = {1, -1, 1, -1};
+  o.samples.groups = 4;
+  for (int g = 0; g < 4; ++g) {
+    std::vector<double> T = o.T, n = o.n;
+    for (int k = 0; k < 20; ++k) T[k] += sign[g] * a, n[k] += sign[g] * b;
+    o.samples.field[0].push_back(T), o.samples.field[1].push_back(n);
+  }
+  const MeasuredBoundary m = measured_boundary(s, o);
+  EXPECT_NEAR(m.T_left_err, a / std::sqrt(3.0), 1e-15);
+  EXPECT_NEAR(m.T_right_err, a / std::sqrt(3.0), 1e-15);
+  EXPECT_NEAR(m.disks_err, 10 * b * s.Ly / std::sqrt(3.0), 1e-12);
+}
+
 TEST(Estimators, PerWallDatasetsOfAnAsymmetricBoxKeepTheirSides) {
   const Scene s = parse_scene(R"([system]
 N = 64

@@ -174,8 +174,10 @@ TEST(Measurement, ThermalWallsConductFromHotToCold) {
   // Elastic disks: zeta = 0, so q_x is the same in every stripe.
   EXPECT_TRUE(check(p, "energy_balance_stripes").pass) << check(p, "energy_balance_stripes").max_abs_z;
   EXPECT_TRUE(check(p, "energy_balance").pass);
+  // Between the fully reachable stripes 1 to 6 (the outer two are partly beyond the disks' reach,
+  // and a profile is an average over the whole stripe).
   const auto& q = p.profile("q_x")->v;
-  for (int k = 1; k + 1 < 8; ++k) {
+  for (int k = 1; k + 2 < 8; ++k) {
     const double d = q[k].value - q[k + 1].value, err = std::hypot(q[k].error, q[k + 1].error);
     EXPECT_LT(std::abs(d), 4 * err) << k;
   }
