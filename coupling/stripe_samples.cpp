@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <vector>
 
 #include "core/error.hpp"
 #include "coupling/run_file.hpp"
@@ -11,15 +12,22 @@
 namespace granflux {
 
 namespace {
-// Longer groups carry less of the energy and momentum stored in a stripe, whose change telescopes over
-// the run but not over a group (docs/design.md §7).
+// Groups at least as long as the blocks where T's and n's errors plateau (their median over the stripes,
+// so that one stripe's noisy blocking curve does not decide), at most 32. q_x is left out: its curve
+// falls to its plateau (the energy stored in a stripe telescopes over the run), so its plateau blocks
+// say nothing about a correlation time (docs/design.md §7).
 constexpr size_t kDefaultGroups = 32;
 int default_groups(const RunData& run) {
-  size_t g = kDefaultGroups;
-  for (const char* name : {"T", "n", "q_x"})
+  std::vector<int> plateau;
+  for (const char* name : {"T", "n"})
     if (const MeasuredValue* m = run.profiles.profile(name))
       for (const auto& e : m->v)
-        if (e.blocks > 0) g = std::min<size_t>(g, static_cast<size_t>(e.blocks));
+        if (e.blocks > 0) plateau.push_back(e.blocks);
+  size_t g = kDefaultGroups;
+  if (!plateau.empty()) {
+    std::nth_element(plateau.begin(), plateau.begin() + plateau.size() / 2, plateau.end());
+    g = std::min<size_t>(g, static_cast<size_t>(plateau[plateau.size() / 2]));
+  }
   return static_cast<int>(std::max<size_t>(g, 8));
 }
 }  // namespace

@@ -19,8 +19,9 @@ struct StripeSamples {
   std::array<std::vector<std::vector<double>>, kStripeFields.size()> field;
 };
 
-// groups = 0: 32, or fewer when some stripe's T, n or q_x error was read at fewer blocks (they are
-// independent there), at least 8 and at most the stored blocks; none for a run of fewer than 8 blocks.
+// groups = 0: 32, or fewer when the median over the stripes of the blocks where T's and n's errors
+// plateau is smaller (blocks are independent there), at least 8 and at most the stored blocks; none for
+// a run of fewer than 8 blocks.
 // Throws InputError for a given number outside [8, blocks].
 StripeSamples jackknife_samples(const RunData& run, int groups = 0);
 
