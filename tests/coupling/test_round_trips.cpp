@@ -11,8 +11,10 @@
 #include "continuum/steady_solution.hpp"
 #include "core/file_header.hpp"
 #include "core/h5file.hpp"
+#include "coupling/compare.hpp"
 #include "coupling/run_file.hpp"
 #include "coupling/simulation_run.hpp"
+#include "coupling/transport_fit.hpp"
 
 using namespace granflux;
 
@@ -207,4 +209,63 @@ v_drive = 0.1
   EXPECT_GT(T.front(), T.back());
   EXPECT_EQ(f.read_attr_string("/continuum/profiles/T", "units"), "m v0^2");
   expect_attributes(f, "/continuum", sol.summary());
+}
+
+TEST(RoundTrip, CompareAndFitFilesHoldWhatWasComputed) {
+  Scene s = parse_scene(R"([system]
+N = 256
+Lx = 20.0
+Ly = 25.0
+alpha = 0.9
+[walls.left]
+v_drive = 0.25
+[walls.right]
+v_drive = 0.12
+[simulation]
+collisions = 400000
+[measure]
+observers = "paper"
+warmup = 200.0
+)",
+                        "asymmetric-compare");
+  SimulationRun sim(s);
+  sim.run();
+  const std::string run_path = ::testing::TempDir() + "granflux_round_trip_cmp_run.h5";
+  sim.write(run_path, sim.result());
+  const RunData run = load_run(run_path);
+  const Observed obs = observed_with_samples(run);
+  const Comparison c = compare_run(run.scene, obs, 2.0);
+  const std::string cmp = ::testing::TempDir() + "granflux_round_trip_cmp.h5";
+  save_comparisons(cmp, run.scene, run_path, 2.0, {c});
+  {
+    const H5File f(cmp, H5File::Mode::Read);
+    const std::string g = "/compare/" + c.closure;
+    EXPECT_EQ(f.read(g + "/x"), c.x);
+    for (const FieldComparison& fc : c.fields) {
+      EXPECT_EQ(f.read(g + "/" + fc.name + "/measured"), fc.measured) << fc.name;
+      EXPECT_EQ(f.read(g + "/" + fc.name + "/error"), fc.error) << fc.name;
+      EXPECT_EQ(f.read(g + "/" + fc.name + "/theory"), fc.theory) << fc.name;
+      EXPECT_EQ(f.read(g + "/" + fc.name + "/z"), fc.z) << fc.name;
+      EXPECT_EQ(f.read_attr_double(g + "/" + fc.name, "p_value"), fc.bulk_test.p_value) << fc.name;
+    }
+    // The measured T is the run's, stripe by stripe, and the hotter side is the harder-driven left.
+    const std::vector<double> T = f.read(g + "/T/measured");
+    ASSERT_EQ(T.size(), obs.T.size());
+    for (size_t k = 0; k < T.size(); ++k) EXPECT_EQ(T[k], obs.T[k]);
+    EXPECT_GT(T.front(), T.back());
+    expect_attributes(f, g, c.record());
+  }
+  const RunFit fit = fit_run(run, 16, "");
+  const std::string fit_path = ::testing::TempDir() + "granflux_round_trip_fit.h5";
+  fit.save(fit_path);
+  const H5File f(fit_path, H5File::Mode::Read);
+  EXPECT_EQ(f.read("/fit/x"), fit.x);
+  ASSERT_FALSE(fit.fits.empty());
+  for (const TransportFit& t : fit.fits) {
+    const std::string g = "/fit/" + t.region;
+    EXPECT_EQ(f.read(g + "/kappa"), (std::vector<double>{t.kappa, t.kappa_err, t.kappa_jk_err}))
+        << t.region;
+    EXPECT_EQ(f.read(g + "/mu"), (std::vector<double>{t.mu, t.mu_err, t.mu_jk_err})) << t.region;
+    EXPECT_EQ(f.read_attr_double(g, "chi2_dof"), t.chi2_dof) << t.region;
+  }
 }
