@@ -17,7 +17,8 @@ namespace granflux::app {
 namespace {
 
 int print_ranking(const std::vector<std::string>& runs, double wall_layer,
-                  const std::string& boundary, int groups, const std::string& eos, bool json) {
+                  std::optional<BoundaryFamily> boundary, int groups, const std::string& eos,
+                  bool json) {
   const std::vector<ClosureRank> rows = rank_closures(runs, wall_layer, boundary, groups, eos);
   if (json) {
     nlohmann::json out = nlohmann::json::array();
@@ -71,7 +72,7 @@ int print_ranking(const std::vector<std::string>& runs, double wall_layer,
       "size)\n(EOS: p_xx/(n T) against p*(phi) in the bulk stripes; amplitude: measured "
       "collisional pressure "
       "over the closure's)\n");
-  if (boundary == "measured")
+  if (boundary == BoundaryFamily::Measured)
     fmt::print("(T, n, q_x between the inner points of the measured family, averaged over {} run(s); best first)\n",
                runs.size());
   else
@@ -125,7 +126,9 @@ std::function<int()> add_closures(CLI::App& app) {
             fmt::format("--eos {}: not a closure with its own equation of state (allowed: {})",
                         *eos, fmt::join(names, ", ")));
     }
-    if (!against->empty()) return print_ranking(*against, *layer, *boundary, *groups, *eos, *json);
+    std::optional<BoundaryFamily> family;
+    if (!boundary->empty()) family = parse_choice<BoundaryFamily>(*boundary, "--boundary");
+    if (!against->empty()) return print_ranking(*against, *layer, family, *groups, *eos, *json);
     if (*json) {
       nlohmann::json out = nlohmann::json::array();
       for (const auto& c : list)

@@ -29,20 +29,22 @@ void print_families(const FamilyComparison& c, const std::string& run) {
              "chi2+2k", "parameters");
   for (const auto& f : c.families) {
     if (!f.error.empty()) {
-      fmt::print("{:<17} {:>11} {:>11} {:>9} {:>11}  {}\n", f.fit.family, "-", "-", "-", "-", f.error);
+      fmt::print("{:<17} {:>11} {:>11} {:>9} {:>11}  {}\n", to_string(f.fit.family), "-", "-", "-",
+                 "-", f.error);
       continue;
     }
     std::string params;
     for (size_t i = 0; i < f.fit.names.size(); ++i)
       params += fmt::format("{}{} = {:.5g} ± {:.2g}", i ? ", " : "", f.fit.names[i], f.fit.values[i], f.fit.errors[i]);
-    fmt::print("{:<17} {:>11.4g} {:>11.4g} {:>8.1f}% {:>11.5g}  {}\n", f.fit.family, f.fit.chi2_dof, f.chi2_dof_all,
-               100 * f.wall_layer_share, f.aic, params.empty() ? "(none)" : params);
+    fmt::print("{:<17} {:>11.4g} {:>11.4g} {:>8.1f}% {:>11.5g}  {}\n", to_string(f.fit.family),
+               f.fit.chi2_dof, f.chi2_dof_all, 100 * f.wall_layer_share, f.aic,
+               params.empty() ? "(none)" : params);
   }
   fmt::print("best: {}\n", c.best);
 }
 
 int run_optimise_bc(const BcArgs& a) {
-  const std::vector<std::string> fitted = fitted_families();
+  const std::vector<std::string> fitted = fitted_family_names();
   if (a.family != "all" && std::find(fitted.begin(), fitted.end(), a.family) == fitted.end())
     throw InputError(fmt::format("--family {}: not a fitted family (allowed: all, {})", a.family, fmt::join(fitted, ", ")));
   const std::string out = a.output.empty() ? default_output(a.run, "_bc.h5") : a.output;
@@ -60,8 +62,8 @@ int run_optimise_bc(const BcArgs& a) {
                                 a.bulk, a.per_wall);
   fit.save(out);
   if (!a.json)
-    fmt::print("boundary family {} fitted to {} (bulk {:.2g} of the box, {} points):\n", fit.family, a.run, a.bulk,
-               fit.points);
+    fmt::print("boundary family {} fitted to {} (bulk {:.2g} of the box, {} points):\n",
+               to_string(fit.family), a.run, a.bulk, fit.points);
   print_record(fit.record(), a.json);
   fmt::print(stderr, "granflux optimise-bc: wrote {}\n", out);
   return 0;

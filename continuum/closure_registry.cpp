@@ -103,7 +103,7 @@ std::unique_ptr<Closure> make_closure(const ClosureParams& p) {
 std::unique_ptr<Closure> make_closure(const Scene& scene) {
   ClosureParams p;
   p.alpha = scene.alpha;
-  p.chi = chi_kind_from_name(scene.closure.chi);
+  p.chi = scene.closure.chi;
   p.spec = scene.closure;
   return make_closure(p);
 }

@@ -172,9 +172,10 @@ SolveReport solve_collocation(const EnergyBalance& model, const SolverSpec& opt,
   rep.method = SolverMethod::Global;
   std::vector<double> xi;
   for (int i = 0; i <= opt.initial_intervals; ++i) xi.push_back(static_cast<double>(i) / opt.initial_intervals);
-  auto finish = [&](const std::string& err) {
+  auto finish = [&](const std::string& err, SolveCause cause = SolveCause::NotConverged) {
     rep.error = err;
     rep.converged = err.empty();
+    rep.cause = rep.converged ? SolveCause::None : cause;
     rep.solver_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return rep;
   };
@@ -230,9 +231,9 @@ SolveReport solve_collocation(const EnergyBalance& model, const SolverSpec& opt,
     rep.intervals = static_cast<int>(xc.size()) - 1;
     if (asymptotic && rep.error_estimate.max() <= opt.tol) {
       rep.guess = model.to_guess(xc, yc);
-      std::string bad = fill_profiles(model, xc, yc, rep.profiles);
+      const SolveFailure bad = fill_profiles(model, xc, yc, rep.profiles);
       rep.pressure = model.P_ref() * yc[0][3];
-      return finish(bad);
+      return finish(bad.message, bad.cause);
     }
 
     // New A by equidistribution: A interval j wants rho_j pieces so that, two bisections later, the

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "continuum/array_closure.hpp"
+#include "continuum/solve_cause.hpp"
 #include "core/error.hpp"
 #include "core/units.hpp"
 
@@ -75,13 +76,18 @@ EnergyBalance::EnergyBalance(const Scene& scene, const Closure& closure)
   const bool lossless = closure.dissipationless();
   if (nT == 0) {
     if (input == 0.0 && lossless)
-      throw ComputeError("no steady state: no wall drives (v_drive = 0) and nothing dissipates; T is undetermined");
+      throw SolveError(SolveCause::NoSteadyState,
+                       "no steady state: no wall drives (v_drive = 0) and nothing dissipates; T is "
+                       "undetermined");
     if (input == 0.0)
-      throw ComputeError("no steady state: no wall drives (v_drive = 0 on both walls); the gas cools to T = 0");
+      throw SolveError(
+          SolveCause::NoSteadyState,
+          "no steady state: no wall drives (v_drive = 0 on both walls); the gas cools to T = 0");
     if (lossless)
-      throw ComputeError(
-          "no steady state: the walls inject energy but zeta = 0 (alpha = 1 or closure.zeta = false); T grows without "
-          "bound");
+      throw SolveError(SolveCause::NoSteadyState,
+                       "no steady state: the walls inject energy but zeta = 0 (alpha = 1 or "
+                       "closure.zeta = false); T grows without "
+                       "bound");
   }
   const double n0 = lambda_ / (family == BoundaryFamily::Measured ? length_ : scene.Lx);
   T_ref_ = nT > 0 ? Tsum / nT : reference_temperature(scene, closure);

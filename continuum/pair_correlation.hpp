@@ -5,14 +5,13 @@
 #pragma once
 #include <string>
 
-namespace granflux {
+#include "core/choices.hpp"
 
-enum class ChiKind { Henderson, Divergent };
+namespace granflux {
 
 inline constexpr double kDivergentFreezing = 0.69;  // phi_f, unverified
 inline constexpr double kDivergentJamming = 0.82;   // phi_c, unverified
 
-ChiKind chi_kind_from_name(const std::string& name);
 const char* chi_description(ChiKind k);
 
 // Largest area fraction at which chi is finite (the equation of state diverges there).

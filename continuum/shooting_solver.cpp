@@ -197,9 +197,10 @@ SolveReport solve_shooting(const EnergyBalance& model, const SolverSpec& opt, co
   const auto t0 = std::chrono::steady_clock::now();
   SolveReport rep;
   rep.method = SolverMethod::Shooting;
-  auto finish = [&](const std::string& err) {
+  auto finish = [&](const std::string& err, SolveCause cause = SolveCause::NotConverged) {
     rep.error = err;
     rep.converged = err.empty();
+    rep.cause = rep.converged ? SolveCause::None : cause;
     rep.solver_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return rep;
   };
@@ -245,7 +246,8 @@ SolveReport solve_shooting(const EnergyBalance& model, const SolverSpec& opt, co
   if (rep.error_estimate.max() > opt.tol)
     return finish(fmt::format("shooting error estimate {:.2e} exceeds tol {:.1e} at CVODE rtol {:.1e}",
                               rep.error_estimate.max(), opt.tol, r));
-  return finish(fill_profiles(model, xo, fine, rep.profiles));
+  const SolveFailure bad = fill_profiles(model, xo, fine, rep.profiles);
+  return finish(bad.message, bad.cause);
 }
 
 }  // namespace granflux

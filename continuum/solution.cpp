@@ -13,20 +13,25 @@ namespace granflux {
 double ErrorEstimate::max() const { return std::max({T, n, q, P}); }
 
 namespace {
-std::string collect_profiles(const EnergyBalance& model, const std::vector<double>& xi,
-                             const std::vector<Vec4>& y, Profiles& p) {
+SolveFailure collect_profiles(const EnergyBalance& model, const std::vector<double>& xi,
+                              const std::vector<Vec4>& y, Profiles& p) {
   model.prefetch(y, false);
   for (size_t i = 0; i < xi.size(); ++i) {
     LocalFields f = model.fields(xi[i], y[i]);
     const double vals[] = {f.T, f.n, f.q, f.kappa, f.mu, f.zeta, f.kappa_eff, f.P};
     for (double v : vals)
-      if (!std::isfinite(v)) return fmt::format("non-finite field at x = {:.4g} (T = {:.4g})", f.x, f.T);
+      if (!std::isfinite(v))
+        return {SolveCause::NonFinite,
+                fmt::format("non-finite field at x = {:.4g} (T = {:.4g})", f.x, f.T)};
     if (f.phi >= kClosePacking)
-      return fmt::format("phi = {:.4f} >= close packing {:.4f} at x = {:.4g}: the closure's density is unphysical",
-                         f.phi, kClosePacking, f.x);
+      return {SolveCause::ClosePacking, fmt::format("phi = {:.4f} >= close packing {:.4f} at x = "
+                                                    "{:.4g}: the closure's density is unphysical",
+                                                    f.phi, kClosePacking, f.x)};
     if (!(f.kappa_eff > 0.0))
-      return fmt::format("kappa_eff = {:.4g} <= 0 at x = {:.4g}: the heat-flux law is ill-posed there", f.kappa_eff,
-                         f.x);
+      return {
+          SolveCause::IllPosedFlux,
+          fmt::format("kappa_eff = {:.4g} <= 0 at x = {:.4g}: the heat-flux law is ill-posed there",
+                      f.kappa_eff, f.x)};
     p.x.push_back(f.x);
     p.T.push_back(f.T);
     p.n.push_back(f.n);
@@ -39,15 +44,15 @@ std::string collect_profiles(const EnergyBalance& model, const std::vector<doubl
     p.zeta.push_back(f.zeta);
     p.kappa_eff.push_back(f.kappa_eff);
   }
-  return "";
+  return {};
 }
 }  // namespace
 
-std::string fill_profiles(const EnergyBalance& model, const std::vector<double>& xi, const std::vector<Vec4>& y,
-                          Profiles& p) {
+SolveFailure fill_profiles(const EnergyBalance& model, const std::vector<double>& xi,
+                           const std::vector<Vec4>& y, Profiles& p) {
   p = Profiles{};
-  std::string bad = collect_profiles(model, xi, y, p);
-  if (!bad.empty()) p = Profiles{};
+  SolveFailure bad = collect_profiles(model, xi, y, p);
+  if (bad.failed()) p = Profiles{};
   return bad;
 }
 

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "continuum/energy_balance.hpp"
+#include "continuum/solve_cause.hpp"
 
 namespace granflux {
 
@@ -19,6 +20,7 @@ struct ErrorEstimate {
 struct SolveReport {
   bool converged = false;
   std::string error;  // the named cause when not converged
+  SolveCause cause = SolveCause::None;
   SolverMethod method = SolverMethod::Global;
   double pressure = 0.0;
   Profiles profiles;
@@ -33,9 +35,9 @@ struct SolveReport {
 };
 
 // Nodal values -> profiles, with a final admissibility check (phi below close packing,
-// kappa_eff > 0, finite). Returns an empty string or the named cause.
-std::string fill_profiles(const EnergyBalance& model, const std::vector<double>& xi, const std::vector<Vec4>& y,
-                          Profiles& out);
+// kappa_eff > 0, finite). Returns no failure or its cause.
+SolveFailure fill_profiles(const EnergyBalance& model, const std::vector<double>& xi,
+                           const std::vector<Vec4>& y, Profiles& out);
 // Relative differences between two solutions on the same nodes.
 ErrorEstimate compare_solutions(const EnergyBalance& model, const std::vector<Vec4>& a, const std::vector<Vec4>& b);
 

@@ -33,8 +33,13 @@ SolveReport solve_once(const Scene& scene, const Guess* warm) {
     EnergyBalance model(scene, *closure);
     if (scene.solver.method == SolverMethod::Shooting) return solve_shooting(model, scene.solver, warm);
     return solve_collocation(model, scene.solver, warm);
+  } catch (const SolveError& e) {
+    rep.error = e.what();
+    rep.cause = e.cause();
+    return rep;
   } catch (const ComputeError& e) {
     rep.error = e.what();
+    rep.cause = SolveCause::NotConverged;
     return rep;
   }
 }
@@ -57,11 +62,12 @@ SolveReport follow(const std::function<Scene(double)>& scene_at, const std::func
     }
     step *= 0.5;
     // A density reaching close packing is the physics of the path, not a step too long: stop early.
-    const bool physical = r.error.find("close packing") != std::string::npos;
+    const bool physical = r.cause == SolveCause::ClosePacking;
     if (step < (physical ? 1.0 / 64 : 1.0 / 1024)) {
       last.converged = false;
       last.profiles = Profiles{};
       last.guess = Guess{};
+      last.cause = r.cause;
       last.error = fmt::format("continuation in {} stalled at {} = {:.6g} (target {:.6g}): {}", what, what,
                                value_at(next), value_at(1.0), r.error);
       break;
@@ -82,7 +88,7 @@ SolveReport solve_from(const Scene& scene, const Guess* warm, bool nested) {
   };
   SolveReport direct = solve_once(scene, warm);
   int newton = direct.newton_iterations, steps = 0;
-  const bool unreachable = direct.error.rfind("no steady state", 0) == 0;
+  const bool unreachable = direct.cause == SolveCause::NoSteadyState;
   if (direct.converged || !scene.solver.continuation || unreachable) return done(direct, newton, steps);
 
   // 1. Continuation in alpha: from the warm start's alpha if there is one (a scan's previous point),
@@ -103,8 +109,9 @@ SolveReport solve_from(const Scene& scene, const Guess* warm, bool nested) {
     if (start.converged) {
       SolveReport r = follow([&](double t) { return with_alpha(scene, a0 + t * (scene.alpha - a0)); },
                              [&](double t) { return a0 + t * (scene.alpha - a0); }, "alpha", start, newton, steps);
-      if (r.converged || r.error.find("close packing") != std::string::npos) return done(r, newton, steps);
+      if (r.converged || r.cause == SolveCause::ClosePacking) return done(r, newton, steps);
       reason = r.error;
+      direct.cause = r.cause;
     } else {
       reason += fmt::format("; continuation in alpha could not start at alpha = {}: {}", alpha_easy, start.error);
     }

@@ -1,6 +1,6 @@
-// The named choices of a scene as enums, each with its names in one table: the boundary family of the
-// continuum problem, the solver method and the measurement target. Parsing a name that is not in the
-// table throws an InputError listing the allowed names.
+// The named choices of a scene as enums, each with its names in one table: the wall kind, the pair
+// correlation, the boundary family of the continuum problem, the solver method and the measurement
+// target. Parsing a name that is not in the table throws an InputError listing the allowed names.
 #pragma once
 #include <fmt/format.h>
 
@@ -13,12 +13,27 @@
 
 namespace granflux {
 
+enum class WallKind { Sawtooth, Elastic, Thermal, Periodic };
+enum class ChiKind { Henderson, Divergent };
 enum class BoundaryFamily { ExactFlux, FluxEfficiency, Temperature, TemperatureJump, KnudsenLayer, Measured };
 enum class SolverMethod { Global, Shooting };
 enum class MeasureTarget { None, QOuter, Pressure, Temperature };
 
 template <class E>
 struct ChoiceNames;
+template <>
+struct ChoiceNames<WallKind> {
+  static constexpr std::array<std::pair<WallKind, const char*>, 4> table{
+      {{WallKind::Sawtooth, "sawtooth"},
+       {WallKind::Elastic, "elastic"},
+       {WallKind::Thermal, "thermal"},
+       {WallKind::Periodic, "periodic"}}};
+};
+template <>
+struct ChoiceNames<ChiKind> {
+  static constexpr std::array<std::pair<ChiKind, const char*>, 2> table{
+      {{ChiKind::Henderson, "henderson"}, {ChiKind::Divergent, "divergent"}}};
+};
 template <>
 struct ChoiceNames<BoundaryFamily> {
   static constexpr std::array<std::pair<BoundaryFamily, const char*>, 6> table{

@@ -14,16 +14,6 @@
 
 namespace granflux {
 
-const char* to_string(WallKind k) {
-  switch (k) {
-    case WallKind::Sawtooth: return "sawtooth";
-    case WallKind::Elastic: return "elastic";
-    case WallKind::Thermal: return "thermal";
-    case WallKind::Periodic: return "periodic";
-  }
-  return "?";
-}
-
 const std::vector<std::string>& observer_names() {
   static const std::vector<std::string> names = {"n", "T", "u", "q_kin", "q_int", "zeta", "p_xx", "histograms"};
   return names;
@@ -55,11 +45,7 @@ void require(bool ok, const std::string& key, double value, const std::string& a
 Wall read_wall(TableReader& walls, const std::string& side, double epsilon) {
   Wall w;
   TableReader r(walls.table(side), walls.key(side));
-  std::string kind = r.choice("kind", "sawtooth", {"sawtooth", "elastic", "thermal", "periodic"});
-  if (kind == "sawtooth") w.kind = WallKind::Sawtooth;
-  if (kind == "elastic") w.kind = WallKind::Elastic;
-  if (kind == "thermal") w.kind = WallKind::Thermal;
-  if (kind == "periodic") w.kind = WallKind::Periodic;
+  w.kind = r.choice<WallKind>("kind", WallKind::Sawtooth);
   if (w.kind == WallKind::Sawtooth) {
     w.v_drive_given = r.has("v_drive");
     w.v_drive = r.real("v_drive", epsilon);
@@ -212,7 +198,7 @@ Scene parse_scene(const std::string& text, const std::string& origin, const std:
 
   TableReader cl(top.table("closure"), "closure");
   s.closure.name = cl.string("name", s.closure.name);
-  s.closure.chi = cl.choice("chi", s.closure.chi, {"henderson", "divergent"});
+  s.closure.chi = cl.choice<ChiKind>("chi", s.closure.chi);
   s.closure.kappa_kinetic = cl.boolean("kappa_kinetic", true);
   s.closure.kappa_collisional = cl.boolean("kappa_collisional", true);
   s.closure.mu = cl.boolean("mu", true);

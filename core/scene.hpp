@@ -10,9 +10,6 @@
 
 namespace granflux {
 
-enum class WallKind { Sawtooth, Elastic, Thermal, Periodic };
-const char* to_string(WallKind k);
-
 struct Wall {
   WallKind kind = WallKind::Sawtooth;
   double v_drive = 0.0;       // sawtooth only; defaults to epsilon = 1 - alpha^2
@@ -23,7 +20,7 @@ struct Wall {
 // Closure and the terms a scene may switch off to take it apart.
 struct ClosureSpec {
   std::string name = "jenkins-richman";
-  std::string chi = "henderson";
+  ChiKind chi = ChiKind::Henderson;
   bool kappa_kinetic = true;
   bool kappa_collisional = true;
   bool mu = true;

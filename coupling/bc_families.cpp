@@ -18,7 +18,6 @@ namespace {
 BcFit exact_flux_on_bulk(const Scene& scene, const Observed& obs, double bulk) {
   const auto t0 = std::chrono::steady_clock::now();
   BcFit r;
-  r.family = to_string(BoundaryFamily::ExactFlux);
   r.fitted = scene;
   r.fitted.bc.family = BoundaryFamily::ExactFlux;
   const double chi2 = bulk_residuals(r, obs, bulk_fit_stripes(obs, scene.Lx, bulk));
@@ -36,21 +35,20 @@ FamilyComparison compare_families(const Scene& scene, const Observed& obs, doubl
                                   double wall_layer) {
   FamilyComparison out;
   out.bulk = bulk, out.wall_layer = wall_layer;
-  std::vector<std::string> names = {to_string(BoundaryFamily::ExactFlux)};
-  for (const auto& f : fitted_families()) names.push_back(f);
+  std::vector<BoundaryFamily> families = {BoundaryFamily::ExactFlux};
+  for (BoundaryFamily f : fitted_families()) families.push_back(f);
   double best_aic = INFINITY;
-  for (const auto& name : names) {
+  for (BoundaryFamily family : families) {
     FamilyFit ff;
-    ff.fit.family = name;
+    ff.fit.family = family;
     try {
-      const BoundaryFamily family = parse_choice<BoundaryFamily>(name, "--family");
       ff.fit = family == BoundaryFamily::ExactFlux ? exact_flux_on_bulk(scene, obs, bulk)
                                                    : optimise_bc(scene, obs, family, bulk, per_wall);
       const Comparison c = compare_run(ff.fit.fitted, obs, wall_layer, 1000, false);
       ff.chi2_dof_all = c.chi2_dof_all, ff.wall_layer_share = c.wall_layer_share;
       const double k = static_cast<double>(ff.fit.values.size());
       ff.aic = ff.fit.chi2_dof * (ff.fit.points - k) + 2 * k;
-      if (ff.aic < best_aic) best_aic = ff.aic, out.best = name;
+      if (ff.aic < best_aic) best_aic = ff.aic, out.best = to_string(family);
     } catch (const InputError& e) {  // a family the data cannot identify: reported with its cause
       ff.error = e.what();
     } catch (const ComputeError& e) {  // no steady state along the fit
@@ -72,7 +70,7 @@ ResultRecord FamilyComparison::record() const {
   add("bulk", bulk, "1", "fitted fraction of the box");
   add("wall_layer", wall_layer, "a", "wall layer of the shares");
   for (const auto& f : families) {
-    const std::string& name = f.fit.family;
+    const std::string name = to_string(f.fit.family);
     const std::string p = "families." + name + ".";
     if (!f.error.empty()) {
       add(p + "error", f.error, "", name + ": not fitted");
@@ -94,13 +92,13 @@ ResultRecord FamilyComparison::record() const {
 void FamilyComparison::save(const std::string& path) const {
   H5File h(path, H5File::Mode::Create);
   for (const auto& f : families)
-    if (f.fit.family == best) write_scene_and_program(h, f.fit.fitted);
+    if (to_string(f.fit.family) == best) write_scene_and_program(h, f.fit.fitted);
   h.group("/bc");
   h.attr("/bc", "best", best);
   h.attr("/bc", "bulk", bulk);
   h.attr("/bc", "wall_layer", wall_layer);
   for (const auto& f : families) {
-    const std::string g = "/bc/" + f.fit.family;
+    const std::string g = std::string("/bc/") + to_string(f.fit.family);
     h.group(g);
     if (!f.error.empty()) {
       h.attr(g, "error", f.error);

@@ -27,6 +27,10 @@ struct Problem {
   int solves = 0;
   std::string last_error;
   std::vector<std::string> names;
+  std::vector<BcParameter> kinds;
+  void add(BcParameter kind, const std::string& name, double start, std::vector<double>& u0) {
+    kinds.push_back(kind), names.push_back(name), u0.push_back(start);
+  }
 
   Scene scene_for(const gsl_vector* u) const {
     Scene s = base;
@@ -75,10 +79,17 @@ int residual_fn(const gsl_vector* u, void* data, gsl_vector* f) {
 
 }  // namespace
 
-std::vector<std::string> fitted_families() {
+std::vector<BoundaryFamily> fitted_families() {
+  std::vector<BoundaryFamily> out;
+  for (const auto& [family, name] : ChoiceNames<BoundaryFamily>::table)
+    if (family != BoundaryFamily::ExactFlux && family != BoundaryFamily::Measured)
+      out.push_back(family);
+  return out;
+}
+
+std::vector<std::string> fitted_family_names() {
   std::vector<std::string> out;
-  for (const auto& name : choice_names<BoundaryFamily>())
-    if (name != to_string(BoundaryFamily::ExactFlux) && name != to_string(BoundaryFamily::Measured)) out.push_back(name);
+  for (BoundaryFamily f : fitted_families()) out.emplace_back(to_string(f));
   return out;
 }
 
@@ -106,8 +117,9 @@ double bulk_residuals(BcFit& r, const Observed& obs, const std::vector<int>& str
 
 BcFit optimise_bc(const Scene& scene, const Observed& obs, BoundaryFamily family, double bulk, bool per_wall) {
   if (family == BoundaryFamily::ExactFlux || family == BoundaryFamily::Measured)
-    throw InputError(fmt::format("--family {}: not a fitted family, it has no parameters (allowed: {})",
-                                 to_string(family), fmt::join(fitted_families(), ", ")));
+    throw InputError(
+        fmt::format("--family {}: not a fitted family, it has no parameters (allowed: {})",
+                    to_string(family), fmt::join(fitted_family_names(), ", ")));
   if (!(bulk > 0 && bulk <= 1)) throw InputError(fmt::format("--bulk {}: must be in (0, 1]", bulk));
   if (obs.T.empty() || obs.n.empty() || obs.q.empty())
     throw InputError("optimise-bc: the run must have measured T, n and q_x (observers T, q_kin, q_int)");
@@ -130,15 +142,17 @@ BcFit optimise_bc(const Scene& scene, const Observed& obs, BoundaryFamily family
   std::vector<double> u0;
   for (int side = 0; side < (p.shared ? 1 : 2); ++side) {
     const std::string w = p.shared ? "" : (side ? "_right" : "_left");
-    if (family == BoundaryFamily::FluxEfficiency) u0.push_back(0.0), p.names.push_back("eta" + w);
-    if (family == BoundaryFamily::Temperature) u0.push_back(std::log(wall_T(side))), p.names.push_back("T" + w);
+    if (family == BoundaryFamily::FluxEfficiency)
+      p.add(BcParameter::Efficiency, "eta" + w, 0.0, u0);
+    if (family == BoundaryFamily::Temperature)
+      p.add(BcParameter::WallTemperature, "T" + w, std::log(wall_T(side)), u0);
     if (family == BoundaryFamily::TemperatureJump) {
-      u0.push_back(std::log(wall_T(side))), p.names.push_back("T" + w);
-      u0.push_back(0.5), p.names.push_back("jump" + w);
+      p.add(BcParameter::WallTemperature, "T" + w, std::log(wall_T(side)), u0);
+      p.add(BcParameter::JumpLength, "jump" + w, 0.5, u0);
     }
     if (family == BoundaryFamily::KnudsenLayer) {
-      u0.push_back(0.0), p.names.push_back("eta" + w);
-      u0.push_back(0.0), p.names.push_back("layer" + w);
+      p.add(BcParameter::Efficiency, "eta" + w, 0.0, u0);
+      p.add(BcParameter::WallLayer, "layer" + w, 0.0, u0);
     }
   }
   const size_t np = u0.size(), nr = p.residuals();
@@ -162,8 +176,9 @@ BcFit optimise_bc(const Scene& scene, const Observed& obs, BoundaryFamily family
   int info = 0;
   const int status = gsl_multifit_nlinear_driver(100, 1e-8, 1e-8, 1e-10, nullptr, nullptr, &info, work);
   BcFit r;
-  r.family = to_string(family);
+  r.family = family;
   r.names = p.names;
+  r.kinds = p.kinds;
   r.iterations = static_cast<int>(gsl_multifit_nlinear_niter(work));
   const gsl_vector* best = gsl_multifit_nlinear_position(work);
   const gsl_matrix* J = gsl_multifit_nlinear_jac(work);
@@ -179,8 +194,7 @@ BcFit optimise_bc(const Scene& scene, const Observed& obs, BoundaryFamily family
     if (std::sqrt(norm) < 1e-6) unidentified = p.names[j];
   }
   gsl_multifit_nlinear_covar(J, 1e-12, cov);
-  // Jump lengths and layers are fitted linearly (they may reach 0 or change sign), the rest in log space.
-  auto linear = [&](size_t i) { return p.names[i].rfind("jump", 0) == 0 || p.names[i].rfind("layer", 0) == 0; };
+  auto linear = [&](size_t i) { return fitted_linearly(p.kinds[i]); };
   for (size_t i = 0; i < np; ++i) {
     const double u = gsl_vector_get(best, i), su = std::sqrt(std::max(gsl_matrix_get(cov, i, i), 0.0));
     r.values.push_back(linear(i) ? u : std::exp(u));

@@ -15,9 +15,17 @@
 
 namespace granflux {
 
+// A fitted wall parameter. Efficiencies and wall temperatures are fitted in log space (positive);
+// jump lengths and wall layers linearly (they may reach 0 or change sign).
+enum class BcParameter { Efficiency, WallTemperature, JumpLength, WallLayer };
+inline bool fitted_linearly(BcParameter p) {
+  return p == BcParameter::JumpLength || p == BcParameter::WallLayer;
+}
+
 struct BcFit {
-  std::string family;
-  std::vector<std::string> names;
+  BoundaryFamily family = BoundaryFamily::ExactFlux;
+  std::vector<std::string> names;  // eta, T, jump, layer, with _left/_right when per wall
+  std::vector<BcParameter> kinds;  // one per name
   std::vector<double> values, errors;
   double chi2_dof = 0;
   int points = 0, solves = 0, iterations = 0;
@@ -29,7 +37,8 @@ struct BcFit {
 };
 
 // The families optimise_bc fits: flux-efficiency, temperature, temperature-jump, knudsen-layer.
-std::vector<std::string> fitted_families();
+std::vector<BoundaryFamily> fitted_families();
+std::vector<std::string> fitted_family_names();
 // The stripes a fit uses: fully reachable, centre within bulk * Lx/2 of the middle, all three errors > 0.
 std::vector<int> bulk_fit_stripes(const Observed& obs, double Lx, double bulk);
 

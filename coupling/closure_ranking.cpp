@@ -27,7 +27,8 @@ double chi2_dof_error(const std::vector<double>& values, int points) {
 }
 
 std::vector<ClosureRank> rank_closures(const std::vector<std::string>& runs, double wall_layer,
-                                       const std::string& boundary, int groups, const std::string& eos) {
+                                       std::optional<BoundaryFamily> boundary, int groups,
+                                       const std::string& eos) {
   if (wall_layer < 0) throw InputError(fmt::format("--wall-layer {}: must be >= 0", wall_layer));
   std::vector<ClosureRank> rows;
   std::vector<std::vector<Chi2Result>> tests, eos_tests;
@@ -44,7 +45,7 @@ std::vector<ClosureRank> rank_closures(const std::vector<std::string>& runs, dou
     for (size_t i = 0; i < rows.size(); ++i) {
       ClosureRank& r = rows[i];
       std::vector<std::string> o = {"closure.name=" + r.name};
-      if (!boundary.empty()) o.push_back("boundary.family=\"" + boundary + "\"");
+      if (boundary) o.push_back(fmt::format("boundary.family=\"{}\"", to_string(*boundary)));
       if (!eos.empty()) o.push_back("closure.eos=\"" + eos + "\"");
       try {
         const Scene scene = theory_scene(run, o);

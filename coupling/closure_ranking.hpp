@@ -7,9 +7,11 @@
 // sd(chi^2/nu) = sqrt(2 (2 chi^2 - nu)) / nu (Gaussian errors, the misfit taken as fixed): a lower bound,
 // since a run also moves the theory it is compared with (measured family: the imposed values).
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "core/choices.hpp"
 #include "coupling/chi2_test.hpp"
 
 namespace granflux {
@@ -39,12 +41,13 @@ struct ClosureRank {
 // The error of the mean chi^2/dof of `values` (one per run, `points` data points each, see above).
 double chi2_dof_error(const std::vector<double>& values, int points);
 
-// Every registered closure except `constant` (it needs fitted numbers, see `granflux fit`). boundary: the
-// theory's boundary family ("" = each run's own); "measured" ranks by the inner-interval test.
-// groups: of the covariance (stripe_samples.hpp; 0 = its default). eos: a closure whose equation of state
-// every closure uses (closure.eos; "" = each its own), so that the ranking is by transport alone.
+// Every registered closure except `constant` (it needs fitted numbers, see `granflux fit`).
+// boundary: the theory's boundary family (none: each run's own); measured ranks by the
+// inner-interval test. groups: of the covariance (stripe_samples.hpp; 0 = its default). eos: a
+// closure whose equation of state every closure uses (closure.eos; "" = each its own), so that the
+// ranking is by transport alone.
 std::vector<ClosureRank> rank_closures(const std::vector<std::string>& runs, double wall_layer,
-                                       const std::string& boundary = "", int groups = 0,
+                                       std::optional<BoundaryFamily> boundary = {}, int groups = 0,
                                        const std::string& eos = "");
 
 }  // namespace granflux

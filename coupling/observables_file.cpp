@@ -53,7 +53,7 @@ void write_observables(H5File& f, const MeasuredProfiles& p, const MeasureSpec& 
   f.attr(g, "duration", p.duration);
   f.attr(g, "blocks", static_cast<long>(p.blocks));
   f.attr(g, "sample_intervals_per_block", static_cast<long>(p.fine_blocks_per_block));
-  f.attr(g, "warmup_method", w.method);
+  f.attr(g, "warmup_method", std::string(to_string(w.method)));
   f.attr(g, "warmup_duration", w.duration);
   f.attr(g, "unconverged_error_bars", static_cast<long>(p.unconverged));
   f.attr(g, "normalisation",
@@ -88,9 +88,12 @@ void write_observables(H5File& f, const MeasuredProfiles& p, const MeasureSpec& 
 }
 
 std::string measurement_table(const MeasuredProfiles& p, const WarmupInfo& w) {
-  std::string out = fmt::format("measurement: {} stripes of dx = {:.4g}, {:.6g} time units in {} blocks ({} sample intervals each); "
-             "warm-up {:.6g} ({})\n",
-             p.grid.size(), p.grid.width(), p.duration, p.blocks, p.fine_blocks_per_block, w.duration, w.method);
+  std::string out = fmt::format(
+      "measurement: {} stripes of dx = {:.4g}, {:.6g} time units in {} blocks ({} sample intervals "
+      "each); "
+      "warm-up {:.6g} ({})\n",
+      p.grid.size(), p.grid.width(), p.duration, p.blocks, p.fine_blocks_per_block, w.duration,
+      to_string(w.method));
   auto row = [&](const char* label, const char* name) {
     if (const MeasuredValue* v = p.global(name))
       out += fmt::format("  {:<24} {:>12.6g} ± {:.2g}\n", label, v->v[0].value, v->v[0].error);

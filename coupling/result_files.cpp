@@ -102,7 +102,7 @@ void save_comparisons(const std::string& path, const Scene& scene, const std::st
 
 ResultRecord BcFit::record() const {
   ResultRecord r;
-  r.add("family", family, "", "boundary family");
+  r.add("family", std::string(to_string(family)), "", "boundary family");
   for (size_t i = 0; i < names.size(); ++i) {
     r.add(fmt::format("parameters.{}.value", names[i]), values[i], "", names[i]).in_h5 = false;
     r.add(fmt::format("parameters.{}.error", names[i]), errors[i], "", "  error").in_h5 = false;

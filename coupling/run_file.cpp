@@ -51,7 +51,7 @@ void write_checkpoint(H5File& f, const Checkpoint& c) {
     const MeasureCheckpoint& m = c.measure;
     f.write(kDriftHistory, m.drift_history);
     f.write(kMeasureControl, {m.measuring ? 1.0 : 0.0, m.warmup_end, m.last_kinetic_integral, m.last_time});
-    f.attr(kMeasure, "warmup_method", m.warmup_method);
+    f.attr(kMeasure, "warmup_method", std::string(to_string(m.warmup_method)));
     if (m.measuring) f.write(kMeasureState, m.state);
   }
   f.attr(kCheckpoint, "time", c.time);
@@ -84,7 +84,9 @@ Checkpoint read_checkpoint(const H5File& f, const std::string& origin) {
     if (ctl.size() != 4)
       throw InputError(fmt::format("--resume {}: {} holds {} values (expected 4)", origin, kMeasureControl, ctl.size()));
     m.measuring = ctl[0] > 0, m.warmup_end = ctl[1], m.last_kinetic_integral = ctl[2], m.last_time = ctl[3];
-    m.warmup_method = f.read_attr_string(kMeasure, "warmup_method");
+    m.warmup_method = parse_choice<WarmupMethod>(
+        f.read_attr_string(kMeasure, "warmup_method"),
+        fmt::format("--resume {}: {} attribute warmup_method", origin, kMeasure));
     m.drift_history = read_finite(f, kDriftHistory, origin);
     if (m.measuring) m.state = read_finite(f, kMeasureState, origin);
   }

@@ -39,8 +39,18 @@ struct TimeSeries {
   void sample(const Engine& e);
 };
 
+enum class WarmupMethod { None, Given, DriftTest, Forced };
+template <>
+struct ChoiceNames<WarmupMethod> {
+  static constexpr std::array<std::pair<WarmupMethod, const char*>, 4> table{
+      {{WarmupMethod::None, ""},
+       {WarmupMethod::Given, "given"},
+       {WarmupMethod::DriftTest, "drift test"},
+       {WarmupMethod::Forced, "not detected (forced at half the budget)"}}};
+};
+
 struct WarmupInfo {
-  std::string method;  // "given", "drift test", "not detected (forced at half the budget)"
+  WarmupMethod method = WarmupMethod::None;
   double duration = 0;
 };
 
@@ -48,7 +58,7 @@ struct WarmupInfo {
 struct MeasureCheckpoint {
   bool measuring = false;
   double warmup_end = 0, last_kinetic_integral = 0, last_time = 0;
-  std::string warmup_method;
+  WarmupMethod warmup_method = WarmupMethod::None;
   std::vector<double> drift_history, state;  // state: the measurement's blocks, when measuring
 };
 

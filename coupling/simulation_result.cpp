@@ -13,7 +13,12 @@ namespace granflux {
 
 SimulationResult SimulationRun::result() {
   SimulationResult r;
-  r.stopped = stopped_.empty() ? "finished" : stopped_;
+  r.stop = stop_reason_ == StopReason::Running ? StopReason::Finished : stop_reason_;
+  r.stopped = to_string(r.stop);
+  if (r.stop == StopReason::Failed)
+    r.stopped += ": " + failure_;
+  else if (mid_interval_)
+    r.stopped += " within a sample interval";
   r.failure = failure_;
   r.resumable = !mid_interval_;
   if (mid_interval_)
@@ -74,7 +79,7 @@ SimulationResult SimulationRun::result() {
   }
   if (r.profiles) {
     s.add("measure_blocks", static_cast<long>(r.profiles->blocks), "", "measurement blocks");
-    s.add("warmup", r.warmup.method, "", "warm-up");
+    s.add("warmup", std::string(to_string(r.warmup.method)), "", "warm-up");
     s.add("warmup_duration", r.warmup.duration, "a / v0", "warm-up duration");
     for (const auto& c : r.profiles->checks) {
       s.add(fmt::format("checks.{}.pass", c.name), c.pass).in_text = false;

@@ -18,8 +18,10 @@
 namespace granflux {
 
 namespace {
-std::string stop_reason(int signal) {
-  return signal == SIGINT ? "interrupted (SIGINT)" : signal == SIGTERM ? "terminated (SIGTERM)" : "stopped";
+StopReason stop_reason(int signal) {
+  return signal == SIGINT    ? StopReason::Interrupted
+         : signal == SIGTERM ? StopReason::Terminated
+                             : StopReason::Signal;
 }
 double wall_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -131,7 +133,9 @@ RunProgress SimulationRun::progress() const {
 
 bool SimulationRun::ended() const {
   const RunProgress p = progress();
-  if (!stopped_.empty() || p.collisions >= p.collision_budget || p.time >= p.time_end) return true;
+  if (stop_reason_ != StopReason::Running || p.collisions >= p.collision_budget ||
+      p.time >= p.time_end)
+    return true;
   return block_limit_ > 0 && mc_->m->blocks().blocks() >= static_cast<size_t>(block_limit_) &&
          p.collisions >= min_collisions_;
 }
@@ -148,11 +152,11 @@ bool SimulationRun::step() {
   try {
     engine_->run(t_next, std::numeric_limits<long>::max());
   } catch (const ComputeError& e) {  // the dynamics cannot go on: keep what was measured, say why
-    failure_ = e.what(), stopped_ = "failed: " + failure_, mid_interval_ = true;
+    failure_ = e.what(), stop_reason_ = StopReason::Failed, mid_interval_ = true;
     return false;
   }
   if (engine_->interrupted()) {
-    stopped_ = stop_reason(stop_ ? stop_->load() : 0) + " within a sample interval", mid_interval_ = true;
+    stop_reason_ = stop_reason(stop_ ? stop_->load() : 0), mid_interval_ = true;
     return false;
   }
   if (!(engine_->time() > t_before))
@@ -160,7 +164,7 @@ bool SimulationRun::step() {
                                    "is below the clock's resolution there)",
                                    t_before, sample_interval()));
   for (auto& o : observers_) o->sample(*engine_);
-  if (mc_ && !step_measurement()) stopped_ = "target accuracy reached";
+  if (mc_ && !step_measurement()) stop_reason_ = StopReason::TargetReached;
   if (!checkpoint_path_.empty() && chunk_ % scene_.simulation.checkpoint_every == 0)
     write_checkpoint_file(checkpoint_path_, scene_, [this](H5File& f) { write_checkpoint_group(f); });
   return !ended();
@@ -171,7 +175,7 @@ void SimulationRun::run(const std::atomic<int>* stop, const std::function<void(c
   engine_->set_stop_flag(stop, kStopGrace);
   while (step()) {
     if (stop && *stop) {
-      stopped_ = stop_reason(*stop);
+      stop_reason_ = stop_reason(*stop);
       break;
     }
     if (progress_fn) progress_fn(progress());
@@ -193,13 +197,13 @@ bool SimulationRun::step_measurement() {
     bool begin = false;
     if (!spec.warmup_auto) {
       begin = engine.time() >= spec.warmup;
-      mc.info.method = "given";
+      mc.info.method = WarmupMethod::Given;
     } else if (mc.drift.add(mean)) {
       begin = true;
-      mc.info.method = "drift test";
+      mc.info.method = WarmupMethod::DriftTest;
     } else if (2 * engine.totals().collisions >= scene_.simulation.collisions || 2 * engine.time() >= progress().time_end) {
       begin = true;
-      mc.info.method = "not detected (forced at half the budget)";
+      mc.info.method = WarmupMethod::Forced;
       mc.warnings.push_back(fmt::format("no stationary state detected by the drift test in half the budget; "
                                         "measuring from t = {:.6g} anyway",
                                         engine.time()));

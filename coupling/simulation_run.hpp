@@ -27,10 +27,24 @@ struct RunProgress {
   double fraction() const { return collision_budget > 0 ? static_cast<double>(collisions) / collision_budget : 0; }
 };
 
+// Why a run ended; its text (`simulate --json` "stopped") adds " within a sample interval" to a
+// signal that the interval did not answer in time, and the cause to a failure.
+enum class StopReason { Running, Finished, TargetReached, Interrupted, Terminated, Signal, Failed };
+template <>
+struct ChoiceNames<StopReason> {
+  static constexpr std::array<std::pair<StopReason, const char*>, 7> table{
+      {{StopReason::Running, "running"},
+       {StopReason::Finished, "finished"},
+       {StopReason::TargetReached, "target accuracy reached"},
+       {StopReason::Interrupted, "interrupted (SIGINT)"},
+       {StopReason::Terminated, "terminated (SIGTERM)"},
+       {StopReason::Signal, "stopped"},
+       {StopReason::Failed, "failed"}}};
+};
+
 struct SimulationResult {
-  // finished | target accuracy reached | interrupted (SIGINT) | terminated (SIGTERM), the last two with
-  // "within a sample interval" when the interval did not end in time | failed: <cause>
-  std::string stopped;
+  StopReason stop = StopReason::Finished;
+  std::string stopped;   // its text
   std::string failure;   // the cause when the dynamics could not go on (exit 1), else empty
   bool resumable = true;  // the file's /checkpoint continues the run bit for bit
   ResultRecord summary;  // the numbers of `simulate --json`
@@ -99,7 +113,8 @@ class SimulationRun {
   std::unique_ptr<Engine> engine_;
   std::unique_ptr<Control> mc_;  // null without [measure]
   std::vector<std::unique_ptr<RunObserver>> observers_;
-  std::string checkpoint_path_, stopped_, failure_;
+  std::string checkpoint_path_, failure_;
+  StopReason stop_reason_ = StopReason::Running;
   const std::atomic<int>* stop_ = nullptr;
   bool mid_interval_ = false;
   long chunk_ = 0, coll0_ = 0, min_collisions_ = 0;

@@ -65,9 +65,9 @@ ClosureParams params_for(const std::string& name, double alpha, const std::strin
     throw InputError(fmt::format("alpha = {} is out of range (allowed: (0, 1])", alpha));
   ClosureParams p;
   p.alpha = alpha;
-  p.chi = chi_kind_from_name(chi);
+  p.chi = parse_choice<ChiKind>(chi, "closure.chi");
   p.spec.name = name;
-  p.spec.chi = chi;
+  p.spec.chi = p.chi;
   return p;
 }
 

@@ -14,6 +14,8 @@ refuse() {  # refuse PATTERN [grep options]: no file of the project may match
 refuse 'sess[i]on' -i
 refuse '\.\./shared'
 refuse 'DESIGN\.md'
+refuse '\bis[s]ues\?\b' -i
+refuse "targets w[e]re" -i
 for doc in docs/design.md docs/engine.md docs/cli.md docs/scenes.md docs/library.md; do
   [ -s "$SRC/$doc" ] || { echo "FAIL: missing $doc"; fails=$((fails+1)); }
   grep -q "$doc" "$SRC/README.md" || { echo "FAIL: README.md does not point to $doc"; fails=$((fails+1)); }

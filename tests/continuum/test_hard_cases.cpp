@@ -1,4 +1,4 @@
-// The hard-case grid of the solver issue: alpha 0.5..0.9999, phi0 0.001..0.6, Lx 5..1e4, asymmetric
+// The solver's hard-case grid: alpha 0.5..0.9999, phi0 0.001..0.6, Lx 5..1e4, asymmetric
 // walls. Every point converges or fails with a named cause; no NaN or Inf in any converged profile.
 #include <gtest/gtest.h>
 
