@@ -1,11 +1,8 @@
 // Why a steady solve failed, as a value: the solver's decisions (stop a continuation early, do not
-// try one at all) branch on it, and its name goes beside the message, which says the same in words.
+// try one at all) branch on it; the message says the same in words.
 #pragma once
-#include <array>
 #include <string>
-#include <utility>
 
-#include "core/choices.hpp"
 #include "core/error.hpp"
 
 namespace granflux {
@@ -17,17 +14,6 @@ enum class SolveCause {
   IllPosedFlux,  // kappa_eff <= 0 in the solution
   NonFinite,     // a field of the solution is not finite
   NotConverged,  // Newton, the mesh or the continuation did not reach the tolerance
-};
-
-template <>
-struct ChoiceNames<SolveCause> {
-  static constexpr std::array<std::pair<SolveCause, const char*>, 6> table{
-      {{SolveCause::None, "none"},
-       {SolveCause::NoSteadyState, "no steady state"},
-       {SolveCause::ClosePacking, "close packing"},
-       {SolveCause::IllPosedFlux, "ill-posed heat flux"},
-       {SolveCause::NonFinite, "non-finite field"},
-       {SolveCause::NotConverged, "not converged"}}};
 };
 
 // A ComputeError that carries its cause.
