@@ -8,9 +8,7 @@
 #include "app/plot_script.hpp"
 #include "core/error.hpp"
 #include "core/output_file.hpp"
-#include "coupling/compare.hpp"
-#include "coupling/local_eos.hpp"
-#include "coupling/local_flux.hpp"
+#include "coupling/workflows.hpp"
 
 namespace granflux::app {
 
@@ -79,32 +77,21 @@ int run_compare(const CompareArgs& a) {
   const Observed obs = observed_with_samples(run, a.groups);
   if (obs.T.empty() || obs.n.empty())
     throw InputError(fmt::format("{}: compare needs the measured T and n (observers n, T)", a.run));
-  std::vector<std::string> names = a.closures;
-  if (names.empty()) names.push_back(run.scene.closure.name);
   const std::string out = a.output.empty() ? default_output(a.run, "_compare.h5") : a.output;
   const OutputGuard guard(out, {a.run});
   std::unique_ptr<OutputGuard> png_guard;
   if (!a.png.empty()) png_guard = std::make_unique<OutputGuard>(a.png, std::vector<std::string>{a.run, out}, "--png");
+  const std::vector<ClosureComparison> done = compare_closures(run, obs, a.closures, {}, {a.wall_layer, a.local});
   std::vector<Comparison> all;
   nlohmann::json j = nlohmann::json::array();
-  for (const auto& name : names) {
-    std::vector<std::string> o = a.sets;
-    o.insert(o.begin(), "closure.name=" + name);
-    const Scene scene = load_run(a.run, o).scene;
-    all.push_back(compare_run(scene, obs, a.wall_layer));
-    ResultRecord rec = all.back().record();
-    if (!a.json) print_comparison(all.back());
-    if (!obs.p.empty()) {
-      const LocalEosTest t = local_eos_test(scene, obs, a.wall_layer);
-      t.add_to(rec);
-      if (!a.json) print_eos(t);
+  for (const ClosureComparison& c : done) {
+    all.push_back(c.comparison);
+    if (!a.json) {
+      print_comparison(c.comparison);
+      if (c.eos) print_eos(*c.eos);
+      if (c.local) print_local(*c.local);
     }
-    if (a.local) {
-      const LocalFluxTest t = local_flux_test(scene, obs);
-      t.add_to(rec);
-      if (!a.json) print_local(t);
-    }
-    j.push_back(rec.json());
+    j.push_back(c.record().json());
   }
   save_comparisons(out, run.scene, a.run, a.wall_layer, all);
   if (a.json) fmt::print("{}\n", j.dump(2));

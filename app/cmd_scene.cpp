@@ -6,7 +6,7 @@
 
 #include "app/commands.hpp"
 #include "core/error.hpp"
-#include "core/scene.hpp"
+#include "core/scene_edit.hpp"
 #include "core/scene_reference.hpp"
 
 namespace granflux::app {
@@ -41,8 +41,8 @@ int run_scene(const SceneArgs& a) {
   }
   const Scene s = load_scene(a.scene, a.sets);
   if (!a.keys) {
-    if (a.json) fmt::print("{}\n", nlohmann::json{{"scene", s.path}, {"toml", s.resolved_toml()}}.dump(2));
-    else fmt::print("{}", s.resolved_toml());
+    if (a.json) fmt::print("{}\n", nlohmann::json{{"scene", s.path}, {"toml", to_toml(s)}}.dump(2));
+    else fmt::print("{}", to_toml(s));
     return 0;
   }
   nlohmann::json j = nlohmann::json::object();

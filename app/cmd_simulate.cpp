@@ -8,8 +8,7 @@
 
 #include "app/commands.hpp"
 #include "app/interrupt.hpp"
-#include "core/output_file.hpp"
-#include "coupling/simulation_run.hpp"
+#include "coupling/workflows.hpp"
 
 namespace granflux::app {
 
@@ -54,21 +53,11 @@ int run_simulate(const SimulateArgs& a) {
   if (!a.snapshots.empty()) sets.push_back("simulation.snapshot_file=\"" + a.snapshots + "\"");
   const Scene scene = load_scene(a.scene, sets);
   const std::string out = a.output.empty() ? default_output(a.scene, "_run.h5") : a.output;
-  const OutputGuard guard(out, {a.scene});  // checked before the run, not when it ends
-  std::unique_ptr<OutputGuard> snapshot_guard;
-  if (!scene.simulation.snapshot_file.empty())
-    snapshot_guard = std::make_unique<OutputGuard>(scene.simulation.snapshot_file,
-                                                   std::vector<std::string>{a.scene, out}, "simulation.snapshot_file");
-  SimulationRun run(scene, a.check);
-  if (!a.resume.empty()) run.resume(a.resume);
-  run.set_checkpoint_path(out + ".checkpoint");
-  install_interrupt_handlers();
-  {
+  const SimulationResult r = simulate_to_file(scene, {out, {a.scene}, a.resume, a.check}, [](SimulationRun& run) {
+    install_interrupt_handlers();
     ProgressLine line;
     run.run(&interrupt_signal(), std::ref(line));
-  }
-  const SimulationResult r = run.result();
-  run.write(out, r);
+  });
   for (const auto& w : r.warnings) fmt::print(stderr, "granflux simulate: warning: {}\n", w);
   if (!a.json) {
     fmt::print("scene {}: N = {}, Lx = {}, Ly = {}, alpha = {}, phi0 = {:.4f}; {}\n", scene.path, scene.N, scene.Lx,

@@ -2,9 +2,9 @@
 #include <fmt/format.h>
 
 #include "app/commands.hpp"
-#include "continuum/steady_solution.hpp"
 #include "core/error.hpp"
 #include "core/output_file.hpp"
+#include "coupling/workflows.hpp"
 
 namespace granflux::app {
 
@@ -56,10 +56,11 @@ int run_solve(const SolveArgs& a) {
   if (!a.tol.empty()) o.push_back("solver.tol=" + a.tol);
   const Scene scene = load_scene(a.scene, o);
   const std::string out = a.output.empty() ? default_output(a.scene, ".h5") : a.output;
-  const OutputGuard guard(out, {a.scene});
-  if (!a.scan.empty()) return run_scan(scene, a, out);
-  const SteadySolution s = SteadySolution::solve(scene);
-  s.save(out);
+  if (!a.scan.empty()) {
+    const OutputGuard guard(out, {a.scene});
+    return run_scan(scene, a, out);
+  }
+  const SteadySolution s = solve_to_file(scene, out, {a.scene});
   if (!a.json)
     fmt::print("scene {}: N = {}, Lx = {}, Ly = {}, alpha = {}, phi0 = {:.4f}, v_drive = {:.4g} / {:.4g}\n",
                scene.path, scene.N, scene.Lx, scene.Ly, scene.alpha, scene.phi0(), scene.v_left(), scene.v_right());

@@ -9,6 +9,7 @@
 #include "continuum/pair_correlation.hpp"
 #include "core/error.hpp"
 #include "core/file_header.hpp"
+#include "core/scene_edit.hpp"
 #include "continuum/steady_solution.hpp"
 
 namespace granflux {
@@ -122,13 +123,9 @@ std::pair<std::string, std::vector<double>> parse_scan_spec(const std::string& s
 ParameterScan scan_parameter(const Scene& scene, const std::string& key, const std::vector<double>& values,
                              const std::function<void(size_t, size_t)>& progress) {
   ParameterScan scan{scene, key, values, {}, 0.0, 0};
-  std::vector<std::string> overrides;
-  for (const auto& [k, v] : scene.overrides) overrides.push_back(k + "=" + v);
   Guess warm;
   for (size_t i = 0; i < values.size(); ++i) {
-    std::vector<std::string> o = overrides;
-    o.push_back(fmt::format("{}={:.17g}", key, values[i]));
-    scan.points.push_back(SteadySolution::solve(parse_scene(scene.text, scene.path, o), warm.empty() ? nullptr : &warm));
+    scan.points.push_back(SteadySolution::solve(edited(scene, key, values[i]), warm.empty() ? nullptr : &warm));
     const SteadySolution& s = scan.points.back();
     scan.total_solver_seconds += s.report().solver_seconds;
     if (s.converged()) warm = s.guess();

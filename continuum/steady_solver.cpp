@@ -12,16 +12,11 @@
 #include "continuum/collocation_solver.hpp"
 #include "continuum/shooting_solver.hpp"
 #include "core/error.hpp"
+#include "core/scene_edit.hpp"
 
 namespace granflux {
 
-Scene with_alpha(const Scene& scene, double alpha) {
-  Scene s = scene;
-  s.alpha = alpha;
-  for (Wall* w : {&s.left, &s.right})
-    if (w->kind == WallKind::Sawtooth && !w->v_drive_given) w->v_drive = s.epsilon();
-  return s;
-}
+Scene with_alpha(const Scene& scene, double alpha) { return edited(scene, "system.alpha", alpha); }
 
 namespace {
 
@@ -122,9 +117,7 @@ SolveReport solve_from(const Scene& scene, const Guess* warm, bool nested) {
   const double lambda = scene.line_density(), lambda_easy = 8.0;
   if (lambda > 2.0 * lambda_easy && !nested) {
     auto scene_at = [&](double t) {
-      Scene s = scene;
-      s.Ly = scene.Ly * std::pow(lambda / lambda_easy, 1.0 - t);
-      return s;
+      return edited(scene, {{"system.Lx", scene.Lx, ""}, {"system.Ly", scene.Ly * std::pow(lambda / lambda_easy, 1.0 - t), ""}});
     };
     SolveReport start = solve_from(scene_at(0.0), nullptr, true);
     newton += start.newton_iterations;

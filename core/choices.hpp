@@ -1,6 +1,7 @@
 // The named choices of a scene as enums, each with its names in one table: the wall kind, the pair
-// correlation, the boundary family of the continuum problem, the solver method and the measurement
-// target. Parsing a name that is not in the table throws an InputError listing the allowed names.
+// correlation, the boundary family of the continuum problem, the solver method, the measurement
+// target and the stripe observers. Parsing a name that is not in the table throws an InputError
+// listing the allowed names.
 #pragma once
 #include <fmt/format.h>
 
@@ -18,6 +19,11 @@ enum class ChiKind { Henderson, Divergent };
 enum class BoundaryFamily { ExactFlux, FluxEfficiency, Temperature, TemperatureJump, KnudsenLayer, Measured };
 enum class SolverMethod { Global, Shooting };
 enum class MeasureTarget { None, QOuter, Pressure, Temperature };
+enum class StripeObserver {
+#define GRANFLUX_STRIPE_OBSERVER(e, ...) e,
+#include "core/stripe_observers.def"
+#undef GRANFLUX_STRIPE_OBSERVER
+};
 
 template <class E>
 struct ChoiceNames;
@@ -56,6 +62,29 @@ struct ChoiceNames<MeasureTarget> {
        {MeasureTarget::QOuter, "q_outer"},
        {MeasureTarget::Pressure, "pressure"},
        {MeasureTarget::Temperature, "temperature"}}};
+};
+
+template <>
+struct ChoiceNames<StripeObserver> {
+  static constexpr auto table = std::to_array<std::pair<StripeObserver, const char*>>({
+#define GRANFLUX_STRIPE_OBSERVER(e, name, ...) {StripeObserver::e, name},
+#include "core/stripe_observers.def"
+#undef GRANFLUX_STRIPE_OBSERVER
+  });
+};
+
+// What each stripe observer asks of the measurement (core/stripe_observers.def).
+struct StripeObserverInfo {
+  StripeObserver id;
+  const char* name;
+  bool flight, collisional, paper;
+  const char* profiles;  // space-separated
+};
+inline constexpr StripeObserverInfo kStripeObservers[] = {
+#define GRANFLUX_STRIPE_OBSERVER(e, name, flight, collisional, paper, profiles) \
+  {StripeObserver::e, name, flight, collisional, paper, profiles},
+#include "core/stripe_observers.def"
+#undef GRANFLUX_STRIPE_OBSERVER
 };
 
 template <class E>

@@ -9,17 +9,20 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/scene_edit.hpp"
+#include "core/scene_table.hpp"
 #include "core/toml_table.hpp"
 #include "core/units.hpp"
 
 namespace granflux {
 
-const std::vector<std::string>& observer_names() {
-  static const std::vector<std::string> names = {"n", "T", "u", "q_kin", "q_int", "zeta", "p_xx", "histograms"};
-  return names;
-}
-bool MeasureSpec::wants(const std::string& o) const {
+bool MeasureSpec::wants(StripeObserver o) const {
   return std::find(observers.begin(), observers.end(), o) != observers.end();
+}
+std::vector<std::string> observer_list(const MeasureSpec& m) {
+  std::vector<std::string> out;
+  for (StripeObserver o : m.observers) out.emplace_back(to_string(o));
+  return out;
 }
 
 double Scene::phi0() const { return static_cast<double>(N) * kPi * kDiameter * kDiameter / (4.0 * Lx * Ly); }
@@ -60,25 +63,12 @@ Wall read_wall(TableReader& walls, const std::string& side, double epsilon) {
   return w;
 }
 
-// Applies KEY=VALUE (dotted key, VALUE in TOML syntax or a bare string) to the parsed table.
-void apply_override(toml::table& root, const std::string& assignment, Scene& scene) {
-  auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw InputError(fmt::format("--set '{}': expected KEY=VALUE with a dotted KEY such as system.alpha=0.8",
-                                 assignment));
-  std::string key = assignment.substr(0, eq), value = assignment.substr(eq + 1);
-  toml::table parsed;
-  try {
-    parsed = toml::parse("v = " + value);
-  } catch (const toml::parse_error&) {
-    parsed = toml::table{{"v", value}};
-  }
+}  // namespace
+
+void set_table_key(toml::table& root, const std::string& key, const KeyValue& value, const std::string& what) {
   std::vector<std::string> parts;
   std::stringstream ss(key);
-  for (std::string p; std::getline(ss, p, '.');) {
-    if (p.empty()) throw InputError(fmt::format("--set '{}': empty part in key '{}'", assignment, key));
-    parts.push_back(p);
-  }
+  for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
   toml::table* t = &root;
   for (size_t i = 0; i + 1 < parts.size(); ++i) {
     toml::node* child = t->get(parts[i]);
@@ -86,27 +76,49 @@ void apply_override(toml::table& root, const std::string& assignment, Scene& sce
       t->insert_or_assign(parts[i], toml::table{});
       child = t->get(parts[i]);
     }
-    if (!child->is_table())
-      throw InputError(fmt::format("--set '{}': '{}' is not a table in the scene", assignment, parts[i]));
+    if (!child->is_table()) throw InputError(fmt::format("{}: '{}' is not a table in the scene", what, parts[i]));
     t = child->as_table();
   }
-  parsed.get("v")->visit([&](auto& node) { t->insert_or_assign(parts.back(), node); });
-  scene.overrides.emplace_back(key, value);
+  std::visit(
+      [&](const auto& x) {
+        using T = std::decay_t<decltype(x)>;
+        if constexpr (std::is_same_v<T, long>) {
+          t->insert_or_assign(parts.back(), static_cast<int64_t>(x));
+        } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
+          toml::array a;
+          for (const auto& e : x) a.push_back(e);
+          t->insert_or_assign(parts.back(), std::move(a));
+        } else if constexpr (std::is_same_v<T, std::vector<long>>) {
+          toml::array a;
+          for (long e : x) a.push_back(static_cast<int64_t>(e));
+          t->insert_or_assign(parts.back(), std::move(a));
+        } else {
+          t->insert_or_assign(parts.back(), x);
+        }
+      },
+      value);
 }
+
+namespace {
 
 void read_measure(TableReader& top, Scene& s) {
   const toml::table* t = top.table("measure");
   MeasureSpec& m = s.measure;
   m.enabled = t != nullptr;
   TableReader r(t, "measure");
-  m.observers = r.strings("observers");
-  if (m.observers.size() == 1 && m.observers[0] == "paper") m.observers = {"n", "T", "q_kin", "q_int", "zeta"};
-  else if (m.observers.size() == 1 && m.observers[0] == "all") m.observers = observer_names();
-  for (const auto& o : m.observers)
-    if (std::find(observer_names().begin(), observer_names().end(), o) == observer_names().end())
+  const std::vector<std::string> names = r.strings("observers");
+  const bool preset = names.size() == 1 && (names[0] == "paper" || names[0] == "all");
+  for (const StripeObserverInfo& o : kStripeObservers)
+    if (preset && (names[0] == "all" || o.paper)) m.observers.push_back(o.id);
+  for (size_t i = 0; i < names.size() && !preset; ++i) {
+    const auto* o = std::find_if(std::begin(kStripeObservers), std::end(kStripeObservers),
+                                 [&](const StripeObserverInfo& x) { return names[i] == x.name; });
+    if (o == std::end(kStripeObservers))
       throw InputError(fmt::format("scene: measure.observers: \"{}\" is not an observer (allowed: {}, or \"paper\", "
                                    "\"all\")",
-                                   o, fmt::join(observer_names(), ", ")));
+                                   names[i], fmt::join(choice_names<StripeObserver>(), ", ")));
+    m.observers.push_back(o->id);
+  }
   if (m.enabled && m.observers.empty())
     throw InputError("scene: key 'measure.observers' is required in [measure] (a list such as [\"n\", \"T\"], or "
                      "\"paper\", \"all\")");
@@ -129,7 +141,7 @@ void read_measure(TableReader& top, Scene& s) {
   require(m.target_rel_error > 0 && m.target_rel_error < 1, "measure.target_rel_error", m.target_rel_error, "(0, 1)");
   const long nstripes = std::max(1L, std::lround(s.Lx / m.stripe_width));
   m.histogram_stripes = r.integers("histogram_stripes");
-  if (m.histogram_stripes.empty() && m.wants("histograms")) m.histogram_stripes = {0, nstripes / 2, nstripes - 1};
+  if (m.histogram_stripes.empty() && m.wants(StripeObserver::Histograms)) m.histogram_stripes = {0, nstripes / 2, nstripes - 1};
   for (long k : m.histogram_stripes)
     require(k >= 0 && k < nstripes, "measure.histogram_stripes", static_cast<double>(k),
             fmt::format("stripe indices 0 to {}", nstripes - 1));
@@ -139,7 +151,7 @@ void read_measure(TableReader& top, Scene& s) {
   m.histogram_vmax = r.real("histogram_vmax", 0.0);
   require(m.histogram_vmax >= 0, "measure.histogram_vmax", m.histogram_vmax, ">= 0 (0 = automatic)");
   const bool needs_flux = m.target == MeasureTarget::QOuter;
-  if (needs_flux && !(m.wants("q_kin") && m.wants("q_int")))
+  if (needs_flux && !(m.wants(StripeObserver::KineticFlux) && m.wants(StripeObserver::CollisionalFlux)))
     throw InputError("scene: measure.target = \"q_outer\" needs the observers q_kin and q_int");
   if (needs_flux && s.left.kind == WallKind::Periodic)
     throw InputError("scene: measure.target = \"q_outer\" needs walls (the box is periodic, q_x vanishes)");
@@ -148,20 +160,8 @@ void read_measure(TableReader& top, Scene& s) {
 
 }  // namespace
 
-Scene parse_scene(const std::string& text, const std::string& origin, const std::vector<std::string>& overrides) {
-  Scene s;
-  s.path = origin;
-  s.text = text;
+void read_scene_table(const toml::table& root, Scene& s) {
   KeyLog log;
-  toml::table root;
-  try {
-    root = toml::parse(text, origin);
-  } catch (const toml::parse_error& e) {
-    throw InputError(fmt::format("scene {}: TOML syntax error at line {}: {}", origin, e.source().begin.line,
-                                 e.description()));
-  }
-  for (const auto& o : overrides) apply_override(root, o, s);
-
   TableReader top(&root, "");
   TableReader sys(top.table("system"), "system");
   if (!sys.has("N")) throw InputError("scene: key 'system.N' is required (number of disks, > 0)");
@@ -309,35 +309,38 @@ Scene parse_scene(const std::string& text, const std::string& origin, const std:
   for (auto& r : s.keys) {  // the values the keys resolve to where the reader's default is a placeholder
     if (r.key == "system.Lx") r.value = s.Lx;
     if (r.key == "measure.warmup" && s.measure.warmup_auto) r.value = std::string("auto");
+    if (r.key == "measure.histogram_stripes" && !r.given) r.value = s.measure.histogram_stripes;
   }
   // The scene travels in every result file as one HDF5 attribute, which holds at most 64 KiB.
   if (s.echo().size() > kMaxSceneBytes)
     throw InputError(fmt::format("scene {}: {} bytes with its overrides (allowed: at most {}, what a result file "
                                  "stores)",
-                                 origin, s.echo().size(), kMaxSceneBytes));
-  return s;
+                                 s.path, s.echo().size(), kMaxSceneBytes));
 }
 
-Scene with_overrides(const Scene& scene, const std::vector<std::string>& extra) {
-  std::vector<std::string> all;
-  for (const auto& [k, v] : scene.overrides) all.push_back(k + "=" + v);
-  all.insert(all.end(), extra.begin(), extra.end());
-  return parse_scene(scene.text, scene.path, all);
+Scene parse_scene(const std::string& text, const std::string& origin, const std::vector<std::string>& overrides) {
+  Scene s;
+  s.path = origin;
+  s.text = text;
+  toml::table root;
+  try {
+    root = toml::parse(text, origin);
+  } catch (const toml::parse_error& e) {
+    throw InputError(fmt::format("scene {}: TOML syntax error at line {}: {}", origin, e.source().begin.line,
+                                 e.description()));
+  }
+  for (const auto& o : overrides) {
+    for (const SceneEdit& e : parse_assignment(o)) set_table_key(root, e.key, e.value, fmt::format("--set '{}'", o));
+    s.overrides.emplace_back(o.substr(0, o.find('=')), o.substr(o.find('=') + 1));
+  }
+  read_scene_table(root, s);
+  return s;
 }
 
 const KeyRecord* Scene::key(const std::string& dotted) const {
   for (const auto& r : keys)
     if (r.key == dotted) return &r;
   return nullptr;
-}
-
-std::string Scene::resolved_toml() const {
-  toml::table root = toml::parse(text, path);
-  Scene scratch;
-  for (const auto& [k, v] : overrides) apply_override(root, k + "=" + v, scratch);
-  std::ostringstream os;
-  os << root << "\n";
-  return os.str();
 }
 
 std::string dynamics_difference(const Scene& a, const Scene& b) {

@@ -77,7 +77,7 @@ struct SimulationSpec {
 // What a simulation measures, [measure] (docs/design.md §3). Absent table: nothing is measured.
 struct MeasureSpec {
   bool enabled = false;
-  std::vector<std::string> observers;  // n T u q_kin q_int zeta p_xx histograms
+  std::vector<StripeObserver> observers;
   double stripe_width = 1.0;           // adjusted so that a whole number of stripes covers Lx
   bool warmup_auto = true;             // detect the end of the transient by a drift test
   double warmup = 0.0;                 // or discard this much time
@@ -86,9 +86,9 @@ struct MeasureSpec {
   std::vector<long> histogram_stripes;  // default: the first, the middle and the last stripe
   long histogram_bins = 64;
   double histogram_vmax = 0.0;          // 0 = 6 sqrt(T) at the start of the measurement
-  bool wants(const std::string& o) const;
+  bool wants(StripeObserver o) const;
 };
-const std::vector<std::string>& observer_names();
+std::vector<std::string> observer_list(const MeasureSpec& m);  // the observers' names
 
 struct Scene {
   std::string path;
@@ -117,14 +117,9 @@ struct Scene {
   double x_right() const;
   // The scene as TOML: the verbatim text followed by the overrides applied to it, after kOverrideMarker.
   std::string echo() const;
-  // The scene as one TOML document with the overrides applied (parses back to the same scene).
-  std::string resolved_toml() const;
 };
 inline constexpr size_t kMaxSceneBytes = 60000;
 inline constexpr const char* kOverrideMarker = "\n# --set overrides applied on top of the file:\n";
-
-// The scene re-read with more overrides after its own (validated like --set).
-Scene with_overrides(const Scene& scene, const std::vector<std::string>& extra);
 
 // The first key (dotted, e.g. "system.alpha") in which two scenes simulate different dynamics or
 // measure differently, or "" when a run of one continues as a run of the other (budgets may differ).

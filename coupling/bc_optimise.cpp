@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "core/file_header.hpp"
 #include "coupling/run_setup.hpp"
 #include "coupling/theory_stripes.hpp"
 
@@ -224,6 +225,35 @@ BcFit optimise_bc(const Scene& scene, const Observed& obs, BoundaryFamily family
   bulk_residuals(r, obs, p.stripes, &p.warm);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
+}
+
+ResultRecord BcFit::record() const {
+  ResultRecord r;
+  r.add("family", std::string(to_string(family)), "", "boundary family");
+  for (size_t i = 0; i < names.size(); ++i) {
+    r.add(fmt::format("parameters.{}.value", names[i]), values[i], "", names[i]).in_h5 = false;
+    r.add(fmt::format("parameters.{}.error", names[i]), errors[i], "", "  error").in_h5 = false;
+  }
+  r.add("chi2_dof", chi2_dof, "1", "chi2/dof");
+  r.add("points", static_cast<long>(points), "", "points");
+  r.add("solves", static_cast<long>(solves), "", "solves");
+  r.add("iterations", static_cast<long>(iterations), "", "iterations");
+  r.add("seconds", seconds, "s", "time");
+  return r;
+}
+
+void BcFit::save(const std::string& path) const {
+  H5File h(path, H5File::Mode::Create);
+  write_scene_and_program(h, fitted);
+  h.write("/bc/x", x, "a", "bulk stripe centres");
+  h.write("/bc/residual_T", residual_T, "1", "(measured - theory)/error");
+  h.write("/bc/residual_n", residual_n, "1", "(measured - theory)/error");
+  h.write("/bc/residual_q", residual_q, "1", "(measured - theory)/error");
+  h.write("/bc/values", values);
+  h.write("/bc/errors", errors);
+  h.attr("/bc", "parameters", fmt::format("{}", fmt::join(names, ", ")));
+  record().write_attributes(h, "/bc");
+  h.commit();
 }
 
 }  // namespace granflux

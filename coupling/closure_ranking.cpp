@@ -44,9 +44,9 @@ std::vector<ClosureRank> rank_closures(const std::vector<std::string>& runs, dou
     const Observed obs = observed_with_samples(run, groups);
     for (size_t i = 0; i < rows.size(); ++i) {
       ClosureRank& r = rows[i];
-      std::vector<std::string> o = {"closure.name=" + r.name};
-      if (boundary) o.push_back(fmt::format("boundary.family=\"{}\"", to_string(*boundary)));
-      if (!eos.empty()) o.push_back("closure.eos=\"" + eos + "\"");
+      std::vector<SceneEdit> o = {{"closure.name", r.name, ""}};
+      if (boundary) o.push_back({"boundary.family", std::string(to_string(*boundary)), ""});
+      if (!eos.empty()) o.push_back({"closure.eos", eos, ""});
       try {
         const Scene scene = theory_scene(run, o);
         if (!obs.p.empty()) {

@@ -121,7 +121,7 @@ Comparison compare_run(const Scene& scene, const Observed& obs, double wall_laye
   Scene theory_scene = scene;
   if (c.measured_family) {
     c.imposed = measured_boundary(scene, obs);
-    theory_scene = with_overrides(scene, c.imposed.overrides());
+    theory_scene = edited(scene, c.imposed.edits());
   }
   const SteadySolution sol = SteadySolution::solve(theory_scene);
   c.closure_status = sol.closure().status();
@@ -142,14 +142,13 @@ Comparison compare_run(const Scene& scene, const Observed& obs, double wall_laye
   std::vector<TheoryStripes> shifted, kappa;
   if (c.measured_family)
     for (int which = 0; which < 3; ++which)
-      shifted.push_back(theory_on_stripes(with_overrides(scene, c.imposed.overrides_shifted(which)), obs.grid,
+      shifted.push_back(theory_on_stripes(edited(scene, c.imposed.edits_shifted(which)), obs.grid,
                                           &c.theory.guess));
   if (with_power)
     for (double s : {1 + kKappaStep, 1 - kKappaStep}) {
-      std::vector<std::string> o =
-          c.measured_family ? c.imposed.overrides() : std::vector<std::string>{};
-      o.push_back(fmt::format("closure.kappa_scale={:.17g}", s * scene.closure.kappa_scale));
-      kappa.push_back(theory_on_stripes(with_overrides(scene, o), obs.grid, &c.theory.guess));
+      std::vector<SceneEdit> e = c.measured_family ? c.imposed.edits() : std::vector<SceneEdit>{};
+      e.push_back({"closure.kappa_scale", s * scene.closure.kappa_scale, ""});
+      kappa.push_back(theory_on_stripes(edited(scene, e), obs.grid, &c.theory.guess));
     }
 
   const Layout lay(obs);

@@ -66,4 +66,15 @@ DriveDesign design_drive(const Scene& scene, const std::string& quantity, double
   return d;
 }
 
+ResultRecord DriveDesign::record() const {
+  ResultRecord r;
+  r.add("quantity", quantity, "", "quantity");
+  r.add("target", target, "", "target");
+  r.add("achieved", achieved, "", "achieved");
+  r.add("v_drive", v_drive, "v0", "v_drive");
+  r.add("solves", static_cast<long>(solves), "", "solves");
+  r.add("seconds", seconds, "s", "time");
+  return r;
+}
+
 }  // namespace granflux

@@ -71,18 +71,18 @@ void jackknife_errors(const Observed& o, MeasuredBoundary& m) {
 }
 }  // namespace
 
-std::vector<std::string> MeasuredBoundary::overrides() const {
-  return {"boundary.family=\"measured\"",          fmt::format("boundary.x_left={:.17g}", x_left),
-          fmt::format("boundary.x_right={:.17g}", x_right), fmt::format("boundary.T_left={:.17g}", T_left),
-          fmt::format("boundary.T_right={:.17g}", T_right), fmt::format("boundary.disks={:.17g}", disks)};
+std::vector<SceneEdit> MeasuredBoundary::edits() const {
+  return {{"boundary.family", std::string("measured"), ""}, {"boundary.x_left", x_left, ""},
+          {"boundary.x_right", x_right, ""},                 {"boundary.T_left", T_left, ""},
+          {"boundary.T_right", T_right, ""},                 {"boundary.disks", disks, ""}};
 }
 
-std::vector<std::string> MeasuredBoundary::overrides_shifted(int which) const {
+std::vector<SceneEdit> MeasuredBoundary::edits_shifted(int which) const {
   MeasuredBoundary m = *this;
   if (which == 0) m.T_left += T_left_err;
   if (which == 1) m.T_right += T_right_err;
   if (which == 2) m.disks += disks_err;
-  return m.overrides();
+  return m.edits();
 }
 
 MeasuredBoundary measured_boundary(const Scene& scene, const Observed& obs) {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/scene_edit.hpp"
 #include "coupling/run_file.hpp"
 
 namespace granflux {
@@ -18,10 +19,10 @@ struct MeasuredBoundary {
   // d(T_left, T_right, disks)/d(measured T_k) and /d(n_k), per stripe k: the linear map from the stripes
   // to the imposed values, for the covariance of the residuals they leave.
   std::array<std::vector<double>, 3> dT, dn;
-  // boundary.family = measured with these values, as --set assignments.
-  std::vector<std::string> overrides() const;
+  // boundary.family = measured with these values, as scene edits.
+  std::vector<SceneEdit> edits() const;
   // The same with one imposed value moved by its error (which = 0, 1, 2: T_left, T_right, disks).
-  std::vector<std::string> overrides_shifted(int which) const;
+  std::vector<SceneEdit> edits_shifted(int which) const;
 };
 
 // From the scene's boundary.x_left/x_right (the stripe edges at or inside them, with two fully

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "core/error.hpp"
 #include "core/file_header.hpp"
@@ -28,15 +29,15 @@ void write_value(H5File& f, const std::string& g, const MeasuredValue& v) {
 
 std::vector<std::string> requested_profiles(const MeasureSpec& m) {
   std::vector<std::string> out;
-  auto want = [&](const char* o) { return m.wants(o); };
-  if (want("n") || want("T") || want("u") || want("q_kin") || want("p_xx")) out.push_back("n");
-  if (want("T")) out.insert(out.end(), {"T", "T_xx", "T_yy"});
-  if (want("u")) out.insert(out.end(), {"u_x", "u_y"});
-  if (want("q_kin")) out.push_back("q_kin");
-  if (want("q_int")) out.push_back("q_int");
-  if (want("q_kin") && want("q_int")) out.push_back("q_x");
-  if (want("zeta")) out.push_back("zeta");
-  if (want("p_xx")) out.insert(out.end(), {"p_xx", "p_kin", "p_coll"});
+  auto add = [&](const std::string& name) {
+    if (std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
+  };
+  for (const StripeObserverInfo& o : kStripeObservers) {
+    if (!m.wants(o.id)) continue;
+    std::istringstream in(o.profiles);
+    for (std::string name; in >> name;) add(name);
+    if (o.id == StripeObserver::CollisionalFlux && m.wants(StripeObserver::KineticFlux)) add("q_x");
+  }
   return out;
 }
 
@@ -119,9 +120,8 @@ std::string measurement_table(const MeasuredProfiles& p, const WarmupInfo& w) {
 }
 
 namespace {
-void check_theory_overrides(const std::vector<std::string>& extra, const std::string& path) {
-  for (const auto& o : extra) {
-    const std::string key = o.substr(0, o.find('='));
+void check_theory_key(const std::string& key, const std::string& path) {
+  {
     if (key.rfind("closure.", 0) != 0 && key.rfind("solver.", 0) != 0 && key.rfind("boundary.", 0) != 0)
       throw InputError(fmt::format("--set {}: the scene would no longer be the one simulated in {} (only closure.*, "
                                    "solver.* and boundary.* may differ)",
@@ -172,9 +172,9 @@ void check_observables(const H5File& f, const RunData& r) {
 }
 }  // namespace
 
-Scene theory_scene(const RunData& run, const std::vector<std::string>& extra) {
-  check_theory_overrides(extra, run.path);
-  return with_overrides(run.scene, extra);
+Scene theory_scene(const RunData& run, const std::vector<SceneEdit>& edits) {
+  for (const SceneEdit& e : edits) check_theory_key(e.key, run.path);
+  return edited(run.scene, edits);
 }
 
 RunData load_run(const std::string& path, const std::vector<std::string>& extra) {
@@ -188,7 +188,7 @@ RunData load_run(const std::string& path, const std::vector<std::string>& extra)
                                  path));
   if (!f.exists(run_paths::kMeasureState))
     throw InputError(fmt::format("{}: the run holds no measurement blocks (/checkpoint/measure/state)", path));
-  check_theory_overrides(extra, path);
+  for (const auto& o : extra) check_theory_key(o.substr(0, o.find('=')), path);
   r.scene = read_scene(f, path, extra);
   if (!r.scene.measure.enabled)
     throw InputError(fmt::format("{}: its scene has no [measure] table, so the stored blocks cannot be read", path));

@@ -9,7 +9,7 @@
 
 #include "core/h5file.hpp"
 #include "core/result_record.hpp"
-#include "core/scene.hpp"
+#include "core/scene_edit.hpp"
 #include "coupling/stripe_samples.hpp"
 #include "particles/engine.hpp"
 #include "particles/measurement.hpp"
@@ -113,8 +113,8 @@ struct RunData {
 // extra_overrides may only touch what does not change the simulated system (closure.*, solver.*,
 // boundary.*); anything else is a mismatched scene and an InputError naming the key.
 RunData load_run(const std::string& path, const std::vector<std::string>& extra_overrides = {});
-// The run's scene with extra overrides of closure.*, solver.* or boundary.* (the same rule as load_run).
-Scene theory_scene(const RunData& run, const std::vector<std::string>& extra_overrides);
+// The run's scene with typed edits of closure.*, solver.* or boundary.* (the same rule as load_run).
+Scene theory_scene(const RunData& run, const std::vector<SceneEdit>& edits);
 
 // The measured profiles the coupling uses, per stripe, with their error bars (empty when not measured).
 struct Observed {

@@ -51,10 +51,9 @@ MeasurementConfig measurement_config(const Scene& s) {
   c.N = s.N, c.Lx = s.Lx, c.Ly = s.Ly;
   c.periodic = s.left.kind == WallKind::Periodic;
   c.stripes = static_cast<int>(std::max(1L, std::lround(s.Lx / m.stripe_width)));
-  c.flight = m.wants("n") || m.wants("T") || m.wants("u") || m.wants("q_kin") || m.wants("p_xx") ||
-             m.wants("histograms");
-  c.collisional = m.wants("q_int") || m.wants("zeta") || m.wants("p_xx");
-  if (m.wants("histograms"))
+  for (const StripeObserverInfo& o : kStripeObservers)
+    if (m.wants(o.id)) c.flight = c.flight || o.flight, c.collisional = c.collisional || o.collisional;
+  if (m.wants(StripeObserver::Histograms))
     for (long k : m.histogram_stripes) c.histogram_stripes.push_back(static_cast<int>(k));
   c.histogram_bins = static_cast<int>(m.histogram_bins);
   c.histogram_vmax = m.histogram_vmax;

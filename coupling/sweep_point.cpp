@@ -5,11 +5,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "continuum/steady_solution.hpp"
 #include "core/error.hpp"
-#include "core/file_header.hpp"
-#include "coupling/simulation_run.hpp"
 #include "coupling/sweep.hpp"
+#include "coupling/workflows.hpp"
 
 namespace granflux {
 
@@ -30,21 +28,14 @@ PointSummary run_sweep_point(const SweepSpec& spec, const SweepPoint& p, const s
   const Scene scene = load_scene(spec.scene_path, p.sets());
   PointSummary sum;
   if (spec.solve) {
-    const SteadySolution sol = SteadySolution::solve(scene);
-    H5File f((fs::path(dir) / "solve.h5").string(), H5File::Mode::Create);
-    write_scene_and_program(f, scene);
-    sol.write(f, "/continuum");
-    f.commit();
+    const SteadySolution sol = solve_to_file(scene, (fs::path(dir) / "solve.h5").string(), {spec.scene_path});
     numbers(sol.summary(), "theory.", sum);
   }
   if (spec.simulate) {
     const std::string out = (fs::path(dir) / "run.h5").string();
     try {
-      SimulationRun run(scene);
-      run.set_checkpoint_path(out + ".checkpoint");
-      run.run(stop);
-      const SimulationResult r = run.result();
-      run.write(out, r);
+      const SimulationResult r =
+          simulate_to_file(scene, {out, {spec.scene_path}, "", false}, [stop](SimulationRun& run) { run.run(stop); });
       if (stop && *stop) throw SweepInterrupted();
       if (!r.failure.empty()) throw ComputeError(r.failure);
       numbers(r.summary, "sim.", sum);

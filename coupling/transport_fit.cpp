@@ -272,34 +272,4 @@ std::vector<ClosureCheck> closure_checks(const Scene& scene, const Observed& obs
   return checks;
 }
 
-void check_closure(RunFit& r, const RunData& run, const std::string& closure) {
-  const Scene scene = closure.empty() ? run.scene : theory_scene(run, {fmt::format("closure.name=\"{}\"", closure)});
-  const auto cl = make_closure(scene);
-  r.checked_closure = cl->name(), r.check_status = cl->status();
-  const Observed obs = observed_from(run.profiles);
-  const GradientData g = gradients(obs);
-  r.kappa_eff = effective_conductivity(g, closure_at_points(*cl, obs, g));
-  r.checks = closure_checks(scene, obs, r.check_warning);
-  // The amplitudes' jackknife errors over groups of the run's blocks (the same weights, as for kappa, mu).
-  const size_t nb = run.measurement->blocks().blocks();
-  const int groups = static_cast<int>(std::min<size_t>(r.groups, nb));
-  if (groups < 4) return;
-  std::vector<std::vector<double>> a(r.checks.size()), b(r.checks.size());
-  for (int j = 0; j < groups; ++j) {
-    const Observed oj = observed_without_group(run, j, groups);
-    GradientData gj = gradients(oj);
-    gj.q_err = g.q_err, gj.dT_err = g.dT_err, gj.dn_err = g.dn_err;
-    gj.T_err_stripes = g.T_err_stripes, gj.n_err_stripes = g.n_err_stripes;
-    const ClosurePoints cj = closure_at_points(*cl, oj, gj);
-    for (size_t i = 0; i < r.checks.size(); ++i) {
-      const AmplitudeFit f = fit_amplitudes(gj, cj, r.checks[i].region, scene.Lx);
-      a[i].push_back(f.A), b[i].push_back(f.B);
-    }
-  }
-  for (size_t i = 0; i < r.checks.size(); ++i) {
-    r.checks[i].amplitude.A_jk_err = jackknife_error(a[i]);
-    if (r.checks[i].amplitude.B_defined) r.checks[i].amplitude.B_jk_err = jackknife_error(b[i]);
-  }
-}
-
 }  // namespace granflux

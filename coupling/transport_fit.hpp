@@ -103,28 +103,4 @@ EffectiveConductivity effective_conductivity(const GradientData& g, const Closur
 // why the bias fields are missing (the closure's solution did not converge), else it is empty.
 std::vector<ClosureCheck> closure_checks(const Scene& scene, const Observed& obs, std::string& warning);
 
-// `granflux fit RUN`: the fits of every region, the closures for comparison, and the command that
-// feeds the whole-box fit back as the constant closure.
-struct RunFit {
-  std::string run;
-  Scene scene;
-  int groups = 16;
-  double epsilon = 0, phi0 = 0, T0 = 0;
-  std::vector<double> x;  // stripe centres
-  std::vector<TransportFit> fits;
-  std::vector<ClosureAtMeasured> closures;
-  std::string feed_back;
-  // Filled by check_closure: the closure of the checks, one ClosureCheck per fit, kappa_eff.
-  std::string checked_closure, check_status, check_warning;  // warning: the closure's solve failed
-  std::vector<ClosureCheck> checks;
-  EffectiveConductivity kappa_eff;
-  ResultRecord record() const;               // `fit --json`
-  void save(const std::string& path) const;  // /fit
-};
-// Throws InputError for groups outside [4, 1024]. The closure checks use `closure` (empty: the run
-// scene's); a closure solution that does not converge leaves checks empty and says why in check_warning.
-RunFit fit_run(const RunData& run, int groups, const std::string& closure = "");
-// The closure checks of fit_run.
-void check_closure(RunFit& r, const RunData& run, const std::string& closure);
-
 }  // namespace granflux

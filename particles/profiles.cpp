@@ -19,60 +19,18 @@ struct Entry {
   bool per_stripe;
 };
 
-// Quantities derive() fills, for offsets looked up once.
+// Quantities derive() fills, for offsets looked up once (particles/profile_quantities.def).
 enum Q {
-  kN,
-  kT,
-  kTxx,
-  kTyy,
-  kUx,
-  kUy,
-  kQkin,
-  kPkin,
-  kQint,
-  kZeta,
-  kPcoll,
-  kQx,
-  kPxx,
-  kT0,
-  kPressure,
-  kFreq,
-  kLossRate,
-  kRateL,
-  kPowerL,
-  kForceL,
-  kRateR,
-  kPowerR,
-  kForceR,
-  kQouter,
-  kZetaEdge,
+#define GRANFLUX_PROFILE_QUANTITY(e, name) e,
+#include "particles/profile_quantities.def"
+#undef GRANFLUX_PROFILE_QUANTITY
   kQuantities
 };
-const char* const kNames[kQuantities] = {"n",
-                                         "T",
-                                         "T_xx",
-                                         "T_yy",
-                                         "u_x",
-                                         "u_y",
-                                         "q_kin",
-                                         "p_kin",
-                                         "q_int",
-                                         "zeta",
-                                         "p_coll",
-                                         "q_x",
-                                         "p_xx",
-                                         "T0",
-                                         "pressure",
-                                         "collision_frequency",
-                                         "loss_rate",
-                                         "wall_rate_left",
-                                         "wall_power_left",
-                                         "wall_force_left",
-                                         "wall_rate_right",
-                                         "wall_power_right",
-                                         "wall_force_right",
-                                         "q_outer",
-                                         "zeta_edge"};
+const char* const kNames[kQuantities] = {
+#define GRANFLUX_PROFILE_QUANTITY(e, name) name,
+#include "particles/profile_quantities.def"
+#undef GRANFLUX_PROFILE_QUANTITY
+};
 
 // The derived vector of one block: a fixed layout of named entries, filled by derive().
 class Deriver {

@@ -10,12 +10,8 @@
 
 #include "core/error.hpp"
 #include "core/file_header.hpp"
-#include "core/output_file.hpp"
-#include "coupling/compare.hpp"
-#include "coupling/local_eos.hpp"
-#include "coupling/local_flux.hpp"
-#include "coupling/simulation_run.hpp"
-#include "coupling/transport_fit.hpp"
+#include "coupling/run_fit.hpp"
+#include "coupling/workflows.hpp"
 #include "python/bindings.hpp"
 
 namespace granflux::python {
@@ -95,15 +91,14 @@ void bind_runs(py::module_& m) {
   m.def(
       "_simulate",
       [](const Scene& scene, const std::string& out, bool progress) {
-        const OutputGuard guard(out, {scene.path});
-        SimulationRun run(scene);
-        run.set_checkpoint_path(out + ".checkpoint");
-        const bool interrupted = run_interruptibly(run, progress);
+        bool interrupted = false;
         SimulationResult r;
         {
           py::gil_scoped_release nogil;
-          r = run.result();
-          run.write(out, r);
+          r = simulate_to_file(scene, {out, {scene.path}, "", false}, [&](SimulationRun& run) {
+            py::gil_scoped_acquire gil;
+            interrupted = run_interruptibly(run, progress);
+          });
         }
         if (interrupted) throw py::error_already_set();  // the KeyboardInterrupt, after the file is complete
         py::list warnings;
@@ -149,38 +144,30 @@ void bind_runs(py::module_& m) {
 
   m.def(
       "_compare",
-      [](const RunData& run, const std::string& closure, double wall_layer, const std::vector<std::string>& sets,
-         bool local, int groups) {
+      [](const RunData& run, const std::string& closure, double wall_layer,
+         const std::vector<std::pair<std::string, KeyValue>>& sets, bool local, int groups) {
         if (!(wall_layer >= 0)) throw InputError(fmt::format("wall_layer = {}: must be >= 0", wall_layer));
         const Observed obs = observed_with_samples(run, groups);
-        if (obs.T.empty() || obs.n.empty())
-          throw InputError(fmt::format("{}: compare needs the measured T and n (observers n, T)", run.path));
-        std::vector<std::string> o = sets;
-        o.insert(o.begin(), "closure.name=\"" + closure + "\"");
-        Comparison c;
-        const Scene scene = theory_scene(run, o);
+        std::vector<SceneEdit> edits;
+        for (const auto& [k, v] : sets) edits.push_back({k, v, ""});
+        std::vector<ClosureComparison> done;
         {
           py::gil_scoped_release nogil;
-          c = compare_run(scene, obs, wall_layer);
+          done = compare_closures(run, obs, {closure}, edits, {wall_layer, local});
         }
-        ResultRecord rec = c.record();
+        const Comparison& c = done[0].comparison;
+        const ResultRecord rec = done[0].record();
         py::object local_arrays = py::none(), eos_arrays = py::none();
-        if (!obs.p.empty()) {
-          const LocalEosTest t = local_eos_test(scene, obs, wall_layer);
-          t.add_to(rec);
-          eos_arrays = py::dict(py::arg("x") = to_numpy(t.x), py::arg("phi") = to_numpy(t.phi),
-                                py::arg("ratio") = to_numpy(t.ratio), py::arg("residual_error") = to_numpy(t.residual_err),
-                                py::arg("pstar") = to_numpy(t.pstar));
-        }
-        if (local) {
-          const LocalFluxTest t = local_flux_test(scene, obs);
-          t.add_to(rec);
-          local_arrays = py::dict(py::arg("x") = to_numpy(t.x), py::arg("q") = to_numpy(t.q),
-                                  py::arg("q_error") = to_numpy(t.q_err), py::arg("predicted") = to_numpy(t.predicted),
-                                  py::arg("predicted_error") = to_numpy(t.predicted_err),
-                                  py::arg("kappa_loc") = to_numpy(t.kappa_loc), py::arg("mu_loc") = to_numpy(t.mu_loc),
-                                  py::arg("z") = to_numpy(t.z));
-        }
+        if (const auto& t = done[0].eos)
+          eos_arrays = py::dict(py::arg("x") = to_numpy(t->x), py::arg("phi") = to_numpy(t->phi),
+                                py::arg("ratio") = to_numpy(t->ratio), py::arg("residual_error") = to_numpy(t->residual_err),
+                                py::arg("pstar") = to_numpy(t->pstar));
+        if (const auto& t = done[0].local)
+          local_arrays = py::dict(py::arg("x") = to_numpy(t->x), py::arg("q") = to_numpy(t->q),
+                                  py::arg("q_error") = to_numpy(t->q_err), py::arg("predicted") = to_numpy(t->predicted),
+                                  py::arg("predicted_error") = to_numpy(t->predicted_err),
+                                  py::arg("kappa_loc") = to_numpy(t->kappa_loc), py::arg("mu_loc") = to_numpy(t->mu_loc),
+                                  py::arg("z") = to_numpy(t->z));
         py::dict fields;
         for (const auto& f : c.fields)
           fields[py::str(f.name)] = py::dict(

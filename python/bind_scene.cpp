@@ -1,8 +1,8 @@
-// granflux.Scene: load, from_toml, with_overrides, to_toml and read access to every key the parser read.
+// granflux.Scene: load, from_toml, typed edits (with_overrides), to_toml and read access to every key the parser read.
 #include <fmt/format.h>
 
 #include "core/error.hpp"
-#include "core/scene.hpp"
+#include "core/scene_edit.hpp"
 #include "core/scene_reference.hpp"
 #include "python/bindings.hpp"
 
@@ -30,9 +30,13 @@ void bind_scene(py::module_& m) {
                   [](const std::string& text, const std::vector<std::string>& sets) {
                     return parse_scene(text, "<string>", sets);
                   })
-      .def("_with_overrides",
-           [](const Scene& s, const std::vector<std::string>& sets) { return with_overrides(s, sets); })
-      .def("to_toml", &Scene::resolved_toml, "The scene as one TOML document with every override applied.")
+      .def("_edited",
+           [](const Scene& s, const std::vector<std::pair<std::string, KeyValue>>& edits) {
+             std::vector<SceneEdit> e;
+             for (const auto& [k, v] : edits) e.push_back({k, v, ""});
+             return edited(s, e);
+           })
+      .def("to_toml", [](const Scene& s) { return to_toml(s); }, "The scene as one TOML document with every override applied.")
       .def("echo", &Scene::echo, "The scene file verbatim, followed by its overrides as comments.")
       .def(
           "__getitem__",

@@ -73,6 +73,32 @@ def _toml_value(key, value):
                      "(bool, int, float, str, or a list of str or int)")
 
 
+def _typed(key, value):
+    # Python value -> the typed value of a scene edit (validated by the parser's table in C++).
+    if isinstance(value, (bool, _np.bool_)):
+        return bool(value)
+    if isinstance(value, (int, _np.integer)):
+        return int(value)
+    if isinstance(value, (float, _np.floating)):
+        return float(value)
+    if isinstance(value, str):
+        return value
+    if isinstance(value, (list, tuple)) and all(isinstance(v, str) for v in value):
+        return list(value)
+    if isinstance(value, (list, tuple)) and all(isinstance(v, int) and not isinstance(v, bool) for v in value):
+        return [int(v) for v in value]
+    raise InputError(f"override '{key}': a value of type {type(value).__name__} is not allowed "
+                     "(bool, int, float, str, or a list of str or int)")
+
+
+def _edits(overrides):
+    if overrides is None:
+        return []
+    if not isinstance(overrides, dict):
+        raise InputError(f"overrides: expected a dict of dotted keys to values, got {type(overrides).__name__}")
+    return [(k, _typed(k, v)) for k, v in overrides.items()]
+
+
 def _assignments(overrides):
     if overrides is None:
         return []
@@ -111,7 +137,7 @@ class Scene:
 
     def with_overrides(self, overrides):
         """A new scene with these overrides applied on top of this one's (dotted keys, as --set)."""
-        return Scene(self._core._with_overrides(_assignments(overrides)))
+        return Scene(self._core._edited(_edits(overrides)))
 
     def to_toml(self):
         """The scene as one TOML document with every override applied; Scene.from_toml reads it back."""
@@ -263,7 +289,7 @@ def solve(scene, closure=None, method=None, tol=None):
         o["solver.tol"] = tol
     core = _scene_core(scene)
     if o:
-        core = core._with_overrides(_assignments(o))
+        core = core._edited(_edits(o))
     sol = Solution(_core._solve(core))
     if not sol.converged:
         err = NoSolution(sol._core.cause)
@@ -407,7 +433,7 @@ def simulate(scene, collisions=None, time=None, output=None, progress=False):
         o["simulation.time"] = time
     core = _scene_core(scene)
     if o:
-        core = core._with_overrides(_assignments(o))
+        core = core._edited(_edits(o))
     if output is not None:
         path = _os.fspath(output)
         _core._simulate(core, path, bool(progress))
@@ -471,7 +497,7 @@ def compare(run, closure="jenkins-richman", wall_layer=2.0, overrides=None, loca
     if not isinstance(run, Run):
         run = load_run(run)
     name = _closure_override(closure).get("closure.name", run.scene["closure.name"])
-    return Comparison(_core._compare(run._measured("compare"), name, float(wall_layer), _assignments(overrides),
+    return Comparison(_core._compare(run._measured("compare"), name, float(wall_layer), _edits(overrides),
                                      bool(local), int(groups)))
 
 

@@ -97,8 +97,8 @@ TEST(Scene, Phi0SetsTheBoxLength) {
 TEST(Scene, MeasureTableIsValidated) {
   const Scene s = parse_scene(std::string(kBase) + "[measure]\nobservers = \"paper\"\nwarmup = 100.0\n", "t");
   EXPECT_TRUE(s.measure.enabled);
-  EXPECT_TRUE(s.measure.wants("q_int"));
-  EXPECT_FALSE(s.measure.wants("p_xx"));
+  EXPECT_TRUE(s.measure.wants(StripeObserver::CollisionalFlux));
+  EXPECT_FALSE(s.measure.wants(StripeObserver::NormalPressure));
   EXPECT_FALSE(s.measure.warmup_auto);
   EXPECT_DOUBLE_EQ(s.measure.warmup, 100.0);
   expect_error(std::string(kBase) + "[measure]\nobservers = [\"n\", \"kappa\"]\n", {"measure.observers", "kappa"});

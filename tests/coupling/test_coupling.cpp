@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <random>
 
+#include "core/scene_edit.hpp"
 #include "continuum/energy_balance.hpp"
 #include "continuum/closure_registry.hpp"
 #include "core/error.hpp"

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <random>
 
+#include "core/scene_edit.hpp"
 #include "continuum/closure_registry.hpp"
 #include "core/error.hpp"
 #include "core/units.hpp"

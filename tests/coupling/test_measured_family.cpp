@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/scene_edit.hpp"
 #include "coupling/compare.hpp"
 #include "coupling/simulation_run.hpp"
 

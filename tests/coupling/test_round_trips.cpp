@@ -8,13 +8,14 @@
 #include <string>
 #include <vector>
 
+#include "core/scene_edit.hpp"
 #include "continuum/steady_solution.hpp"
 #include "core/file_header.hpp"
 #include "core/h5file.hpp"
 #include "coupling/compare.hpp"
 #include "coupling/run_file.hpp"
 #include "coupling/simulation_run.hpp"
-#include "coupling/transport_fit.hpp"
+#include "coupling/run_fit.hpp"
 
 using namespace granflux;
 
@@ -85,7 +86,7 @@ TEST(RoundTrip, RunFileReadsBackAsTheRunHeldIt) {
   // The scene and the measurement, re-analysed from the stored blocks.
   const RunData back = load_run(path);
   EXPECT_EQ(dynamics_difference(back.scene, s), "");
-  EXPECT_EQ(back.scene.resolved_toml(), s.resolved_toml());
+  EXPECT_EQ(to_toml(back.scene), to_toml(s));
   const MeasuredProfiles &p = *res.profiles, &q = back.profiles;
   ASSERT_EQ(q.grid.size(), 20);
   for (int k = 0; k < 20; ++k) EXPECT_EQ(q.grid.centre(k), p.grid.centre(k));

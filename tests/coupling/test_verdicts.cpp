@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <random>
 
+#include "core/scene_edit.hpp"
 #include "coupling/chi2_test.hpp"
 #include "coupling/compare.hpp"
 #include "tests/coupling/synthetic_runs.hpp"

@@ -133,7 +133,9 @@ def test_simulate_compare_fit_equal_the_cli(fig2_path, cli_run, tmp_path):
     fit = granflux.fit(path)
     rc, out, err = cli("fit", path, "--json", "-o", str(tmp_path / "f.h5"))
     assert rc == 0, err
-    assert fit.summary == json.loads(out)
+    cli_fit = json.loads(out)
+    assert "granflux compare" in cli_fit.pop("feed_back")  # the command line is the CLI's own
+    assert fit.summary == cli_fit
     assert set(fit.regions) == {"whole", "inner", "outer"}
 
 

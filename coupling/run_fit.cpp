@@ -1,143 +1,46 @@
-// What compare, fit, optimise-bc and design report: one record each (their --json and text) and the
-// HDF5 files they write.
+// fit_run, its record and its /fit file (see run_fit.hpp).
+#include "coupling/run_fit.hpp"
+
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "continuum/closure_registry.hpp"
 #include "core/error.hpp"
 #include "core/file_header.hpp"
+#include "core/scene_edit.hpp"
 #include "core/units.hpp"
-#include "coupling/bc_optimise.hpp"
-#include "coupling/compare.hpp"
-#include "coupling/drive_design.hpp"
-#include "coupling/transport_fit.hpp"
 
 namespace granflux {
 
-ResultRecord Comparison::record() const {
-  ResultRecord r;
-  r.add("closure", closure, "", "closure");
-  r.add("closure_status", closure_status, "", "status");
-  r.add("closure_eos", closure_eos, "", "equation of state from");
-  r.add("verdict", verdict(), "", "T, n, q in the bulk");
-  r.add("p_value", bulk_test.p_value, "1", "T, n, q together: p-value (bulk)");
-  r.add("dof", static_cast<long>(bulk_test.dof), "", "T, n, q together: degrees of freedom (bulk)");
-  r.add("chi2", bulk_test.chi2, "1", "T, n, q together: calibrated chi2 (bulk)");
-  r.add("chi2_raw", bulk_test.chi2_raw, "1", "T, n, q together: chi2 with the estimated covariance (bulk)");
-  r.add("kappa_resolution", bulk_test.resolution, "1",
-        "smallest |kappa_scale - 1| rejected at p = 0.01 with probability 1/2");
-  r.add("chi2_dof_all", chi2_dof_all, "1", "T, n, q together: chi2/dof (all)");
-  r.add("p_value_all", all.p_value, "1", "T, n, q together: p-value (all)");
-  r.add("dof_all", static_cast<long>(all.dof), "", "T, n, q together: degrees of freedom (all)");
-  r.add("chi2_dof_bulk", chi2_dof_bulk, "1", "T, n, q together: chi2/dof (bulk)");
-  r.add("covariance", bulk_test.covariance(), "", "covariance");
-  r.add("shrinkage", bulk_test.shrinkage, "1", "shrinkage of the correlations (bulk)");
-  r.add("groups", static_cast<long>(bulk_test.groups), "", "block groups of the covariance");
-  r.add("worst_z_bulk", worst_z_bulk, "1", "worst |z| in the bulk");
-  r.add("wall_layer_share", wall_layer_share, "1", "share of the chi^2 of T, n, q_x outside the bulk");
-  r.add("T0_measured", T0_measured, "m v0^2", "T0 measured");
-  r.add("T0_measured_error", T0_measured_err, "m v0^2", "T0 measured, error");
-  r.add("T0_theory", T0_theory, "m v0^2", "T0 theory");
-  r.add("P_measured", P_measured, "m v0^2 / a^2", "P measured");
-  r.add("P_measured_error", P_measured_err, "m v0^2 / a^2", "P measured, error");
-  r.add("P_theory", P_theory, "m v0^2 / a^2", "P theory");
-  r.add("boundary_family", family, "", "boundary family of the theory");
-  if (measured_family) {
-    r.add("P_theory_error", P_theory_err, "m v0^2 / a^2", "P theory, error from the imposed values");
-    r.add("measured.x_left", imposed.x_left, "a", "inner interval, left end").h5_name = "measured_x_left";
-    r.add("measured.x_right", imposed.x_right, "a", "inner interval, right end").h5_name = "measured_x_right";
-    r.add("measured.T_left", imposed.T_left, "m v0^2", "T imposed at the left end").h5_name = "measured_T_left";
-    r.add("measured.T_left_error", imposed.T_left_err, "m v0^2", "its error").h5_name = "measured_T_left_error";
-    r.add("measured.T_right", imposed.T_right, "m v0^2", "T imposed at the right end").h5_name = "measured_T_right";
-    r.add("measured.T_right_error", imposed.T_right_err, "m v0^2", "its error").h5_name = "measured_T_right_error";
-    r.add("measured.disks", imposed.disks, "1", "disks between the ends").h5_name = "measured_disks";
-    r.add("measured.disks_error", imposed.disks_err, "1", "their error").h5_name = "measured_disks_error";
+void check_closure(RunFit& r, const RunData& run, const std::string& closure) {
+  const Scene scene = closure.empty() ? run.scene : theory_scene(run, {{"closure.name", closure, ""}});
+  const auto cl = make_closure(scene);
+  r.checked_closure = cl->name(), r.check_status = cl->status();
+  const Observed obs = observed_from(run.profiles);
+  const GradientData g = gradients(obs);
+  r.kappa_eff = effective_conductivity(g, closure_at_points(*cl, obs, g));
+  r.checks = closure_checks(scene, obs, r.check_warning);
+  // The amplitudes' jackknife errors over groups of the run's blocks (the same weights, as for kappa, mu).
+  const size_t nb = run.measurement->blocks().blocks();
+  const int groups = static_cast<int>(std::min<size_t>(r.groups, nb));
+  if (groups < 4) return;
+  std::vector<std::vector<double>> a(r.checks.size()), b(r.checks.size());
+  for (int j = 0; j < groups; ++j) {
+    const Observed oj = observed_without_group(run, j, groups);
+    GradientData gj = gradients(oj);
+    gj.q_err = g.q_err, gj.dT_err = g.dT_err, gj.dn_err = g.dn_err;
+    gj.T_err_stripes = g.T_err_stripes, gj.n_err_stripes = g.n_err_stripes;
+    const ClosurePoints cj = closure_at_points(*cl, oj, gj);
+    for (size_t i = 0; i < r.checks.size(); ++i) {
+      const AmplitudeFit f = fit_amplitudes(gj, cj, r.checks[i].region, scene.Lx);
+      a[i].push_back(f.A), b[i].push_back(f.B);
+    }
   }
-  for (const auto& f : fields) {
-    const std::string g = fmt::format("fields.{}.", f.name);
-    r.add(fmt::format("{}chi2_dof_all", g), f.chi2_dof_all, "1", f.name + ": chi2/dof (all)").in_h5 = false;
-    r.add(fmt::format("{}chi2_dof_bulk", g), f.chi2_dof_bulk, "1", f.name + ": chi2/dof (bulk)").in_h5 = false;
-    r.add(fmt::format("{}p_value", g), f.bulk_test.p_value, "1", f.name + ": p-value (bulk)").in_h5 = false;
-    r.add(fmt::format("{}dof", g), static_cast<long>(f.bulk_test.dof), "", f.name + ": dof (bulk)").in_h5 = false;
-    r.add(fmt::format("{}p_value_all", g), f.all.p_value, "1", f.name + ": p-value (all)").in_h5 = false;
-    r.add(fmt::format("{}dof_all", g), static_cast<long>(f.all.dof), "", f.name + ": dof (all)").in_h5 = false;
-    r.add(fmt::format("{}worst_z_bulk", g), f.worst_z_bulk, "1", f.name + ": worst |z| (bulk)").in_h5 = false;
-    r.add(fmt::format("{}points_bulk", g), static_cast<long>(f.points_bulk), "", f.name + ": points (bulk)").in_h5 = false;
-    if (measured_family)
-      r.add(fmt::format("{}theory_error_share", g), f.theory_error_share, "1",
-            f.name + ": share of the imposed values' errors in the variance").in_h5 = false;
+  for (size_t i = 0; i < r.checks.size(); ++i) {
+    r.checks[i].amplitude.A_jk_err = jackknife_error(a[i]);
+    if (r.checks[i].amplitude.B_defined) r.checks[i].amplitude.B_jk_err = jackknife_error(b[i]);
   }
-  return r;
-}
-
-void Comparison::write(H5File& f) const {
-  const std::string g = fmt::format("/compare/{}", closure);
-  f.write(fmt::format("{}/x", g), x, "a", "stripe centres");
-  f.write(fmt::format("{}/bulk", g), std::vector<double>(bulk.begin(), bulk.end()), "1", "1 for stripes in the bulk");
-  for (const auto& fc : fields) {
-    f.write(g + fmt::format("/{}/measured", fc.name), fc.measured);
-    f.write(g + fmt::format("/{}/error", fc.name), fc.error);
-    f.write(g + fmt::format("/{}/theory", fc.name), fc.theory, "", "continuum solution averaged over the stripe");
-    f.write(g + fmt::format("/{}/z", fc.name), fc.z, "1", "(measured - theory) / error");
-    if (!fc.theory_error.empty())
-      f.write(g + fmt::format("/{}/theory_error", fc.name), fc.theory_error, "",
-              "the imposed values' errors propagated into the theory");
-    f.attr(g + fmt::format("/{}", fc.name), "chi2_dof_bulk", fc.chi2_dof_bulk);
-    f.attr(g + fmt::format("/{}", fc.name), "chi2_dof_all", fc.chi2_dof_all);
-    f.attr(g + fmt::format("/{}", fc.name), "p_value", fc.bulk_test.p_value);
-    f.attr(g + fmt::format("/{}", fc.name), "dof", static_cast<double>(fc.bulk_test.dof));
-  }
-  record().write_attributes(f, g);
-}
-
-void save_comparisons(const std::string& path, const Scene& scene, const std::string& run_path, double wall_layer,
-                      const std::vector<Comparison>& comparisons) {
-  H5File f(path, H5File::Mode::Create);
-  write_scene_and_program(f, scene);
-  for (const auto& c : comparisons) c.write(f);
-  f.group("/compare");
-  f.attr("/compare", "wall_layer", wall_layer);
-  f.attr("/compare", "run", run_path);
-  f.commit();
-}
-
-ResultRecord BcFit::record() const {
-  ResultRecord r;
-  r.add("family", std::string(to_string(family)), "", "boundary family");
-  for (size_t i = 0; i < names.size(); ++i) {
-    r.add(fmt::format("parameters.{}.value", names[i]), values[i], "", names[i]).in_h5 = false;
-    r.add(fmt::format("parameters.{}.error", names[i]), errors[i], "", "  error").in_h5 = false;
-  }
-  r.add("chi2_dof", chi2_dof, "1", "chi2/dof");
-  r.add("points", static_cast<long>(points), "", "points");
-  r.add("solves", static_cast<long>(solves), "", "solves");
-  r.add("iterations", static_cast<long>(iterations), "", "iterations");
-  r.add("seconds", seconds, "s", "time");
-  return r;
-}
-
-void BcFit::save(const std::string& path) const {
-  H5File h(path, H5File::Mode::Create);
-  write_scene_and_program(h, fitted);
-  h.write("/bc/x", x, "a", "bulk stripe centres");
-  h.write("/bc/residual_T", residual_T, "1", "(measured - theory)/error");
-  h.write("/bc/residual_n", residual_n, "1", "(measured - theory)/error");
-  h.write("/bc/residual_q", residual_q, "1", "(measured - theory)/error");
-  h.write("/bc/values", values);
-  h.write("/bc/errors", errors);
-  h.attr("/bc", "parameters", fmt::format("{}", fmt::join(names, ", ")));
-  record().write_attributes(h, "/bc");
-  h.commit();
-}
-
-ResultRecord DriveDesign::record() const {
-  ResultRecord r;
-  r.add("quantity", quantity, "", "quantity");
-  r.add("target", target, "", "target");
-  r.add("achieved", achieved, "", "achieved");
-  r.add("v_drive", v_drive, "v0", "v_drive");
-  r.add("solves", static_cast<long>(solves), "", "solves");
-  r.add("seconds", seconds, "s", "time");
-  return r;
 }
 
 RunFit fit_run(const RunData& run, int groups, const std::string& closure) {
@@ -151,9 +54,7 @@ RunFit fit_run(const RunData& run, int groups, const std::string& closure) {
   const double n0 = 4.0 * r.phi0 / kPi;
   for (const auto& info : registered_closures()) {
     if (info.name == "constant") continue;
-    Scene s = run.scene;
-    s.closure.name = info.name;
-    const auto closure = make_closure(s);
+    const auto closure = make_closure(edited(run.scene, "closure.name", info.name));
     ClosureAtMeasured c{info.name, closure->status(), {}, {}, 0, 0};
     for (int k = 0; k < obs.grid.size(); ++k) {
       const bool ok = obs.f[k] >= 1 && obs.n[k] > 0;
@@ -165,11 +66,8 @@ RunFit fit_run(const RunData& run, int groups, const std::string& closure) {
     r.closures.push_back(std::move(c));
   }
   const TransportFit& whole = r.fits[0];
-  r.feed_back = fmt::format(
-      "granflux compare {} --closure constant --set closure.kappa={:.9g} --set closure.mu_value={:.9g} --set "
-      "closure.base={}",
-      run.path, whole.kappa, whole.mu,
-      run.scene.closure.name == "constant" ? run.scene.closure.base : run.scene.closure.name);
+  r.feed_back_kappa = whole.kappa, r.feed_back_mu = whole.mu;
+  r.feed_back_base = run.scene.closure.name == "constant" ? run.scene.closure.base : run.scene.closure.name;
   check_closure(r, run, closure);
   return r;
 }
@@ -240,7 +138,7 @@ ResultRecord RunFit::record() const {
     r.add("kappa_eff.closure", kappa_eff.closure, "m v0 / a").in_h5 = false;
     r.add("kappa_eff.left_out", static_cast<long>(kappa_eff.left_out)).h5_name = "kappa_eff_left_out";
   }
-  r.add("feed_back", feed_back);
+  if (!feed_back.empty()) r.add("feed_back", feed_back);
   return r;
 }
 
