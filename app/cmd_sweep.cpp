@@ -34,8 +34,8 @@ void print_table(const SweepSpec& spec, const SweepTable& t, bool json) {
   // The keys whose values differ between points (all keys for one point), each its own column, and
   // the quantities named by their source.
   auto value_of = [&](size_t i, const std::string& key) -> std::string {
-    for (const auto& [k, v] : spec.points[i].overrides)
-      if (k == key) return v;
+    for (const SceneEdit& e : spec.points[i].edits)
+      if (e.key == key) return toml_literal(e.value);
     return "-";
   };
   std::vector<std::string> keys;

@@ -318,7 +318,8 @@ void read_scene_table(const toml::table& root, Scene& s) {
                                  s.path, s.echo().size(), kMaxSceneBytes));
 }
 
-Scene parse_scene(const std::string& text, const std::string& origin, const std::vector<std::string>& overrides) {
+Scene parse_scene_text(const std::string& text, const std::string& origin,
+                       const std::function<void(toml::table&, Scene&)>& apply) {
   Scene s;
   s.path = origin;
   s.text = text;
@@ -329,12 +330,18 @@ Scene parse_scene(const std::string& text, const std::string& origin, const std:
     throw InputError(fmt::format("scene {}: TOML syntax error at line {}: {}", origin, e.source().begin.line,
                                  e.description()));
   }
-  for (const auto& o : overrides) {
-    for (const SceneEdit& e : parse_assignment(o)) set_table_key(root, e.key, e.value, fmt::format("--set '{}'", o));
-    s.overrides.emplace_back(o.substr(0, o.find('=')), o.substr(o.find('=') + 1));
-  }
+  apply(root, s);
   read_scene_table(root, s);
   return s;
+}
+
+Scene parse_scene(const std::string& text, const std::string& origin, const std::vector<std::string>& overrides) {
+  return parse_scene_text(text, origin, [&](toml::table& root, Scene& s) {
+    for (const auto& o : overrides) {
+      for (const SceneEdit& e : parse_assignment(o)) set_table_key(root, e.key, e.value, fmt::format("--set '{}'", o));
+      s.overrides.emplace_back(o.substr(0, o.find('=')), o.substr(o.find('=') + 1));
+    }
+  });
 }
 
 const KeyRecord* Scene::key(const std::string& dotted) const {
@@ -374,12 +381,16 @@ std::string dynamics_difference(const Scene& a, const Scene& b) {
   return "";
 }
 
-Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+std::string read_scene_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(fmt::format("scene: cannot open file '{}'", path));
   std::stringstream buf;
   buf << in.rdbuf();
-  return parse_scene(buf.str(), path, overrides);
+  return buf.str();
+}
+
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  return parse_scene(read_scene_file(path), path, overrides);
 }
 
 }  // namespace granflux

@@ -2,6 +2,9 @@
 #include "core/scene_edit.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <nlohmann/json.hpp>
 
 #include <sstream>
 
@@ -143,8 +146,9 @@ void collect(const toml::node& n, const std::string& key, const std::string& ass
   out.push_back({key, node_value(n, assignment), ""});
 }
 
-// VALUE as TOML: numbers in the shortest form that reads back to the same double.
-std::string literal(const KeyValue& v) {
+}  // namespace
+
+std::string toml_literal(const KeyValue& v) {
   return std::visit(
       [](const auto& x) -> std::string {
         using T = std::decay_t<decltype(x)>;
@@ -156,18 +160,16 @@ std::string literal(const KeyValue& v) {
           return s;
         } else if constexpr (std::is_same_v<T, long>) {
           return fmt::format("{}", x);
+        } else if constexpr (std::is_same_v<T, std::string>) {
+          return nlohmann::json(x).dump();  // JSON's escapes are TOML basic-string escapes
         } else {
-          toml::table t;
-          set_table_key(t, "v", x, "scene");
-          std::ostringstream os;
-          t.get("v")->visit([&](const auto& node) { os << node; });
-          return os.str();
+          std::vector<std::string> items;
+          for (const auto& e : x) items.push_back(toml_literal(e));
+          return fmt::format("[{}]", fmt::join(items, ", "));
         }
       },
       v);
 }
-
-}  // namespace
 
 std::vector<SceneEdit> parse_assignment(const std::string& assignment) {
   const auto eq = assignment.find('=');
@@ -201,12 +203,27 @@ Scene edited(const Scene& scene, const std::vector<SceneEdit>& edits) {
   Scene s;
   s.path = scene.path, s.text = scene.text, s.overrides = scene.overrides;
   for (const SceneEdit& e : edits) {
-    const std::string text = e.text.empty() ? literal(e.value) : e.text;
+    const std::string text = e.text.empty() ? toml_literal(e.value) : e.text;
     set_table_key(root, e.key, e.value, fmt::format("--set '{}={}'", e.key, text));
     s.overrides.emplace_back(e.key, text);
   }
   read_scene_table(root, s);
   return s;
+}
+
+Scene parse_scene_with(const std::string& text, const std::string& origin, const std::vector<SceneEdit>& edits) {
+  Scene s = parse_scene_text(text, origin, [&](toml::table& root, Scene& scene) {
+    for (const SceneEdit& e : edits) {
+      const std::string t = e.text.empty() ? toml_literal(e.value) : e.text;
+      set_table_key(root, e.key, e.value, fmt::format("--set '{}={}'", e.key, t));
+      scene.overrides.emplace_back(e.key, t);
+    }
+  });
+  return s;
+}
+
+Scene load_scene_with(const std::string& path, const std::vector<SceneEdit>& edits) {
+  return parse_scene_with(read_scene_file(path), path, edits);
 }
 
 Scene edited(const Scene& scene, const std::string& key, KeyValue value) {

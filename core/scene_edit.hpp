@@ -21,6 +21,15 @@ struct SceneEdit {
 Scene edited(const Scene& scene, const std::vector<SceneEdit>& edits);
 Scene edited(const Scene& scene, const std::string& key, KeyValue value);
 
+// A scene file (or text) read with typed edits applied before validation, as --set applies its
+// assignments: the file need not be valid without them.
+Scene load_scene_with(const std::string& path, const std::vector<SceneEdit>& edits);
+Scene parse_scene_with(const std::string& text, const std::string& origin, const std::vector<SceneEdit>& edits);
+
+// VALUE as TOML (numbers in the shortest form that reads back to the same value): the text an edit
+// leaves among the overrides.
+std::string toml_literal(const KeyValue& value);
+
 // KEY=VALUE with VALUE in TOML syntax, or a bare string: the edits it makes (an inline table sets each
 // of its keys). Throws InputError for a malformed assignment.
 std::vector<SceneEdit> parse_assignment(const std::string& assignment);

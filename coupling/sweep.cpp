@@ -22,24 +22,16 @@ namespace fs = std::filesystem;
 
 std::string SweepPoint::label() const {
   std::string s;
-  for (const auto& [k, v] : overrides) s += (s.empty() ? "" : " ") + k + "=" + v;
+  for (const SceneEdit& e : edits) s += (s.empty() ? "" : " ") + e.key + "=" + toml_literal(e.value);
   return s;
-}
-std::vector<std::string> SweepPoint::sets() const {
-  std::vector<std::string> out;
-  for (const auto& [k, v] : overrides) out.push_back(k + "=" + v);
-  return out;
 }
 
 namespace {
-std::string toml_value(const toml::node& n, const std::string& key) {
-  if (auto s = n.value_exact<std::string>()) return "\"" + *s + "\"";
-  if (auto d = n.value_exact<double>()) {
-    std::string v = fmt::format("{}", *d);  // shortest representation that reads back exactly
-    return v.find_first_of(".en") == std::string::npos ? v + ".0" : v;
-  }
-  if (auto i = n.value_exact<int64_t>()) return fmt::format("{}", *i);
-  if (auto b = n.value_exact<bool>()) return *b ? "true" : "false";
+SceneEdit edit_of(const std::string& key, const toml::node& n) {
+  if (auto s = n.value_exact<std::string>()) return {key, *s, ""};
+  if (auto d = n.value_exact<double>()) return {key, *d, ""};
+  if (auto i = n.value_exact<int64_t>()) return {key, static_cast<long>(*i), ""};
+  if (auto b = n.value_exact<bool>()) return {key, *b, ""};
   throw InputError(fmt::format("sweep: values of '{}' must be numbers, booleans or strings", key));
 }
 }  // namespace
@@ -86,13 +78,13 @@ SweepSpec load_sweep(const std::string& path) {
   if (points_node && !points) throw InputError("sweep: [[points]] must be an array of tables");
   if (grid && points) throw InputError("sweep: give either [grid] or [[points]], not both");
   if (grid) {
-    std::vector<std::vector<std::string>> values;
+    std::vector<std::vector<SceneEdit>> values;
     for (const auto& [k, v] : *grid) {
       const toml::array* a = v.as_array();
       if (!a || a->empty()) throw InputError(fmt::format("sweep: 'grid.\"{}\"' must be a non-empty list", k.str()));
       s.keys.emplace_back(k.str());
       values.emplace_back();
-      for (const auto& x : *a) values.back().push_back(toml_value(x, std::string(k.str())));
+      for (const auto& x : *a) values.back().push_back(edit_of(std::string(k.str()), x));
     }
     size_t total = 1;
     for (const auto& v : values) total *= v.size();
@@ -102,7 +94,7 @@ SweepSpec load_sweep(const std::string& path) {
       pt.index = static_cast<int>(p);
       size_t rest = p;
       for (size_t k = s.keys.size(); k-- > 0;) {  // last key varies fastest
-        pt.overrides.insert(pt.overrides.begin(), {s.keys[k], values[k][rest % values[k].size()]});
+        pt.edits.insert(pt.edits.begin(), values[k][rest % values[k].size()]);
         rest /= values[k].size();
       }
       s.points.push_back(pt);
@@ -114,7 +106,7 @@ SweepSpec load_sweep(const std::string& path) {
       SweepPoint pt;
       pt.index = static_cast<int>(s.points.size());
       for (const auto& [k, v] : *t) {
-        pt.overrides.emplace_back(std::string(k.str()), toml_value(v, std::string(k.str())));
+        pt.edits.push_back(edit_of(std::string(k.str()), v));
         if (std::find(s.keys.begin(), s.keys.end(), std::string(k.str())) == s.keys.end()) s.keys.emplace_back(k.str());
       }
       s.points.push_back(pt);
@@ -128,7 +120,7 @@ void check_points(SweepSpec& spec) {
   for (auto& p : spec.points) {
     std::string echo;
     try {
-      echo = load_scene(spec.scene_path, p.sets()).echo();
+      echo = load_scene_with(spec.scene_path, p.edits).echo();
     } catch (const InputError& e) {
       throw InputError(fmt::format("sweep point {} ({}): {}", p.index, p.label(), e.what()));
     }

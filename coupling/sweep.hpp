@@ -1,5 +1,5 @@
 // Parameter sweeps (docs/design.md §7): a grid (the product of value lists) or an explicit list of points,
-// each a set of --set overrides of one base scene, run as simulation and/or theory. Bookkeeping is one
+// each a set of typed edits of one base scene, run as simulation and/or theory. Bookkeeping is one
 // directory per point whose `done` file is written last (atomically), so a finished point is never
 // recomputed and an interrupted sweep continues where it stopped. Points run on a thread pool here, or
 // on MPI ranks (sweep_ranks.hpp); each point is deterministic, so both give the same bits.
@@ -13,14 +13,15 @@
 #include <utility>
 #include <vector>
 
+#include "core/scene_edit.hpp"
+
 namespace granflux {
 
 struct SweepPoint {
   int index = 0;
   std::string fingerprint;  // of the point's effective scene and what is run (set by check_points)
-  std::vector<std::pair<std::string, std::string>> overrides;  // KEY, VALUE (TOML)
-  std::string label() const;                                   // "system.alpha=0.9 simulation.seed=2"
-  std::vector<std::string> sets() const;                       // KEY=VALUE
+  std::vector<SceneEdit> edits;  // applied to the base scene as --set applies its assignments
+  std::string label() const;     // "system.alpha=0.9 simulation.seed=2"
 };
 
 struct SweepSpec {

@@ -25,7 +25,7 @@ void numbers(const ResultRecord& r, const std::string& prefix, PointSummary& out
 
 PointSummary run_sweep_point(const SweepSpec& spec, const SweepPoint& p, const std::string& dir,
                              const std::atomic<int>* stop) {
-  const Scene scene = load_scene(spec.scene_path, p.sets());
+  const Scene scene = load_scene_with(spec.scene_path, p.edits);
   PointSummary sum;
   if (spec.solve) {
     const SteadySolution sol = solve_to_file(scene, (fs::path(dir) / "solve.h5").string(), {spec.scene_path});
@@ -79,16 +79,12 @@ SweepTable gather_sweep(const SweepSpec& spec) {
     std::vector<double> col;
     bool numeric = true;
     for (const auto& p : spec.points) {
-      const auto it = std::find_if(p.overrides.begin(), p.overrides.end(),
-                                   [&](const auto& o) { return o.first == spec.keys[k]; });
-      try {  // a [[points]] entry may leave a key out: then the column is not numeric
-        size_t used = 0;
-        if (it == p.overrides.end()) throw std::invalid_argument("absent");
-        col.push_back(std::stod(it->second, &used));
-        numeric = numeric && used == it->second.size();
-      } catch (const std::exception&) {
-        numeric = false;
-      }
+      const auto it = std::find_if(p.edits.begin(), p.edits.end(), [&](const SceneEdit& e) { return e.key == spec.keys[k]; });
+      // A [[points]] entry may leave a key out: then the column is not numeric.
+      if (it != p.edits.end() && std::holds_alternative<double>(it->value)) col.push_back(std::get<double>(it->value));
+      else if (it != p.edits.end() && std::holds_alternative<long>(it->value))
+        col.push_back(static_cast<double>(std::get<long>(it->value)));
+      else numeric = false;
     }
     if (numeric && col.size() == spec.points.size()) out.write("/summary/" + spec.keys[k], col, "", "swept value");
   }

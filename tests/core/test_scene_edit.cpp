@@ -97,6 +97,16 @@ TEST(SceneEdit, AssignmentsAreTyped) {
   const auto table = parse_assignment("walls.left={kind=\"thermal\", T=0.5}");
   ASSERT_EQ(table.size(), 2u);
   EXPECT_EQ(edited(base(), table).left.kind, WallKind::Thermal);
+  EXPECT_EQ(toml_literal(std::string("garzo-dufty")), "\"garzo-dufty\"");
+  EXPECT_EQ(toml_literal(std::string("a\"b")), "\"a\\\"b\"");
+  EXPECT_EQ(toml_literal(std::vector<std::string>{"n", "T"}), "[\"n\", \"T\"]");
+  EXPECT_EQ(toml_literal(2.0), "2.0");
+  EXPECT_EQ(toml_literal(0.1), "0.1");
+  EXPECT_EQ(toml_literal(1e-300), "1e-300");
+  EXPECT_EQ(toml_literal(std::vector<long>{1, 2}), "[1, 2]");
+  for (const KeyValue& v : std::vector<KeyValue>{true, 7L, 0.1, 1.0 / 3.0, -2.5e-17, std::string("x\ty\\"),
+                                                 std::vector<std::string>{"n", "q_kin"}, std::vector<long>{0, 5}})
+    EXPECT_EQ(one("k=" + toml_literal(v)).value, v) << toml_literal(v);  // every literal reads back exactly
   EXPECT_THROW(parse_assignment("=3"), InputError);
   EXPECT_THROW(parse_assignment("system..alpha=3"), InputError);
   EXPECT_THROW(parse_assignment("system.alpha=[1.0, 2.0]"), InputError);
