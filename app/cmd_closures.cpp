@@ -1,5 +1,5 @@
 // `granflux closures`: the registered closures with their status labels; with --against RUN...,
-// ranked by their bulk chi^2/dof against measured runs (coupling/closure_ranking.hpp).
+// ranked by their bulk chi^2/dof against measured runs (coupling/compare/closure_ranking.hpp).
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -10,7 +10,7 @@
 #include "continuum/closure_registry.hpp"
 #include "core/choices.hpp"
 #include "core/error.hpp"
-#include "coupling/closure_ranking.hpp"
+#include "coupling/compare/closure_ranking.hpp"
 
 namespace granflux::app {
 

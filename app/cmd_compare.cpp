@@ -3,6 +3,7 @@
 // chi^2 tests with p-values and the kappa resolution, whole and bulk, an HDF5 file and optionally a
 // PNG.
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
 #include "app/plot_script.hpp"

@@ -1,9 +1,9 @@
 // `granflux design SCENE.toml --target T0=...|P=...`: the drive that gives a target
-// (coupling/drive_design.hpp).
+// (coupling/walls/drive_design.hpp).
 #include <fmt/format.h>
 
 #include "app/commands.hpp"
-#include "coupling/drive_design.hpp"
+#include "coupling/walls/drive_design.hpp"
 
 namespace granflux::app {
 

@@ -1,5 +1,5 @@
 // `granflux fit RUN.h5`: kappa and mu from the measured q_x, dT/dx and dn/dx over the whole box,
-// the inner half and the outer half (coupling/transport_fit.hpp says how), with kappa0, mu0 of each
+// the inner half and the outer half (coupling/compare/transport_fit.hpp says how), with kappa0, mu0 of each
 // closure for comparison, and the command that feeds the fit back as `constant`; then what a
 // closure allows to identify: the fit's bias on the closure's own solution, q = -A kappa_cl T' - B
 // mu_cl n', and kappa_eff = -q/T'.
@@ -9,7 +9,7 @@
 
 #include "app/commands.hpp"
 #include "core/output_file.hpp"
-#include "coupling/run_fit.hpp"
+#include "coupling/compare/run_fit.hpp"
 
 namespace granflux::app {
 

@@ -1,5 +1,5 @@
 // `granflux optimise-bc RUN.h5 [--family F|all] [--bulk 0.8]`: the family's wall parameters that best
-// match the run (coupling/bc_optimise.hpp), or every family side by side (coupling/bc_families.hpp).
+// match the run (coupling/walls/bc_optimise.hpp), or every family side by side (coupling/walls/bc_families.hpp).
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -7,8 +7,8 @@
 
 #include "app/commands.hpp"
 #include "core/output_file.hpp"
-#include "coupling/bc_families.hpp"
-#include "coupling/bc_optimise.hpp"
+#include "coupling/walls/bc_families.hpp"
+#include "coupling/walls/bc_optimise.hpp"
 
 namespace granflux::app {
 

@@ -8,6 +8,7 @@
 
 #include "app/commands.hpp"
 #include "app/interrupt.hpp"
+#include "coupling/runs/observables_file.hpp"
 #include "coupling/workflows.hpp"
 
 namespace granflux::app {

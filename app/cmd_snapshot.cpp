@@ -6,7 +6,7 @@
 #include "app/plot_script.hpp"
 #include "core/error.hpp"
 #include "core/output_file.hpp"
-#include "coupling/run_file.hpp"
+#include "coupling/runs/snapshot_file.hpp"
 
 namespace granflux::app {
 

@@ -1,6 +1,6 @@
 // `granflux sweep SWEEP.toml`: every point of a grid or list of scenes, simulated and/or solved, on a
 // thread pool (or MPI ranks when built with GRANFLUX_MPI and started by mpirun), resumable, gathered
-// into one HDF5 file with a group per point and a summary table (coupling/sweep.hpp).
+// into one HDF5 file with a group per point and a summary table (coupling/sweeps/sweep.hpp).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -11,7 +11,7 @@
 #include "core/error.hpp"
 #include "core/output_file.hpp"
 #include "core/scene.hpp"
-#include "coupling/sweep_ranks.hpp"
+#include "coupling/sweeps/sweep_ranks.hpp"
 
 namespace granflux::app {
 

@@ -8,11 +8,12 @@
 #include <functional>
 #include <limits>
 
-#include "coupling/bc_optimise.hpp"
-#include "coupling/compare.hpp"
-#include "coupling/drive_design.hpp"
-#include "coupling/simulation_run.hpp"
-#include "coupling/transport_fit.hpp"
+#include "coupling/walls/bc_optimise.hpp"
+#include "coupling/compare/compare.hpp"
+#include "coupling/walls/drive_design.hpp"
+#include "coupling/runs/simulation_run.hpp"
+#include "coupling/compare/transport_fit.hpp"
+#include "particles/measurement.hpp"
 
 using namespace granflux;
 

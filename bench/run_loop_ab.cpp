@@ -12,8 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "coupling/run_setup.hpp"
-#include "coupling/simulation_run.hpp"
+#include "coupling/runs/run_setup.hpp"
+#include "coupling/runs/simulation_run.hpp"
+#include "coupling/runs/simulation_file.hpp"
+#include "particles/engine.hpp"
 
 using namespace granflux;
 

@@ -1,14 +1,14 @@
 // A null test of the error model on real runs: on a symmetrically driven box T(x) - T(-x), n(x) -
 // n(-x) and q_x(x) + q_x(-x) vanish, so their chi^2 with the jackknife covariance
-// (coupling/chi2_test.hpp) must follow its null distribution. Usage: bench_symmetry_null GROUPS
+// (coupling/compare/chi2_test.hpp) must follow its null distribution. Usage: bench_symmetry_null GROUPS
 // RUN.h5 ... (one line per run).
 #include <fmt/format.h>
 
 #include <cstdlib>
 #include <exception>
 
-#include "coupling/chi2_test.hpp"
-#include "coupling/run_file.hpp"
+#include "coupling/compare/chi2_test.hpp"
+#include "coupling/runs/run_data.hpp"
 
 using namespace granflux;
 

@@ -2,11 +2,12 @@
 // Eq. (1) and the homogeneous estimate (docs/design.md §4), and the conservation check
 // q(x_R) - q(x_L) - integral zeta dx (3-point Gauss on the cubic interpolant, independent of the scheme).
 #pragma once
-#include "continuum/closure.hpp"
-#include "continuum/energy_balance.hpp"
-#include "continuum/solution.hpp"
+#include "continuum/solve_report.hpp"
+#include "core/scene.hpp"
 
 namespace granflux {
+
+class EnergyBalance;
 
 struct Diagnostics {
   double T_center = 0, T_wall_left = 0, T_wall_right = 0;

@@ -389,7 +389,8 @@ std::vector<Vec4> EnergyBalance::from_guess(const Guess& g, const std::vector<do
   // Slopes from this problem's right-hand side make the interpolant 4th-order accurate on its own
   // solutions; where the right-hand side is inadmissible, centred differences stand in.
   std::vector<Vec4> slope(m), states(m);
-  for (size_t i = 0; i < m; ++i) states[i] = scaled(g.phys[i]);
+  std::vector<Vec4> phys(m);
+  for (size_t i = 0; i < m; ++i) phys[i] = Vec4(g.phys[i].data()), states[i] = scaled(phys[i]);
   prefetch(states, false);
   for (size_t i = 0; i < m; ++i) {
     Vec4 f;
@@ -397,7 +398,7 @@ std::vector<Vec4> EnergyBalance::from_guess(const Guess& g, const std::vector<do
       slope[i] = physical(f);
     } else {
       size_t a = i == 0 ? 0 : i - 1, b = i + 1 == m ? i : i + 1;
-      slope[i] = (g.phys[b] - g.phys[a]) / (g.xi[b] - g.xi[a]);
+      slope[i] = (phys[b] - phys[a]) / (g.xi[b] - g.xi[a]);
     }
   }
   std::vector<Vec4> out(xi.size());
@@ -408,7 +409,7 @@ std::vector<Vec4> EnergyBalance::from_guess(const Guess& g, const std::vector<do
     const double t = std::clamp((xi[j] - g.xi[k]) / h, 0.0, 1.0);
     const double h00 = (1 + 2 * t) * (1 - t) * (1 - t), h10 = t * (1 - t) * (1 - t);
     const double h01 = t * t * (3 - 2 * t), h11 = t * t * (t - 1);
-    Vec4 p = h00 * g.phys[k] + h10 * h * slope[k] + h01 * g.phys[k + 1] + h11 * h * slope[k + 1];
+    Vec4 p = h00 * phys[k] + h10 * h * slope[k] + h01 * phys[k + 1] + h11 * h * slope[k + 1];
     out[j] = scaled(p);
   }
   return out;
@@ -418,7 +419,10 @@ Guess EnergyBalance::to_guess(const std::vector<double>& xi, const std::vector<V
   Guess g;
   g.xi = xi;
   g.alpha = closure_.alpha();
-  for (const auto& v : y) g.phys.push_back(physical(v));
+  for (const auto& v : y) {
+    const Vec4 p = physical(v);
+    g.phys.push_back({p(0), p(1), p(2), p(3)});
+  }
   return g;
 }
 

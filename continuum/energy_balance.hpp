@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "continuum/closure.hpp"
+#include "continuum/solve_report.hpp"
 #include "core/scene.hpp"
 
 namespace granflux {
@@ -22,18 +23,6 @@ using Mat24 = Eigen::Matrix<double, 2, 4>;
 
 enum class PointStatus { Ok, KappaEffNonPositive, DensityDiverges, NonFinite };
 
-struct LocalFields {
-  double x, T, n, phi, q, P, kappa, kappa_kinetic, kappa_collisional, mu, zeta, kappa_eff;
-};
-
-// A solution sampled on xi in physical units (ln T, q, m/lambda, P): the currency of warm starts
-// between problems whose scalings differ (continuation, method cross-checks).
-struct Guess {
-  std::vector<double> xi;
-  std::vector<Vec4> phys;
-  double alpha = std::nan("");  // the restitution it was solved at (continuation starts there)
-  bool empty() const { return xi.empty(); }
-};
 
 class ArrayClosure;
 

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "continuum/closure.hpp"
 #include "continuum/pair_correlation.hpp"
 #include "core/error.hpp"
 #include "core/file_header.hpp"

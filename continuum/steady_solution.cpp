@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "continuum/closure_registry.hpp"
+#include "continuum/energy_balance.hpp"
 #include "core/error.hpp"
 
 namespace granflux {

@@ -14,6 +14,9 @@
 
 namespace granflux {
 
+class Closure;
+class EnergyBalance;
+
 // Integrals over [a, b] of n, n T, q and zeta (dx), and the length b - a.
 struct FieldIntegrals {
   double n = 0, nT = 0, q = 0, zeta = 0, length = 0;

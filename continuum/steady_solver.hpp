@@ -4,8 +4,8 @@
 #pragma once
 #include <memory>
 
-#include "continuum/closure.hpp"
-#include "continuum/solution.hpp"
+#include "continuum/solve_report.hpp"
+#include "core/scene.hpp"
 
 namespace granflux {
 

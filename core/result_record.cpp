@@ -1,10 +1,12 @@
 // ResultRecord (see result_record.hpp).
 #include "core/result_record.hpp"
+#include "core/h5file.hpp"
 
 #include <fmt/format.h>
 
 #include <cmath>
 #include <limits>
+#include <nlohmann/json.hpp>
 
 namespace granflux {
 

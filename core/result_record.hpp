@@ -1,15 +1,16 @@
 // The results a command reports, each listed once with its name, value, units and description, and
 // emitted from that one list as JSON (--json), HDF5 attributes and the text summary.
 #pragma once
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include <string>
 #include <variant>
 #include <vector>
 
-#include "core/h5file.hpp"
 
 namespace granflux {
+
+class H5File;
 
 using ResultValue = std::variant<bool, long, double, std::string, std::vector<double>>;
 

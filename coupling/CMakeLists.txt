@@ -1,12 +1,20 @@
-file(GLOB GRANFLUX_RUN_OBSERVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/observers/*.cpp)
-add_library(granflux_coupling run_setup.cpp run_observer.cpp ${GRANFLUX_RUN_OBSERVER_SOURCES} run_file.cpp observables_file.cpp simulation_run.cpp simulation_result.cpp
-                              theory_stripes.cpp compare.cpp transport_fit.cpp bc_optimise.cpp bc_families.cpp drive_design.cpp
-                              closure_ranking.cpp comparison_record.cpp snapshot_file.cpp sweep.cpp sweep_point.cpp
-                              sweep_ranks.cpp measured_boundary.cpp local_flux.cpp local_eos.cpp stripe_samples.cpp chi2_test.cpp
-                              workflows.cpp run_fit.cpp)
+# coupling/ in four rooms: runs/ (a simulation, its observers and its file), compare/ (theory against
+# runs: comparisons, verdicts, fits), walls/ (wall families and their optimisation), sweeps/; and the
+# workflows the front ends share.
+file(GLOB GRANFLUX_RUN_OBSERVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/runs/observers/*.cpp)
+add_library(granflux_coupling
+            runs/run_setup.cpp runs/run_observer.cpp ${GRANFLUX_RUN_OBSERVER_SOURCES} runs/simulation_file.cpp
+            runs/checkpoint.cpp runs/observables_file.cpp runs/run_data.cpp runs/simulation_run.cpp
+            runs/simulation_result.cpp runs/snapshot_file.cpp runs/stripe_samples.cpp
+            compare/theory_stripes.cpp compare/compare.cpp compare/comparison_record.cpp compare/chi2_test.cpp
+            compare/closure_ranking.cpp compare/measured_boundary.cpp compare/local_flux.cpp compare/local_eos.cpp
+            compare/transport_fit.cpp compare/run_fit.cpp
+            walls/bc_optimise.cpp walls/bc_families.cpp walls/drive_design.cpp
+            sweeps/sweep.cpp sweeps/sweep_point.cpp sweeps/sweep_ranks.cpp
+            workflows.cpp)
 find_package(GSL REQUIRED)
 target_link_libraries(granflux_coupling PUBLIC granflux_continuum granflux_particles GSL::gsl PRIVATE tomlplusplus::tomlplusplus)
-if(GRANFLUX_MPI)  # sweeps over MPI ranks (sweep_ranks.cpp); a plain run never initialises MPI
+if(GRANFLUX_MPI)  # sweeps over MPI ranks (sweeps/sweep_ranks.cpp); a plain run never initialises MPI
   find_package(MPI REQUIRED COMPONENTS C)
   target_link_libraries(granflux_coupling PRIVATE MPI::MPI_C)
   target_compile_definitions(granflux_coupling PRIVATE GRANFLUX_MPI)

@@ -9,10 +9,10 @@
 
 #include "continuum/steady_solution.hpp"
 #include "core/scene_edit.hpp"
-#include "coupling/compare.hpp"
-#include "coupling/local_eos.hpp"
-#include "coupling/local_flux.hpp"
-#include "coupling/simulation_run.hpp"
+#include "coupling/compare/compare.hpp"
+#include "coupling/compare/local_eos.hpp"
+#include "coupling/compare/local_flux.hpp"
+#include "coupling/runs/simulation_run.hpp"
 
 namespace granflux {
 

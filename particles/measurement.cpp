@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "particles/engine.hpp"
 
 namespace granflux {
 

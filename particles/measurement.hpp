@@ -9,11 +9,13 @@
 
 #include "core/block_average.hpp"
 #include "particles/collisional_transfer.hpp"
-#include "particles/engine.hpp"
 #include "particles/flight_moments.hpp"
+#include "particles/observer.hpp"
 #include "particles/velocity_histogram.hpp"
 
 namespace granflux {
+
+class Engine;
 
 struct MeasurementConfig {
   long N = 0;

@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "core/units.hpp"
+#include "particles/measurement.hpp"
 
 namespace granflux {
 

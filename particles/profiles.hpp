@@ -7,9 +7,12 @@
 #include <string>
 #include <vector>
 
-#include "particles/measurement.hpp"
+#include "core/block_average.hpp"
+#include "particles/stripe_grid.hpp"
 
 namespace granflux {
+
+class Measurement;
 
 struct MeasuredValue {
   std::string name, units, description;

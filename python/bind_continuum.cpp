@@ -1,6 +1,7 @@
 // The continuum side in Python: solve -> Solution (SteadySolution), the closure registry, the built-in
 // closures evaluated on arrays, and closures written in Python (ArrayClosure over Python callables).
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "continuum/array_closure.hpp"
 #include "continuum/closure_registry.hpp"

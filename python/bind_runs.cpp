@@ -7,10 +7,13 @@
 #include <csignal>
 #include <mutex>
 #include <thread>
+#include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
 #include "core/file_header.hpp"
-#include "coupling/run_fit.hpp"
+#include "coupling/compare/run_fit.hpp"
+#include "coupling/runs/run_paths.hpp"
+#include "coupling/runs/simulation_file.hpp"
 #include "coupling/workflows.hpp"
 #include "python/bindings.hpp"
 

@@ -5,7 +5,7 @@
 
 #include "continuum/steady_solution.hpp"
 #include "core/error.hpp"
-#include "coupling/simulation_run.hpp"
+#include "coupling/runs/simulation_run.hpp"
 
 int main(int argc, char** argv) {
   using namespace granflux;

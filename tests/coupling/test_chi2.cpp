@@ -7,7 +7,7 @@
 #include <cmath>
 #include <random>
 
-#include "coupling/chi2_test.hpp"
+#include "coupling/compare/chi2_test.hpp"
 
 using namespace granflux;
 

@@ -16,8 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "coupling/measured_boundary.hpp"
-#include "coupling/simulation_run.hpp"
+#include "coupling/compare/measured_boundary.hpp"
+#include "coupling/runs/simulation_run.hpp"
+#include "particles/engine.hpp"
 
 using namespace granflux;
 

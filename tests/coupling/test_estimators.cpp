@@ -9,15 +9,17 @@
 #include <vector>
 
 #include "core/h5file.hpp"
-#include "coupling/measured_boundary.hpp"
-#include "coupling/run_file.hpp"
-#include "coupling/run_setup.hpp"
-#include "coupling/stripe_samples.hpp"
+#include "coupling/compare/measured_boundary.hpp"
+#include "coupling/runs/run_data.hpp"
+#include "coupling/runs/run_setup.hpp"
+#include "coupling/runs/stripe_samples.hpp"
 #include "particles/measurement.hpp"
 #include "particles/profiles.hpp"
-#include "coupling/simulation_run.hpp"
-#include "coupling/transport_fit.hpp"
+#include "coupling/runs/simulation_run.hpp"
+#include "coupling/compare/transport_fit.hpp"
 #include "tests/coupling/synthetic_runs.hpp"
+#include "coupling/runs/run_paths.hpp"
+#include "coupling/runs/simulation_file.hpp"
 
 using namespace granflux;
 

@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <limits>
 
-#include "coupling/simulation_run.hpp"
-#include "coupling/transport_fit.hpp"
+#include "coupling/runs/simulation_run.hpp"
+#include "coupling/compare/transport_fit.hpp"
 
 using namespace granflux;
 

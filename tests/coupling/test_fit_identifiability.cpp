@@ -10,8 +10,8 @@
 #include <random>
 
 #include "continuum/closure_registry.hpp"
-#include "coupling/theory_stripes.hpp"
-#include "coupling/transport_fit.hpp"
+#include "coupling/compare/theory_stripes.hpp"
+#include "coupling/compare/transport_fit.hpp"
 #include "tests/coupling/synthetic_runs.hpp"
 
 using namespace granflux;

@@ -16,7 +16,7 @@
 #include "continuum/closure_registry.hpp"
 #include "core/error.hpp"
 #include "core/units.hpp"
-#include "coupling/local_eos.hpp"
+#include "coupling/compare/local_eos.hpp"
 #include "tests/coupling/synthetic_runs.hpp"
 
 using namespace granflux;

@@ -9,8 +9,8 @@
 #include <cstdio>
 
 #include "core/scene_edit.hpp"
-#include "coupling/compare.hpp"
-#include "coupling/simulation_run.hpp"
+#include "coupling/compare/compare.hpp"
+#include "coupling/runs/simulation_run.hpp"
 
 using namespace granflux;
 

@@ -7,7 +7,8 @@
 #include <filesystem>
 #include <vector>
 
-#include "coupling/simulation_run.hpp"
+#include "coupling/runs/simulation_run.hpp"
+#include "particles/engine.hpp"
 
 using namespace granflux;
 

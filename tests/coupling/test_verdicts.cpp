@@ -11,8 +11,8 @@
 #include <random>
 
 #include "core/scene_edit.hpp"
-#include "coupling/chi2_test.hpp"
-#include "coupling/compare.hpp"
+#include "coupling/compare/chi2_test.hpp"
+#include "coupling/compare/compare.hpp"
 #include "tests/coupling/synthetic_runs.hpp"
 
 using namespace granflux;

@@ -16,9 +16,9 @@
 
 #include "core/error.hpp"
 #include "core/file_header.hpp"
-#include "coupling/run_file.hpp"
-#include "coupling/simulation_run.hpp"
-#include "coupling/stripe_samples.hpp"
+#include "coupling/runs/run_data.hpp"
+#include "coupling/runs/simulation_run.hpp"
+#include "coupling/runs/stripe_samples.hpp"
 
 using namespace granflux;
 

@@ -9,7 +9,7 @@
 
 #include "core/error.hpp"
 #include "core/scene.hpp"
-#include "coupling/run_setup.hpp"
+#include "coupling/runs/run_setup.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string input(reinterpret_cast<const char*>(data), size);

@@ -1,0 +1,122 @@
+// One simulation of a scene as a library object: it owns the engine, the observers the scene's
+// [measure] table asks for, the warm-up and measurement control, the run observers (the time series,
+// run_observer.hpp) and the checkpoints.
+// It runs in sample intervals; a stop request is taken at a sample boundary, so that a resumed run
+// follows the same intervals as an uninterrupted one and continues bit for bit.
+#pragma once
+#include <atomic>
+#include <ctime>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/block_average.hpp"
+#include "core/result_record.hpp"
+#include "coupling/runs/checkpoint.hpp"
+#include "coupling/runs/run_data.hpp"
+#include "particles/profiles.hpp"
+#include "coupling/runs/run_observer.hpp"
+
+namespace granflux {
+
+class Engine;
+class Measurement;
+
+struct RunProgress {
+  long collisions = 0, collision_budget = 0;
+  double time = 0, time_end = 0;       // time_end: infinity without a time limit
+  double collisions_per_second = 0;   // wall clock, since this process started the run
+  double fraction() const { return collision_budget > 0 ? static_cast<double>(collisions) / collision_budget : 0; }
+};
+
+// Why a run ended; its text (`simulate --json` "stopped") adds " within a sample interval" to a
+// signal that the interval did not answer in time, and the cause to a failure.
+enum class StopReason { Running, Finished, TargetReached, Interrupted, Terminated, Signal, Failed };
+template <>
+struct ChoiceNames<StopReason> {
+  static constexpr std::array<std::pair<StopReason, const char*>, 7> table{
+      {{StopReason::Running, "running"},
+       {StopReason::Finished, "finished"},
+       {StopReason::TargetReached, "target accuracy reached"},
+       {StopReason::Interrupted, "interrupted (SIGINT)"},
+       {StopReason::Terminated, "terminated (SIGTERM)"},
+       {StopReason::Signal, "stopped"},
+       {StopReason::Failed, "failed"}}};
+};
+
+struct SimulationResult {
+  StopReason stop = StopReason::Finished;
+  std::string stopped;   // its text
+  std::string failure;   // the cause when the dynamics could not go on (exit 1), else empty
+  bool resumable = true;  // the file's /checkpoint continues the run bit for bit
+  ResultRecord summary;  // the numbers of `simulate --json`
+  std::optional<MeasuredProfiles> profiles;  // when a measurement with at least one block was made
+  WarmupInfo warmup;
+  std::vector<std::string> warnings;  // one line each
+};
+
+class SimulationRun {
+ public:
+  // check: overlap and bookkeeping checks after every event (also simulation.check).
+  explicit SimulationRun(const Scene& scene, bool check = false);
+  ~SimulationRun();
+  SimulationRun(const SimulationRun&) = delete;
+  SimulationRun& operator=(const SimulationRun&) = delete;
+
+  // Continues the run saved in `path` (its /checkpoint). Throws InputError when it does not fit.
+  void resume(const std::string& path);
+  // Writes a checkpoint file there every simulation.checkpoint_every samples; removed by write().
+  void set_checkpoint_path(std::string path) { checkpoint_path_ = std::move(path); }
+  // Measures after `warmup` mean free times in sample intervals of `sample` mean free times and ends
+  // after `blocks` blocks and at least `min_collisions` collisions (tests, benchmarks).
+  void plan_in_mean_free_times(double warmup, double sample, int blocks, long min_collisions = 0);
+
+  // One sample interval; false once the run has ended (budget, time limit, target accuracy).
+  bool step();
+  // Steps until the end or until *stop is non-zero (a signal number: SIGINT, SIGTERM), checked at every
+  // sample boundary; progress is called after every sample. A stop request that the current sample
+  // interval does not answer within kStopGrace seconds ends the run inside the interval (then the
+  // result has no /checkpoint, and the periodic checkpoint file is kept for a resume).
+  static constexpr double kStopGrace = 3.0;
+  void run(const std::atomic<int>* stop = nullptr, const std::function<void(const RunProgress&)>& progress = {});
+  bool ended() const;
+  RunProgress progress() const;
+
+  // Analyses the measurement and collects the summary.
+  SimulationResult result();
+  // The run file: header, /simulation, /observables (if measured) and the final /checkpoint.
+  void write(const std::string& path, const SimulationResult& r) const;
+
+  const Scene& scene() const { return scene_; }
+  const Engine& engine() const { return *engine_; }
+  const Measurement* measurement() const;
+  const std::vector<std::unique_ptr<RunObserver>>& observers() const { return observers_; }
+
+ private:
+  struct Control;  // the measurement side (run_control.hpp)
+  bool step_measurement();
+  Checkpoint checkpoint() const;
+  void write_checkpoint_group(H5File& f) const;  // engine, measurement and every observer
+  double sample_interval() const;
+
+  Scene scene_;
+  std::unique_ptr<Engine> engine_;
+  std::unique_ptr<Control> mc_;  // null without [measure]
+  std::vector<std::unique_ptr<RunObserver>> observers_;
+  std::string checkpoint_path_, failure_;
+  StopReason stop_reason_ = StopReason::Running;
+  const std::atomic<int>* stop_ = nullptr;
+  bool mid_interval_ = false;
+  long chunk_ = 0, coll0_ = 0, min_collisions_ = 0;
+  int block_limit_ = 0;
+  bool started_ = false;
+  std::clock_t c0_ = 0;
+  double wall0_ = 0;
+};
+
+// A run made in memory and read like a run file (tests, benchmarks): see plan_in_mean_free_times.
+RunData measure_in_memory(const Scene& s, double warmup, double sample, int blocks, long min_collisions = 0);
+
+}  // namespace granflux
