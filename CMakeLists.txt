@@ -62,8 +62,8 @@ if(GRANFLUX_PYTHON)
 endif()
 
 # Plotting scripts, found by the program in ../share/granflux beside its bin/ (also in the build tree).
-set(GRANFLUX_PLOT_SCRIPTS examples/plot_compare.py examples/plot_fig2.py scripts/plot_profile.py
-                          scripts/plot_snapshot.py)
+set(GRANFLUX_PLOT_SCRIPTS scripts/plots/plot_compare.py scripts/plots/plot_fig2.py scripts/plots/plot_profile.py
+                          scripts/plots/plot_snapshot.py)
 foreach(script ${GRANFLUX_PLOT_SCRIPTS})
   get_filename_component(name ${script} NAME)
   configure_file(${script} ${CMAKE_BINARY_DIR}/share/granflux/${name} COPYONLY)

@@ -1,5 +1,5 @@
 // `granflux snapshot RUN.h5 [--index K|--time T] --png OUT.png | --movie OUT.gif|OUT.mp4`: the disks of a
-// run's H5MD snapshots drawn to scale (scripts/plot_snapshot.py, installed in share/granflux).
+// run's H5MD snapshots drawn to scale (scripts/plots/plot_snapshot.py, installed in share/granflux).
 #include <fmt/format.h>
 
 #include "app/commands.hpp"

@@ -35,5 +35,5 @@ for dx in 0.5 1 2 4; do
   "$G" simulate "$root/examples/fig2.toml" -o "$out/dx_$dx.h5" --set simulation.collisions=8000000 --set measure.stripe_width=$dx >/dev/null 2>&1
   /usr/bin/python3 -c "import h5py; g=h5py.File('$out/dx_$dx.h5')['/observables/global/q_outer']; print($dx, g['value'][0], g['error'][0])" >>"$out/stripes.txt"
 done
-/usr/bin/python3 "$root/bench/plot_accuracy_cost.py" "$out" "$root/docs/accuracy_cost.png"
+/usr/bin/python3 "$root/scripts/plots/plot_accuracy_cost.py" "$out" "$root/docs/accuracy_cost.png"
 cat "$out/simulation.txt" "$out/stripes.txt"

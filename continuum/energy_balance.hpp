@@ -49,9 +49,7 @@ class EnergyBalance {
 
   double x_of(double xi) const { return x_left_ + xi * length_; }
   double length() const { return length_; }
-  double T_ref() const { return T_ref_; }
   double P_ref() const { return P_ref_; }
-  double q_ref() const { return q_ref_; }
   double lambda() const { return lambda_; }
   const Closure& closure() const { return closure_; }
   std::string describe(PointStatus st, double xi, const Vec4& y) const;

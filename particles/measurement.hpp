@@ -67,7 +67,6 @@ class Measurement final : public Observer {
   const StripeGrid& grid() const { return grid_; }
   const BlockSeries& blocks() const { return blocks_; }
   void replace_blocks(BlockSeries b) { blocks_ = std::move(b); }
-  double start_time() const { return t_start_; }
   double histogram_vmax() const { return histogram_ ? histogram_->v_max() : 0.0; }
   // Offsets of each part in a block's sums (npos when the part is absent).
   static constexpr size_t npos = static_cast<size_t>(-1);

@@ -11,7 +11,7 @@ scene="$root/examples/fig2.toml"
 "$G" compare "$out/fig2_run.h5" --closure jenkins-richman --closure garzo-dufty -o "$out/fig2_compare.h5" \
   --png "$out/fig2_compare.png"
 "$G" fit "$out/fig2_run.h5" -o "$out/fig2_fit.h5"
-/usr/bin/python3 "$root/examples/plot_fig2.py" "$out/fig2_run.h5" "$out/fig2.png" >/dev/null
-/usr/bin/python3 "$root/scripts/plot_profile.py" "$out/fig2_theory.h5" "$out/fig2_theory.png" >/dev/null
+/usr/bin/python3 "$root/scripts/plots/plot_fig2.py" "$out/fig2_run.h5" "$out/fig2.png" >/dev/null
+/usr/bin/python3 "$root/scripts/plots/plot_profile.py" "$out/fig2_theory.h5" "$out/fig2_theory.png" >/dev/null
 echo "fig2 ($mode): PNG $out/fig2.png (measured Fig. 2), $out/fig2_compare.png (theory vs measurement),"
 echo "              $out/fig2_theory.png; HDF5 $out/fig2_run.h5, $out/fig2_theory.h5, $out/fig2_compare.h5, $out/fig2_fit.h5"

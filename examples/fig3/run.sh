@@ -16,5 +16,5 @@ run = ["simulate", "solve"]
 "simulation.collisions" = [$coll]
 SWEEP
 "$G" sweep "$out/fig3_$mode.toml" >/dev/null
-/usr/bin/python3 "$here/plot.py" "$out/fig3_$mode.h5" "$out/fig3_$mode.png"
+/usr/bin/python3 "$root/scripts/plots/plot_fig3.py" "$out/fig3_$mode.h5" "$out/fig3_$mode.png"
 echo "fig3 ($mode): PNG $out/fig3_$mode.png, HDF5 $out/fig3_$mode.h5"

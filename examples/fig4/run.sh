@@ -17,5 +17,5 @@ cp "$root/examples/fig2.toml" "$out/fig4_base.toml"
 } >"$out/fig4_$mode.toml"
 "$G" sweep "$out/fig4_$mode.toml" >/dev/null
 fit_points "$out/fig4_$mode.d"
-/usr/bin/python3 "$here/plot.py" "$out/fig4_$mode.h5" "$out/fig4_$mode.png" "$out/fig4_$mode.d/point_00000"
+/usr/bin/python3 "$root/scripts/plots/plot_fig4.py" "$out/fig4_$mode.h5" "$out/fig4_$mode.png" "$out/fig4_$mode.d/point_00000"
 echo "fig4 ($mode): PNG $out/fig4_$mode.png, HDF5 $out/fig4_$mode.h5"

@@ -18,5 +18,5 @@ run = ["simulate"]
 SWEEP
 "$G" sweep "$out/fig5_$mode.toml" >/dev/null
 fit_points "$out/fig5_$mode.d"
-/usr/bin/python3 "$here/plot.py" "$out/fig5_$mode.d" "$out/fig5_$mode.png"
+/usr/bin/python3 "$root/scripts/plots/plot_fig5.py" "$out/fig5_$mode.d" "$out/fig5_$mode.png"
 echo "fig5 ($mode): PNG $out/fig5_$mode.png, fits in $out/fig5_$mode.d/point_*/fit.{json,h5}"
