@@ -73,20 +73,25 @@ int print_ranking(const std::vector<std::string>& runs, double wall_layer,
       "collisional pressure "
       "over the closure's)\n");
   if (boundary == BoundaryFamily::Measured)
-    fmt::print("(T, n, q_x between the inner points of the measured family, averaged over {} run(s); best first)\n",
-               runs.size());
+    fmt::print(
+        "(T, n, q_x between the inner points of the measured family, averaged over {} run(s); best "
+        "first)\n",
+        runs.size());
   else
-    fmt::print("(T, n, q_x in the bulk, wall layer {} diameters, averaged over {} run(s); best first)\n", wall_layer,
-               runs.size());
-  fmt::print("(error: {})\n", runs.size() >= 2 ? "standard error of the mean over the runs"
-                                                : "spread of a noncentral chi^2 for one run; give several runs");
+    fmt::print(
+        "(T, n, q_x in the bulk, wall layer {} diameters, averaged over {} run(s); best first)\n",
+        wall_layer, runs.size());
+  fmt::print("(error: {})\n", runs.size() >= 2
+                                  ? "standard error of the mean over the runs"
+                                  : "spread of a noncentral chi^2 for one run; give several runs");
   return 0;
 }
 
 }  // namespace
 
 std::function<int()> add_closures(CLI::App& app) {
-  auto* cmd = app.add_subcommand("closures", "List the registered constitutive closures and their status labels");
+  auto* cmd = app.add_subcommand(
+      "closures", "List the registered constitutive closures and their status labels");
   auto json = std::make_shared<bool>(false);
   auto against = std::make_shared<std::vector<std::string>>();
   auto layer = std::make_shared<double>(2.0);
@@ -94,11 +99,14 @@ std::function<int()> add_closures(CLI::App& app) {
   auto groups = std::make_shared<int>(0);
   auto eos = std::make_shared<std::string>();
   cmd->add_flag("--json", *json, "Print the list as JSON on stdout");
-  cmd->add_option("--against", *against, "Rank the closures by their bulk chi^2/dof against these runs");
-  cmd->add_option("--wall-layer", *layer, "With --against: diameters next to each wall left out (default 2)")
+  cmd->add_option("--against", *against,
+                  "Rank the closures by their bulk chi^2/dof against these runs");
+  cmd->add_option("--wall-layer", *layer,
+                  "With --against: diameters next to each wall left out (default 2)")
       ->check(CLI::Range(0.0, 1e9));
   cmd->add_option("--boundary", *boundary,
-                  "With --against: the theory's boundary family (default: each run's own; measured: the inner test)")
+                  "With --against: the theory's boundary family (default: each run's own; "
+                  "measured: the inner test)")
       ->check(CLI::IsMember(choice_names<BoundaryFamily>()));
   cmd->add_option("--groups", *groups,
                   "With --against: block groups of the jackknife covariance (default: automatic)");

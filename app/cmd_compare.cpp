@@ -3,6 +3,7 @@
 // chi^2 tests with p-values and the kappa resolution, whole and bulk, an HDF5 file and optionally a
 // PNG.
 #include <fmt/format.h>
+
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
@@ -27,7 +28,8 @@ void print_local(const LocalFluxTest& t) {
   fmt::print("  local test: q_x = -kappa(n, T) dT/dx - mu(n, T) dn/dx at the measured fields\n");
   fmt::print("  {:<6} {:>5} {:>14} {:>24}\n", "region", "pts", "chi2/dof", "predicted / measured");
   for (const auto& r : t.regions)
-    fmt::print("  {:<6} {:>5} {:>14.3g} {:>16.4f} ± {:.4f}\n", r.region, r.points, r.chi2_dof, r.ratio, r.ratio_err);
+    fmt::print("  {:<6} {:>5} {:>14.3g} {:>16.4f} ± {:.4f}\n", r.region, r.points, r.chi2_dof,
+               r.ratio, r.ratio_err);
 }
 
 void print_eos(const LocalEosTest& t) {
@@ -42,16 +44,21 @@ void print_eos(const LocalEosTest& t) {
 
 void print_comparison(const Comparison& c) {
   fmt::print("closure {} [{}]\n", c.closure, c.closure_status);
-  fmt::print("  T0  measured {:.6g} ± {:.2g}   theory {:.6g}\n", c.T0_measured, c.T0_measured_err, c.T0_theory);
+  fmt::print("  T0  measured {:.6g} ± {:.2g}   theory {:.6g}\n", c.T0_measured, c.T0_measured_err,
+             c.T0_theory);
   if (c.measured_family) {
     const MeasuredBoundary& m = c.imposed;
-    fmt::print("  family measured: theory on [{:.4g}, {:.4g}] with T = {:.6g} ± {:.2g} and {:.6g} ± {:.2g} at the ends, "
-               "{:.6g} ± {:.2g} disks between\n",
-               m.x_left, m.x_right, m.T_left, m.T_left_err, m.T_right, m.T_right_err, m.disks, m.disks_err);
-    fmt::print("  P   measured {:.6g} ± {:.2g}   predicted {:.6g} ± {:.2g}\n", c.P_measured, c.P_measured_err,
-               c.P_theory, c.P_theory_err);
+    fmt::print(
+        "  family measured: theory on [{:.4g}, {:.4g}] with T = {:.6g} ± {:.2g} and {:.6g} ± "
+        "{:.2g} at the ends, "
+        "{:.6g} ± {:.2g} disks between\n",
+        m.x_left, m.x_right, m.T_left, m.T_left_err, m.T_right, m.T_right_err, m.disks,
+        m.disks_err);
+    fmt::print("  P   measured {:.6g} ± {:.2g}   predicted {:.6g} ± {:.2g}\n", c.P_measured,
+               c.P_measured_err, c.P_theory, c.P_theory_err);
   } else {
-    fmt::print("  P   measured {:.6g} ± {:.2g}   theory {:.6g}\n", c.P_measured, c.P_measured_err, c.P_theory);
+    fmt::print("  P   measured {:.6g} ± {:.2g}   theory {:.6g}\n", c.P_measured, c.P_measured_err,
+               c.P_theory);
   }
   fmt::print("  {:<6} {:>12} {:>9} {:>12} {:>9} {:>5} {:>14}{}\n", "field", "chi2/dof all", "p all",
              "chi2/dof bulk", "p bulk", "dof", "worst |z| bulk",
@@ -73,7 +80,8 @@ void print_comparison(const Comparison& c) {
 }
 
 int run_compare(const CompareArgs& a) {
-  if (a.wall_layer < 0) throw InputError(fmt::format("--wall-layer {}: must be >= 0", a.wall_layer));
+  if (a.wall_layer < 0)
+    throw InputError(fmt::format("--wall-layer {}: must be >= 0", a.wall_layer));
   const RunData run = load_run(a.run, a.sets);
   const Observed obs = observed_with_samples(run, a.groups);
   if (obs.T.empty() || obs.n.empty())
@@ -81,8 +89,10 @@ int run_compare(const CompareArgs& a) {
   const std::string out = a.output.empty() ? default_output(a.run, "_compare.h5") : a.output;
   const OutputGuard guard(out, {a.run});
   std::unique_ptr<OutputGuard> png_guard;
-  if (!a.png.empty()) png_guard = std::make_unique<OutputGuard>(a.png, std::vector<std::string>{a.run, out}, "--png");
-  const std::vector<ClosureComparison> done = compare_closures(run, obs, a.closures, {}, {a.wall_layer, a.local});
+  if (!a.png.empty())
+    png_guard = std::make_unique<OutputGuard>(a.png, std::vector<std::string>{a.run, out}, "--png");
+  const std::vector<ClosureComparison> done =
+      compare_closures(run, obs, a.closures, {}, {a.wall_layer, a.local});
   std::vector<Comparison> all;
   nlohmann::json j = nlohmann::json::array();
   for (const ClosureComparison& c : done) {
@@ -108,11 +118,16 @@ int run_compare(const CompareArgs& a) {
 
 std::function<int()> add_compare(CLI::App& app) {
   auto args = std::make_shared<CompareArgs>();
-  auto* cmd = app.add_subcommand("compare", "Compare a measured run with continuum theory for its own scene");
-  cmd->add_option("RUN", args->run, "Result file of `granflux simulate` with measured profiles")->required();
-  cmd->add_option("--closure", args->closures, "Closure(s) to compare (default: the scene's); repeatable");
-  cmd->add_option("--set", args->sets, "Override closure.*, solver.* or boundary.* (KEY=VALUE, repeatable)");
-  cmd->add_option("--wall-layer", args->wall_layer, "Diameters next to each wall left out of the bulk (default 2)")
+  auto* cmd = app.add_subcommand("compare",
+                                 "Compare a measured run with continuum theory for its own scene");
+  cmd->add_option("RUN", args->run, "Result file of `granflux simulate` with measured profiles")
+      ->required();
+  cmd->add_option("--closure", args->closures,
+                  "Closure(s) to compare (default: the scene's); repeatable");
+  cmd->add_option("--set", args->sets,
+                  "Override closure.*, solver.* or boundary.* (KEY=VALUE, repeatable)");
+  cmd->add_option("--wall-layer", args->wall_layer,
+                  "Diameters next to each wall left out of the bulk (default 2)")
       ->check(CLI::Range(0.0, 1e9));
   cmd->add_option("-o,--output", args->output, "HDF5 output (default: <run name>_compare.h5)");
   cmd->add_option("--png", args->png, "Also draw theory, measurement and residuals to this PNG");
@@ -120,9 +135,12 @@ std::function<int()> add_compare(CLI::App& app) {
                   "Block groups of the jackknife covariance (default: the blocks at which the "
                   "errors were read)");
   cmd->add_flag("--local", args->local,
-                "Also the local test: q_x predicted from the closure at the measured n, T and their gradients");
+                "Also the local test: q_x predicted from the closure at the measured n, T and "
+                "their gradients");
   cmd->add_flag("--json", args->json, "Print the summary as JSON on stdout");
-  cmd->footer("Examples:\n  granflux compare fig2_run.h5 --closure jenkins-richman --closure garzo-dufty --png cmp.png");
+  cmd->footer(
+      "Examples:\n  granflux compare fig2_run.h5 --closure jenkins-richman --closure garzo-dufty "
+      "--png cmp.png");
   return [cmd, args]() -> int { return cmd->parsed() ? run_compare(*args) : -1; };
 }
 

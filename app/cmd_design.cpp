@@ -20,9 +20,10 @@ int run_design(const DesignArgs& a) {
   if (a.json) {
     print_record(d.record(), true);
   } else {
-    fmt::print("v_drive = {:.9g} gives {} = {:.9g} (target {:.9g}); {} solves, {:.3f} s\n", d.v_drive, d.quantity,
-               d.achieved, d.target, d.solves, d.seconds);
-    fmt::print("  use: --set walls.left.v_drive={0:.9g} --set walls.right.v_drive={0:.9g}\n", d.v_drive);
+    fmt::print("v_drive = {:.9g} gives {} = {:.9g} (target {:.9g}); {} solves, {:.3f} s\n",
+               d.v_drive, d.quantity, d.achieved, d.target, d.solves, d.seconds);
+    fmt::print("  use: --set walls.left.v_drive={0:.9g} --set walls.right.v_drive={0:.9g}\n",
+               d.v_drive);
   }
   return 0;
 }
@@ -31,7 +32,8 @@ int run_design(const DesignArgs& a) {
 
 std::function<int()> add_design(CLI::App& app) {
   auto args = std::make_shared<DesignArgs>();
-  auto* cmd = app.add_subcommand("design", "Find the drive v_drive that gives a target T0 or P (continuum)");
+  auto* cmd = app.add_subcommand("design",
+                                 "Find the drive v_drive that gives a target T0 or P (continuum)");
   cmd->add_option("SCENE", args->scene, "Scene file (TOML)")->required();
   cmd->add_option("--target", args->target, "T0=VALUE or P=VALUE")->required();
   cmd->add_option("--set", args->sets, "Override a scene value, KEY=VALUE (repeatable)");

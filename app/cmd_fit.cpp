@@ -1,8 +1,8 @@
 // `granflux fit RUN.h5`: kappa and mu from the measured q_x, dT/dx and dn/dx over the whole box,
-// the inner half and the outer half (coupling/compare/transport_fit.hpp says how), with kappa0, mu0 of each
-// closure for comparison, and the command that feeds the fit back as `constant`; then what a
-// closure allows to identify: the fit's bias on the closure's own solution, q = -A kappa_cl T' - B
-// mu_cl n', and kappa_eff = -q/T'.
+// the inner half and the outer half (coupling/compare/transport_fit.hpp says how), with kappa0, mu0
+// of each closure for comparison, and the command that feeds the fit back as `constant`; then what
+// a closure allows to identify: the fit's bias on the closure's own solution, q = -A kappa_cl T' -
+// B mu_cl n', and kappa_eff = -q/T'.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -67,16 +67,20 @@ void print_checks(const RunFit& r) {
 }
 
 void print_fit(const RunFit& r) {
-  fmt::print("transport coefficients of {} (q = -kappa dT/dx - mu dn/dx; errors: normal equations / jackknife "
-             "over {} groups of blocks)\n",
-             r.run, r.groups);
-  fmt::print("  {:<6} {:>4} {:>26} {:>28} {:>12} {:>8} {:>8} {:>8}\n", "region", "pts", "kappa", "mu", "mu/eps",
-             "corr", "cond", "chi2/dof");
+  fmt::print(
+      "transport coefficients of {} (q = -kappa dT/dx - mu dn/dx; errors: normal equations / "
+      "jackknife "
+      "over {} groups of blocks)\n",
+      r.run, r.groups);
+  fmt::print("  {:<6} {:>4} {:>26} {:>28} {:>12} {:>8} {:>8} {:>8}\n", "region", "pts", "kappa",
+             "mu", "mu/eps", "corr", "cond", "chi2/dof");
   for (const auto& f : r.fits) {
-    fmt::print("  {:<6} {:>4} {:>10.5g} ± {:.2g} / {:.2g} {:>11.4g} ± {:.2g} / {:.2g} {:>12.4g} {:>+8.3f} {:>8.3g} "
-               "{:>8.3g}\n",
-               f.region, f.points, f.kappa, f.kappa_err, f.kappa_jk_err, f.mu, f.mu_err, f.mu_jk_err,
-               r.epsilon > 0 ? f.mu / r.epsilon : 0.0, f.correlation, f.condition, f.chi2_dof);
+    fmt::print(
+        "  {:<6} {:>4} {:>10.5g} ± {:.2g} / {:.2g} {:>11.4g} ± {:.2g} / {:.2g} {:>12.4g} {:>+8.3f} "
+        "{:>8.3g} "
+        "{:>8.3g}\n",
+        f.region, f.points, f.kappa, f.kappa_err, f.kappa_jk_err, f.mu, f.mu_err, f.mu_jk_err,
+        r.epsilon > 0 ? f.mu / r.epsilon : 0.0, f.correlation, f.condition, f.chi2_dof);
     if (f.ill_conditioned) fmt::print("    warning: {}\n", f.warning);
     if (!f.mu_identifiable())
       fmt::print("    mu not identifiable: its error {:.2g} exceeds |mu| = {:.2g}\n",
@@ -85,7 +89,8 @@ void print_fit(const RunFit& r) {
   print_checks(r);
   fmt::print("  closures at phi0 = {:.4f} and the measured T0 = {:.6g}:\n", r.phi0, r.T0);
   for (const auto& c : r.closures)
-    fmt::print("    {:<16} kappa0 = {:.5g}  mu0 = {:.5g}  [{}]\n", c.name, c.kappa0, c.mu0, c.status);
+    fmt::print("    {:<16} kappa0 = {:.5g}  mu0 = {:.5g}  [{}]\n", c.name, c.kappa0, c.mu0,
+               c.status);
   fmt::print("  feed back as the constant closure:\n    {}\n", r.feed_back);
 }
 
@@ -95,12 +100,15 @@ int run_fit(const FitArgs& a) {
   const RunData run = load_run(a.run);
   RunFit r = fit_run(run, a.groups, a.closure);
   r.feed_back = fmt::format(
-      "granflux compare {} --closure constant --set closure.kappa={:.9g} --set closure.mu_value={:.9g} --set "
+      "granflux compare {} --closure constant --set closure.kappa={:.9g} --set "
+      "closure.mu_value={:.9g} --set "
       "closure.base={}",
       run.path, r.feed_back_kappa, r.feed_back_mu, r.feed_back_base);
   r.save(out);
-  if (a.json) print_record(r.record(), true);
-  else print_fit(r);
+  if (a.json)
+    print_record(r.record(), true);
+  else
+    print_fit(r);
   fmt::print(stderr, "granflux fit: wrote {}\n", out);
   return 0;
 }
@@ -109,8 +117,10 @@ int run_fit(const FitArgs& a) {
 
 std::function<int()> add_fit(CLI::App& app) {
   auto args = std::make_shared<FitArgs>();
-  auto* cmd = app.add_subcommand("fit", "Fit kappa and mu to a run's measured heat flux and gradients");
-  cmd->add_option("RUN", args->run, "Result file of `granflux simulate` with measured T, n, q_x")->required();
+  auto* cmd =
+      app.add_subcommand("fit", "Fit kappa and mu to a run's measured heat flux and gradients");
+  cmd->add_option("RUN", args->run, "Result file of `granflux simulate` with measured T, n, q_x")
+      ->required();
   cmd->add_option("--groups", args->groups, "Jackknife groups of blocks (default 16)");
   cmd->add_option("--closure", args->closure,
                   "Closure of the bias, amplitude and kappa_eff checks (default: the run scene's "

@@ -36,10 +36,12 @@ class ProgressLine {
     const double eta = rate > 0 ? (p.collision_budget - p.collisions) / rate : 0.0;
     if (tty_) {
       const int w = 30, filled = static_cast<int>(w * std::min(done, 1.0));
-      fmt::print(stderr, "\r[{}{}] {:5.1f}%  {:.3g} coll/s  t = {:.4g}  ETA {:.0f} s ", std::string(filled, '#'),
-                 std::string(w - filled, '.'), 100 * done, rate, p.time, eta);
+      fmt::print(stderr, "\r[{}{}] {:5.1f}%  {:.3g} coll/s  t = {:.4g}  ETA {:.0f} s ",
+                 std::string(filled, '#'), std::string(w - filled, '.'), 100 * done, rate, p.time,
+                 eta);
     } else {
-      fmt::print(stderr, "granflux simulate: {:.1f}% collisions {} t = {:.6g} {:.3g} coll/s ETA {:.0f} s\n",
+      fmt::print(stderr,
+                 "granflux simulate: {:.1f}% collisions {} t = {:.6g} {:.3g} coll/s ETA {:.0f} s\n",
                  100 * done, p.collisions, p.time, rate, eta);
     }
   }
@@ -54,15 +56,16 @@ int run_simulate(const SimulateArgs& a) {
   if (!a.snapshots.empty()) sets.push_back("simulation.snapshot_file=\"" + a.snapshots + "\"");
   const Scene scene = load_scene(a.scene, sets);
   const std::string out = a.output.empty() ? default_output(a.scene, "_run.h5") : a.output;
-  const SimulationResult r = simulate_to_file(scene, {out, {a.scene}, a.resume, a.check}, [](SimulationRun& run) {
-    install_interrupt_handlers();
-    ProgressLine line;
-    run.run(&interrupt_signal(), std::ref(line));
-  });
+  const SimulationResult r =
+      simulate_to_file(scene, {out, {a.scene}, a.resume, a.check}, [](SimulationRun& run) {
+        install_interrupt_handlers();
+        ProgressLine line;
+        run.run(&interrupt_signal(), std::ref(line));
+      });
   for (const auto& w : r.warnings) fmt::print(stderr, "granflux simulate: warning: {}\n", w);
   if (!a.json) {
-    fmt::print("scene {}: N = {}, Lx = {}, Ly = {}, alpha = {}, phi0 = {:.4f}; {}\n", scene.path, scene.N, scene.Lx,
-               scene.Ly, scene.alpha, scene.phi0(), r.stopped);
+    fmt::print("scene {}: N = {}, Lx = {}, Ly = {}, alpha = {}, phi0 = {:.4f}; {}\n", scene.path,
+               scene.N, scene.Lx, scene.Ly, scene.alpha, scene.phi0(), r.stopped);
     if (r.profiles) fmt::print("{}", measurement_table(*r.profiles, r.warmup));
   }
   print_record(r.summary, a.json);
@@ -81,15 +84,20 @@ std::function<int()> add_simulate(CLI::App& app) {
   auto* cmd = app.add_subcommand("simulate", "Event-driven simulation of the scene's disks");
   cmd->add_option("SCENE", args->scene, "Scene file (TOML)")->required();
   cmd->add_option("-o,--output", args->output, "HDF5 result file (default: <scene name>_run.h5)");
-  cmd->add_option("--set", args->sets, "Override a scene value, KEY=VALUE with a dotted key (repeatable)");
-  cmd->add_flag("--check", args->check, "Check overlaps after every collision and the energy bookkeeping");
-  cmd->add_option("--resume", args->resume, "Continue the run saved in this file (its /checkpoint group)");
-  cmd->add_option("--snapshots", args->snapshots,
-                  "Write the snapshots (simulation.snapshot_every) into this H5MD file, not the run file");
+  cmd->add_option("--set", args->sets,
+                  "Override a scene value, KEY=VALUE with a dotted key (repeatable)");
+  cmd->add_flag("--check", args->check,
+                "Check overlaps after every collision and the energy bookkeeping");
+  cmd->add_option("--resume", args->resume,
+                  "Continue the run saved in this file (its /checkpoint group)");
+  cmd->add_option(
+      "--snapshots", args->snapshots,
+      "Write the snapshots (simulation.snapshot_every) into this H5MD file, not the run file");
   cmd->add_flag("--json", args->json, "Print the summary as one JSON object on stdout");
-  cmd->footer("Examples:\n  granflux simulate examples/fig2.toml -o fig2_run.h5\n"
-              "  granflux simulate examples/fig2.toml -o fig2_run.h5 --resume fig2_run.h5.checkpoint "
-              "--set simulation.collisions=8000000");
+  cmd->footer(
+      "Examples:\n  granflux simulate examples/fig2.toml -o fig2_run.h5\n"
+      "  granflux simulate examples/fig2.toml -o fig2_run.h5 --resume fig2_run.h5.checkpoint "
+      "--set simulation.collisions=8000000");
   return [cmd, args]() -> int { return cmd->parsed() ? run_simulate(*args) : -1; };
 }
 

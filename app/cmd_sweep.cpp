@@ -1,6 +1,7 @@
-// `granflux sweep SWEEP.toml`: every point of a grid or list of scenes, simulated and/or solved, on a
-// thread pool (or MPI ranks when built with GRANFLUX_MPI and started by mpirun), resumable, gathered
-// into one HDF5 file with a group per point and a summary table (coupling/sweeps/sweep.hpp).
+// `granflux sweep SWEEP.toml`: every point of a grid or list of scenes, simulated and/or solved, on
+// a thread pool (or MPI ranks when built with GRANFLUX_MPI and started by mpirun), resumable,
+// gathered into one HDF5 file with a group per point and a summary table
+// (coupling/sweeps/sweep.hpp).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -80,23 +81,29 @@ int run_sweep(const SweepArgs& a) {
   check_points(spec);  // every point must be a valid scene before anything runs
   install_interrupt_handlers();
   SweepRanks ranks;
-  std::unique_ptr<OutputGuard> guard;  // one sweep at a time per output; the other ranks work for rank 0
-  if (ranks.is_root()) guard = std::make_unique<OutputGuard>(spec.output, std::vector<std::string>{spec.path, spec.scene_path}, "sweep.output");
+  std::unique_ptr<OutputGuard>
+      guard;  // one sweep at a time per output; the other ranks work for rank 0
+  if (ranks.is_root())
+    guard = std::make_unique<OutputGuard>(
+        spec.output, std::vector<std::string>{spec.path, spec.scene_path}, "sweep.output");
   auto runner = [&](const SweepPoint& p, const std::string& dir) {
     return run_sweep_point(spec, p, dir, &interrupt_signal());
   };
   int ran = 0;
   try {
-    ran = ranks.active() ? ranks.run(spec, runner)
-                         : run_on_pool(spec, runner, spec.threads, &interrupt_signal(), [](int d, int t) {
-                             fmt::print(stderr, "granflux sweep: {}/{} points\n", d, t);
-                           });
+    ran = ranks.active()
+              ? ranks.run(spec, runner)
+              : run_on_pool(spec, runner, spec.threads, &interrupt_signal(), [](int d, int t) {
+                  fmt::print(stderr, "granflux sweep: {}/{} points\n", d, t);
+                });
   } catch (const ComputeError&) {
     if (!interrupt_signal()) throw;
   }
   if (interrupt_signal()) {
-    fmt::print(stderr, "granflux sweep: interrupted; finished points are kept in {} (run again to continue)\n",
-               spec.workdir);
+    fmt::print(
+        stderr,
+        "granflux sweep: interrupted; finished points are kept in {} (run again to continue)\n",
+        spec.workdir);
     return 130;
   }
   int missing = 0;
@@ -104,8 +111,8 @@ int run_sweep(const SweepArgs& a) {
   if (!ranks.is_root()) return 0;
   if (missing) throw ComputeError(fmt::format("sweep: {} points are not finished", missing));
   print_table(spec, gather_sweep(spec), a.json);
-  fmt::print(stderr, "granflux sweep: {} points ({} run now, {} from earlier), wrote {}\n", spec.points.size(), ran,
-             spec.points.size() - ran, spec.output);
+  fmt::print(stderr, "granflux sweep: {} points ({} run now, {} from earlier), wrote {}\n",
+             spec.points.size(), ran, spec.points.size() - ran, spec.output);
   return 0;
 }
 
@@ -113,12 +120,18 @@ int run_sweep(const SweepArgs& a) {
 
 std::function<int()> add_sweep(CLI::App& app) {
   auto args = std::make_shared<SweepArgs>();
-  auto* cmd = app.add_subcommand("sweep", "Run a grid or list of scenes (simulation and/or theory), resumable");
-  cmd->add_option("SWEEP", args->sweep, "Sweep file (TOML: [sweep] scene, run; [grid] or [[points]])")->required();
-  cmd->add_option("--threads", args->threads, "Worker threads (default: sweep.threads, 0 = all cores)")
+  auto* cmd = app.add_subcommand(
+      "sweep", "Run a grid or list of scenes (simulation and/or theory), resumable");
+  cmd->add_option("SWEEP", args->sweep,
+                  "Sweep file (TOML: [sweep] scene, run; [grid] or [[points]])")
+      ->required();
+  cmd->add_option("--threads", args->threads,
+                  "Worker threads (default: sweep.threads, 0 = all cores)")
       ->check(CLI::Range(0, 1024));
   cmd->add_flag("--json", args->json, "Print the gathered summary as JSON on stdout");
-  cmd->footer("Examples:\n  granflux sweep alpha_sweep.toml --threads 2\n  mpirun -n 4 granflux sweep alpha_sweep.toml");
+  cmd->footer(
+      "Examples:\n  granflux sweep alpha_sweep.toml --threads 2\n  mpirun -n 4 granflux sweep "
+      "alpha_sweep.toml");
   return [cmd, args]() -> int { return cmd->parsed() ? run_sweep(*args) : -1; };
 }
 

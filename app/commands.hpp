@@ -1,12 +1,12 @@
-// Subcommands of the granflux program (listed in commands.def); each registers its options on a CLI11
-// app and returns the action to run if it was selected (-1: not selected).
+// Subcommands of the granflux program (listed in commands.def); each registers its options on a
+// CLI11 app and returns the action to run if it was selected (-1: not selected).
 #pragma once
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
 #include <functional>
-#include <string>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "core/result_record.hpp"
 
@@ -24,6 +24,8 @@ inline std::string p_text(double p) { return p < 1e-300 ? "<1e-300" : fmt::forma
 inline std::string amplitude_text(double a, double err) {
   return err > 0 ? fmt::format("{:.4f} ± {:.4f}", a, err) : std::string("-");
 }
-inline void print_record(const ResultRecord& r, bool json) { fmt::print("{}", json ? r.json().dump(2) + "\n" : r.text()); }
+inline void print_record(const ResultRecord& r, bool json) {
+  fmt::print("{}", json ? r.json().dump(2) + "\n" : r.text());
+}
 
 }  // namespace granflux::app

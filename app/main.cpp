@@ -1,6 +1,7 @@
-// granflux <subcommand> SCENE|RUN [options]: parse, call, report. Exit codes: 0 done, 1 no result (the
-// computation or a write failed, or memory ran out), 2 bad input, 3 internal error, 130 stopped by a
-// signal. Every failure is one line on stderr (and a JSON object on stdout with --json).
+// granflux <subcommand> SCENE|RUN [options]: parse, call, report. Exit codes: 0 done, 1 no result
+// (the computation or a write failed, or memory ran out), 2 bad input, 3 internal error, 130
+// stopped by a signal. Every failure is one line on stderr (and a JSON object on stdout with
+// --json).
 #include <fmt/format.h>
 
 #include <cstdio>

@@ -34,7 +34,8 @@ void run_plot_script(const std::string& script, const std::vector<std::string>& 
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   const fs::path path = exe.parent_path().parent_path() / "share" / "granflux" / script;
   if (ec || !fs::exists(path))
-    throw ComputeError(fmt::format("the plot script {} is not installed beside the program ({})", script, path.string()));
+    throw ComputeError(fmt::format("the plot script {} is not installed beside the program ({})",
+                                   script, path.string()));
   // Debian's interpreter first: the scripts need its python3-matplotlib and python3-h5py. Its
   // argv[0] is its own path: Python finds its prefix from argv[0], and a bare "python3" would be
   // looked up in PATH, where an active pyenv, venv or conda puts another one with other packages.
@@ -48,10 +49,12 @@ void run_plot_script(const std::string& script, const std::vector<std::string>& 
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, STDERR_FILENO, STDOUT_FILENO);
   pid_t pid = 0;
-  const int rc = debian ? posix_spawn(&pid, "/usr/bin/python3", &actions, nullptr, argv.data(), environ)
-                        : posix_spawnp(&pid, "python3", &actions, nullptr, argv.data(), environ);
+  const int rc =
+      debian ? posix_spawn(&pid, "/usr/bin/python3", &actions, nullptr, argv.data(), environ)
+             : posix_spawnp(&pid, "python3", &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw ComputeError(fmt::format("cannot start python3 for {}: {}", script, std::strerror(rc)));
+  if (rc != 0)
+    throw ComputeError(fmt::format("cannot start python3 for {}: {}", script, std::strerror(rc)));
   int status = 0;
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }

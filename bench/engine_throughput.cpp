@@ -217,7 +217,8 @@ int main(int argc, char** argv) {
   const bool large = argc > 1 && std::strcmp(argv[1], "--large") == 0;
   const bool stop_only = argc > 1 && std::strcmp(argv[1], "--stop-flag") == 0;
   if (argc > 1 && !large && !stop_only) {
-    std::fprintf(stderr, "bench_engine_throughput: unknown argument '%s' (allowed: --large, --stop-flag)\n",
+    std::fprintf(stderr,
+                 "bench_engine_throughput: unknown argument '%s' (allowed: --large, --stop-flag)\n",
                  argv[1]);
     return 2;
   }

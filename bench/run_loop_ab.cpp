@@ -1,8 +1,8 @@
-// In-process A/B of the run loop: A drives an engine directly in sample intervals (engine.run and the
-// time series, the least any loop does), B is SimulationRun::step on the same scene (run observers,
-// measurement control, checkpoint cadence). Slices alternate A, B; the figure is the median over
-// slices of B/A in CPU seconds per collision, at N = 256, 4096 and 65536 (benchmark scene, no
-// measurement, sample interval 100 mean free times).
+// In-process A/B of the run loop: A drives an engine directly in sample intervals (engine.run and
+// the time series, the least any loop does), B is SimulationRun::step on the same scene (run
+// observers, measurement control, checkpoint cadence). Slices alternate A, B; the figure is the
+// median over slices of B/A in CPU seconds per collision, at N = 256, 4096 and 65536 (benchmark
+// scene, no measurement, sample interval 100 mean free times).
 //   ./build/release/bench/bench_run_loop_ab [SLICES]
 #include <fmt/format.h>
 
@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "coupling/runs/run_setup.hpp"
-#include "coupling/runs/simulation_run.hpp"
 #include "coupling/runs/simulation_file.hpp"
+#include "coupling/runs/simulation_run.hpp"
 #include "particles/engine.hpp"
 
 using namespace granflux;
@@ -29,18 +29,22 @@ double median(std::vector<double> v) {
 
 int main(int argc, char** argv) {
   const int slices = argc > 1 ? std::max(3, std::atoi(argv[1])) : 15;
-  fmt::print("{:>6} {:>12} {:>12} {:>8} {:>14}\n", "N", "A ns/coll", "B ns/coll", "B/A", "B/A min-max");
+  fmt::print("{:>6} {:>12} {:>12} {:>8} {:>14}\n", "N", "A ns/coll", "B ns/coll", "B/A",
+             "B/A min-max");
   for (long N : {256L, 4096L, 65536L}) {
     const double Ly = static_cast<double>(N) * 3.141592653589793 / (4 * 0.4) / 20.0;
-    const Scene s = parse_scene(fmt::format("[system]\nN = {}\nLx = 20.0\nLy = {:.17g}\nalpha = 0.9\n"
-                                            "[simulation]\ncollisions = {}\n",
-                                            N, Ly, std::numeric_limits<long>::max()),
-                                "bench");
+    const Scene s =
+        parse_scene(fmt::format("[system]\nN = {}\nLx = 20.0\nLy = {:.17g}\nalpha = 0.9\n"
+                                "[simulation]\ncollisions = {}\n",
+                                N, Ly, std::numeric_limits<long>::max()),
+                    "bench");
     Engine a(engine_config(s, false));
     TimeSeries series;
     SimulationRun b(s);
     const double dt = 100.0 * a.mean_free_time();
-    const int per_slice = N >= 65536 ? 1 : N >= 4096 ? 4 : 40;  // sample intervals per slice, 0.3-2 s
+    const int per_slice = N >= 65536  ? 1
+                          : N >= 4096 ? 4
+                                      : 40;  // sample intervals per slice, 0.3-2 s
     std::vector<double> ta, tb, q;
     for (int k = 0; k < slices; ++k) {
       const long ca = a.totals().collisions;
@@ -56,8 +60,9 @@ int main(int argc, char** argv) {
       tb.push_back((cpu() - t0) / static_cast<double>(b.engine().totals().collisions - cb));
       q.push_back(tb.back() / ta.back());
     }
-    fmt::print("{:>6} {:>12.1f} {:>12.1f} {:>8.3f} {:>7.3f}-{:.3f}\n", N, 1e9 * median(ta), 1e9 * median(tb), median(q),
-               *std::min_element(q.begin(), q.end()), *std::max_element(q.begin(), q.end()));
+    fmt::print("{:>6} {:>12.1f} {:>12.1f} {:>8.3f} {:>7.3f}-{:.3f}\n", N, 1e9 * median(ta),
+               1e9 * median(tb), median(q), *std::min_element(q.begin(), q.end()),
+               *std::max_element(q.begin(), q.end()));
   }
   return 0;
 }

@@ -46,11 +46,12 @@ int main(int argc, char** argv) {
     std::vector<std::string> overrides;
     std::vector<double> tols;
   };
-  const std::vector<Case> cases = {
-      {"fig2", {}, {1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10}},
-      {"hard_alpha0.6_phi0.4_divergent_chi", {"system.alpha=0.6", "closure.chi=\"divergent\""}, {1e-3, 1e-4, 1e-5}}};
-  fmt::print("{:<36} {:<9} {:>7} {:>10} {:>10} {:>12} {:>8}\n", "case", "method", "tol", "error", "estimate",
-             "median_ms", "mesh");
+  const std::vector<Case> cases = {{"fig2", {}, {1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10}},
+                                   {"hard_alpha0.6_phi0.4_divergent_chi",
+                                    {"system.alpha=0.6", "closure.chi=\"divergent\""},
+                                    {1e-3, 1e-4, 1e-5}}};
+  fmt::print("{:<36} {:<9} {:>7} {:>10} {:>10} {:>12} {:>8}\n", "case", "method", "tol", "error",
+             "estimate", "median_ms", "mesh");
   for (const Case& c : cases) {
     Scene s = scene(c.overrides);
     s.solver.max_intervals = 1000000;
@@ -79,16 +80,17 @@ int main(int argc, char** argv) {
         std::sort(times.begin(), times.end());
         const double med = times[times.size() / 2];
         if (!r.converged) {
-          fmt::print("{:<36} {:<9} {:>7.0e} failed: {}\n", c.name, method, tol, r.error.substr(0, 100));
+          fmt::print("{:<36} {:<9} {:>7.0e} failed: {}\n", c.name, method, tol,
+                     r.error.substr(0, 100));
           continue;
         }
         const Summary sm = summarise(s, r);
         const double err = std::max({rel(sm.P, rs.P), rel(sm.Tc, rs.Tc), rel(sm.Tw, rs.Tw)});
         const int mesh = method == "global" ? r.intervals : r.segments;
-        fmt::print("{:<36} {:<9} {:>7.0e} {:>10.2e} {:>10.2e} {:>12.3f} {:>8}\n", c.name, method, tol, err,
-                   r.error_estimate.max(), 1e3 * med, mesh);
-        fmt::print(csv, "{},{},{:.0e},{:.6e},{:.6e},{:.6e},{}\n", c.name, method, tol, err, r.error_estimate.max(),
-                   med, mesh);
+        fmt::print("{:<36} {:<9} {:>7.0e} {:>10.2e} {:>10.2e} {:>12.3f} {:>8}\n", c.name, method,
+                   tol, err, r.error_estimate.max(), 1e3 * med, mesh);
+        fmt::print(csv, "{},{},{:.0e},{:.6e},{:.6e},{:.6e},{}\n", c.name, method, tol, err,
+                   r.error_estimate.max(), med, mesh);
       }
   }
   std::fclose(csv);
@@ -98,7 +100,8 @@ int main(int argc, char** argv) {
     double alpha_end;
     const char* chi;
   };
-  for (const Path& path : {Path{0.7, "henderson"}, Path{0.6, "henderson"}, Path{0.6, "divergent"}}) {
+  for (const Path& path :
+       {Path{0.7, "henderson"}, Path{0.6, "henderson"}, Path{0.6, "divergent"}}) {
     const double alpha_end = path.alpha_end;
     Scene s = scene({"solver.tol=1e-6", fmt::format("closure.chi=\"{}\"", path.chi)});
     std::vector<double> runs;
@@ -111,16 +114,20 @@ int main(int argc, char** argv) {
         const double a = 0.995 + (alpha_end - 0.995) * i / 99.0;
         Scene si = with_alpha(s, a);
         SolveReport r = solve_steady(si, warm.empty() ? nullptr : &warm);
-        if (r.converged) warm = r.guess;
-        else ++failed;
+        if (r.converged)
+          warm = r.guess;
+        else
+          ++failed;
       }
       runs.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     }
     std::sort(runs.begin(), runs.end());
     const double sec = runs[runs.size() / 2];
-    fmt::print("continuation: 100 alphas 0.995 -> {} (Fig. 2 geometry, {} chi, tol 1e-6, warm starts): {:.1f} ms "
-               "total (median of 5), {} points without a solution\n",
-               alpha_end, path.chi, 1e3 * sec, failed);
+    fmt::print(
+        "continuation: 100 alphas 0.995 -> {} (Fig. 2 geometry, {} chi, tol 1e-6, warm starts): "
+        "{:.1f} ms "
+        "total (median of 5), {} points without a solution\n",
+        alpha_end, path.chi, 1e3 * sec, failed);
   }
   fmt::print("wrote {}\n", csv_path);
   return 0;

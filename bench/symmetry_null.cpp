@@ -1,7 +1,7 @@
 // A null test of the error model on real runs: on a symmetrically driven box T(x) - T(-x), n(x) -
 // n(-x) and q_x(x) + q_x(-x) vanish, so their chi^2 with the jackknife covariance
-// (coupling/compare/chi2_test.hpp) must follow its null distribution. Usage: bench_symmetry_null GROUPS
-// RUN.h5 ... (one line per run).
+// (coupling/compare/chi2_test.hpp) must follow its null distribution. Usage: bench_symmetry_null
+// GROUPS RUN.h5 ... (one line per run).
 #include <fmt/format.h>
 
 #include <cstdlib>

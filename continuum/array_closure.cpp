@@ -21,13 +21,16 @@ constexpr size_t kMaxCached = 1 << 18;
 
 size_t ArrayClosure::KeyHash::operator()(const std::pair<double, double>& k) const {
   const auto a = std::bit_cast<uint64_t>(k.first), b = std::bit_cast<uint64_t>(k.second);
-  return static_cast<size_t>(a * 0x9E3779B97F4A7C15ull ^ (b + 0x632BE59BD9B4E019ull + (a << 6) + (a >> 2)));
+  return static_cast<size_t>(a * 0x9E3779B97F4A7C15ull ^
+                             (b + 0x632BE59BD9B4E019ull + (a << 6) + (a >> 2)));
 }
 
 ArrayClosure::ArrayClosure(const ClosureParams& p, ArrayClosureFunctions f)
     : GenericClosure(p, p.alpha), f_(std::move(f)) {
   for (const auto* fn : {&f_.kappa, &f_.mu, &f_.zeta, &f_.pressure})
-    if (!*fn) throw InputError(fmt::format("closure '{}': kappa, mu, zeta and pressure must all be given", f_.name));
+    if (!*fn)
+      throw InputError(
+          fmt::format("closure '{}': kappa, mu, zeta and pressure must all be given", f_.name));
 }
 
 std::string ArrayClosure::status() const {
@@ -39,12 +42,14 @@ std::vector<double> ArrayClosure::call(const ArrayFunction& f, const std::vector
   std::vector<double> out(n.size(), std::nan(""));
   f(n, T, out);
   if (out.size() != n.size())
-    throw InputError(fmt::format("closure '{}': a function returned {} values for {} points", f_.name, out.size(),
-                                 n.size()));
+    throw InputError(fmt::format("closure '{}': a function returned {} values for {} points",
+                                 f_.name, out.size(), n.size()));
   return out;
 }
 
-double ArrayClosure::density_limit() const { return number_density(std::min(1.0, eos().phi_max())); }
+double ArrayClosure::density_limit() const {
+  return number_density(std::min(1.0, eos().phi_max()));
+}
 
 double ArrayClosure::pressure(double n, double T) const { return call(f_.pressure, {n}, {T})[0]; }
 
@@ -59,7 +64,8 @@ Transport<S> ArrayClosure::compute(const S& n, const S& T) const {
     t.zeta = call(f_.zeta, nv, Tv)[0];
     return t;
   } else {
-    // Values at the centre and at n +- h n, T +- h T, in one call per function; derivatives by the chain rule.
+    // Values at the centre and at n +- h n, T +- h T, in one call per function; derivatives by the
+    // chain rule.
     const double n0 = n.value(), T0 = T.value(), hn = kStep * n0, hT = kStep * T0;
     const std::vector<double> nv{n0, n0 + hn, n0 - hn, n0, n0}, Tv{T0, T0, T0, T0 + hT, T0 - hT};
     auto lift = [&](const ArrayFunction& f) {
@@ -82,8 +88,10 @@ void ArrayClosure::batch(const std::vector<double>& T, const std::vector<double>
                          std::vector<ArrayState>& out) const {
   const size_t m = T.size();
   out.assign(m, ArrayState{});
-  // 1. p(n, T) = P for every point at once: Newton with a finite-difference slope, kept inside the bracket
-  //    [lo, hi] (p increases with n) and bisecting when a step leaves it. The ideal-gas n = P/T starts it.
+  // 1. p(n, T) = P for every point at once: Newton with a finite-difference slope, kept inside the
+  // bracket
+  //    [lo, hi] (p increases with n) and bisecting when a step leaves it. The ideal-gas n = P/T
+  //    starts it.
   const double n_limit = density_limit();
   std::vector<double> n(m), lo(m, 0.0), hi(m, n_limit);
   std::vector<char> active(m, 1), found(m, 0);
@@ -112,8 +120,10 @@ void ArrayClosure::batch(const std::vector<double>& T, const std::vector<double>
         found[i] = 1;
         continue;
       }
-      if (!std::isfinite(r) || r > 0) hi[i] = n[i];
-      else lo[i] = n[i];
+      if (!std::isfinite(r) || r > 0)
+        hi[i] = n[i];
+      else
+        lo[i] = n[i];
       const double slope = (p[j + k] - p[j]) / (n[i] * 1e-7);
       double next = n[i] - r / slope;
       if (!std::isfinite(next) || next <= lo[i] || next >= hi[i]) next = 0.5 * (lo[i] + hi[i]);
@@ -126,7 +136,8 @@ void ArrayClosure::batch(const std::vector<double>& T, const std::vector<double>
       n[i] = next;
     }
   }
-  // 2. Transport at the roots and the four neighbours of (dn/dT)_P = -p_T / p_n, one call per function.
+  // 2. Transport at the roots and the four neighbours of (dn/dT)_P = -p_T / p_n, one call per
+  // function.
   std::vector<double> rn, rT;
   std::vector<size_t> idx;
   for (size_t i = 0; i < m; ++i)
@@ -146,7 +157,8 @@ void ArrayClosure::batch(const std::vector<double>& T, const std::vector<double>
       dT[c * k + j] = pT[c];
     }
   }
-  const std::vector<double> kap = call(f_.kappa, rn, rT), mu = call(f_.mu, rn, rT), zeta = call(f_.zeta, rn, rT);
+  const std::vector<double> kap = call(f_.kappa, rn, rT), mu = call(f_.mu, rn, rT),
+                            zeta = call(f_.zeta, rn, rT);
   const std::vector<double> pd = call(f_.pressure, dn, dT);
   const ClosureSpec& on = params().spec;  // the scene's term switches (kappa counts as kinetic)
   for (size_t j = 0; j < k; ++j) {
@@ -158,7 +170,8 @@ void ArrayClosure::batch(const std::vector<double>& T, const std::vector<double>
     s.mu = on.mu ? mu[j] : 0.0;
     s.zeta = on.zeta ? zeta[j] : 0.0;
     s.dn_dT = -p_T / p_n;
-    s.ok = std::isfinite(s.kappa) && std::isfinite(s.mu) && std::isfinite(s.zeta) && std::isfinite(s.dn_dT) && p_n > 0;
+    s.ok = std::isfinite(s.kappa) && std::isfinite(s.mu) && std::isfinite(s.zeta) &&
+           std::isfinite(s.dn_dT) && p_n > 0;
   }
 }
 

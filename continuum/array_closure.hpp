@@ -1,8 +1,8 @@
 // A closure given as functions on arrays, f(n[], T[]) -> values[] (Python callables, for instance):
-// kappa, mu, zeta and the pressure p(n, T). The density n(T, P) solves p(n, T) = P by safeguarded Newton;
-// (dn/dT)_P = -p_T / p_n and all derivatives come from central differences with step eps^(1/3).
-// Evaluations are batched: the solver announces the states of a Newton sweep (prefetch), which are
-// computed in a few array calls and then read one by one (state).
+// kappa, mu, zeta and the pressure p(n, T). The density n(T, P) solves p(n, T) = P by safeguarded
+// Newton; (dn/dT)_P = -p_T / p_n and all derivatives come from central differences with step
+// eps^(1/3). Evaluations are batched: the solver announces the states of a Newton sweep (prefetch),
+// which are computed in a few array calls and then read one by one (state).
 #pragma once
 #include <functional>
 #include <mutex>
@@ -14,10 +14,10 @@
 
 namespace granflux {
 
-// Fills out[i] = f(n[i], T[i]); throws InputError (a broken function) or returns non-finite values (a
-// point outside the function's domain).
-using ArrayFunction =
-    std::function<void(const std::vector<double>& n, const std::vector<double>& T, std::vector<double>& out)>;
+// Fills out[i] = f(n[i], T[i]); throws InputError (a broken function) or returns non-finite values
+// (a point outside the function's domain).
+using ArrayFunction = std::function<void(const std::vector<double>& n, const std::vector<double>& T,
+                                         std::vector<double>& out)>;
 
 struct ArrayClosureFunctions {
   std::string name = "python";
@@ -46,8 +46,10 @@ class ArrayClosure : public GenericClosure<ArrayClosure> {
   Transport<S> compute(const S& n, const S& T) const;
 
  private:
-  void batch(const std::vector<double>& T, const std::vector<double>& P, std::vector<ArrayState>& out) const;
-  std::vector<double> call(const ArrayFunction& f, const std::vector<double>& n, const std::vector<double>& T) const;
+  void batch(const std::vector<double>& T, const std::vector<double>& P,
+             std::vector<ArrayState>& out) const;
+  std::vector<double> call(const ArrayFunction& f, const std::vector<double>& n,
+                           const std::vector<double>& T) const;
 
   ArrayClosureFunctions f_;
   struct KeyHash {

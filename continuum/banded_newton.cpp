@@ -1,4 +1,5 @@
-// KINSOL (SUNDIALS 6) driver: serial N_Vector, band matrix and band LU, exact Newton (Jacobian every step).
+// KINSOL (SUNDIALS 6) driver: serial N_Vector, band matrix and band LU, exact Newton (Jacobian
+// every step).
 #include "continuum/banded_newton.hpp"
 
 #include <kinsol/kinsol.h>
@@ -24,7 +25,8 @@ int kin_jacobian(N_Vector u, N_Vector, SUNMatrix J, void* data, N_Vector, N_Vect
 }
 }  // namespace
 
-NewtonResult solve_banded(const BandedSystem& sys, std::vector<double>& u, double ftol, int max_iters) {
+NewtonResult solve_banded(const BandedSystem& sys, std::vector<double>& u, double ftol,
+                          int max_iters) {
   NewtonResult res;
   SUNContext ctx = nullptr;
   SUNContext_Create(nullptr, &ctx);
@@ -45,8 +47,10 @@ NewtonResult solve_banded(const BandedSystem& sys, std::vector<double>& u, doubl
   KINSetMaxSetupCalls(kin, 1);
   KINSetNumMaxIters(kin, max_iters);
   KINSetMaxNewtonStep(kin, 1e3 * std::sqrt(static_cast<double>(n)));
-  KINSetErrHandlerFn(kin, [](int, const char*, const char*, char*, void*) {}, nullptr);
-  KINSetInfoHandlerFn(kin, [](const char*, const char*, char*, void*) {}, nullptr);
+  KINSetErrHandlerFn(
+      kin, [](int, const char*, const char*, char*, void*) {}, nullptr);
+  KINSetInfoHandlerFn(
+      kin, [](const char*, const char*, char*, void*) {}, nullptr);
   int flag = KINSol(kin, uv, KIN_LINESEARCH, scale, scale);
   long iters = 0;
   KINGetNumNonlinSolvIters(kin, &iters);
@@ -54,8 +58,10 @@ NewtonResult solve_banded(const BandedSystem& sys, std::vector<double>& u, doubl
   res.iterations = static_cast<int>(iters);
   res.converged = flag == KIN_SUCCESS || flag == KIN_INITIAL_GUESS_OK;
   res.initial_point_inadmissible = flag == KIN_FIRST_SYSFUNC_ERR;
-  // Stalls at the noise floor of the residual (integration error, round-off) still count as converged.
-  if (flag == KIN_STEP_LT_STPTOL || flag == KIN_LINESEARCH_NONCONV) res.converged = res.fnorm <= 1e3 * ftol;
+  // Stalls at the noise floor of the residual (integration error, round-off) still count as
+  // converged.
+  if (flag == KIN_STEP_LT_STPTOL || flag == KIN_LINESEARCH_NONCONV)
+    res.converged = res.fnorm <= 1e3 * ftol;
   char* name = KINGetReturnFlagName(flag);
   res.flag = name ? name : "?";
   free(name);

@@ -45,6 +45,7 @@ struct NewtonResult {
   bool initial_point_inadmissible = false;  // the residual refused the starting point
 };
 
-NewtonResult solve_banded(const BandedSystem& sys, std::vector<double>& u, double ftol, int max_iters);
+NewtonResult solve_banded(const BandedSystem& sys, std::vector<double>& u, double ftol,
+                          int max_iters);
 
 }  // namespace granflux

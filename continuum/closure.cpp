@@ -13,8 +13,8 @@ bool Closure::dissipationless() const {
 std::string Closure::describe_terms() const {
   const ClosureSpec& s = params_.spec;
   if (s.kappa_kinetic && s.kappa_collisional && s.mu && s.zeta) return "all terms";
-  return fmt::format("kappa_kinetic={} kappa_collisional={} mu={} zeta={}", s.kappa_kinetic, s.kappa_collisional,
-                     s.mu, s.zeta);
+  return fmt::format("kappa_kinetic={} kappa_collisional={} mu={} zeta={}", s.kappa_kinetic,
+                     s.kappa_collisional, s.mu, s.zeta);
 }
 
 }  // namespace granflux

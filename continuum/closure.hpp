@@ -3,10 +3,9 @@
 // Eigen's AutoDiffScalar (docs/design.md §6). Heat flux convention: q = -kappa dT/dx - mu dn/dx.
 #pragma once
 #include <Eigen/Core>
-#include <unsupported/Eigen/AutoDiff>
-
 #include <memory>
 #include <string>
+#include <unsupported/Eigen/AutoDiff>
 
 #include "continuum/equation_of_state.hpp"
 #include "core/scene.hpp"

@@ -46,7 +46,8 @@ std::vector<ClosureInfo> registered_closures() {
 void register_closure(const ClosureInfo& info, ClosureMaker make) {
   for (const auto& e : entries())
     if (e.info().name == info.name)
-      throw InputError(fmt::format("closure name \"{}\" is taken by a built-in closure (choose another)", info.name));
+      throw InputError(fmt::format(
+          "closure name \"{}\" is taken by a built-in closure (choose another)", info.name));
   std::lock_guard<std::mutex> lock(runtime_mutex);
   runtime_entries()[info.name] = {info, std::move(make)};
 }
@@ -67,7 +68,8 @@ std::unique_ptr<Closure> make_named(const ClosureParams& p, const char* key) {
   ClosureMaker runtime;
   {
     std::lock_guard<std::mutex> lock(runtime_mutex);
-    if (auto it = runtime_entries().find(p.spec.name); it != runtime_entries().end()) runtime = it->second.make;
+    if (auto it = runtime_entries().find(p.spec.name); it != runtime_entries().end())
+      runtime = it->second.make;
   }
   if (runtime) return runtime(p);
   throw InputError(fmt::format("scene: {} = \"{}\" is not a registered closure (allowed: {})", key,

@@ -15,8 +15,8 @@ struct ClosureInfo {
 
 std::vector<ClosureInfo> registered_closures();
 
-// Closures defined at run time (ArrayClosure from Python): found by name like the built-in ones, for as
-// long as they stay registered. A name of a built-in closure is refused (InputError).
+// Closures defined at run time (ArrayClosure from Python): found by name like the built-in ones,
+// for as long as they stay registered. A name of a built-in closure is refused (InputError).
 using ClosureMaker = std::function<std::unique_ptr<Closure>(const ClosureParams&)>;
 void register_closure(const ClosureInfo& info, ClosureMaker make);
 void unregister_closure(const std::string& name);
@@ -24,7 +24,7 @@ void unregister_closure(const std::string& name);
 std::unique_ptr<Closure> make_closure(const ClosureParams& p);
 std::unique_ptr<Closure> make_closure(const Scene& scene);
 
-#define GRANFLUX_CLOSURE(id)                                      \
+#define GRANFLUX_CLOSURE(id)                                  \
   std::unique_ptr<Closure> make_##id(const ClosureParams& p); \
   ClosureInfo info_##id();
 #include "continuum/closures/list.def"

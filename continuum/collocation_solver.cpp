@@ -23,8 +23,8 @@ struct MeshResult {
 };
 
 // Newton on a fixed mesh; y holds the guess on entry and the solution on success.
-MeshResult newton_on_mesh(const EnergyBalance& model, const std::vector<double>& xi, std::vector<Vec4>& y,
-                          int max_newton) {
+MeshResult newton_on_mesh(const EnergyBalance& model, const std::vector<double>& xi,
+                          std::vector<Vec4>& y, int max_newton) {
   const int M = static_cast<int>(xi.size()) - 1;
   const int n = 4 * (M + 1);
   std::vector<Vec4> f(M + 1), fm(M), ym(M), nodes;
@@ -58,7 +58,8 @@ MeshResult newton_on_mesh(const EnergyBalance& model, const std::vector<double>&
     }
     F[0] = g[0];
     F[1] = g[1];
-    for (int i = 0; i < M; ++i) ym[i] = 0.5 * (Y(i) + Y(i + 1)) - (xi[i + 1] - xi[i]) / 8.0 * (f[i + 1] - f[i]);
+    for (int i = 0; i < M; ++i)
+      ym[i] = 0.5 * (Y(i) + Y(i + 1)) - (xi[i + 1] - xi[i]) / 8.0 * (f[i + 1] - f[i]);
     model.prefetch(ym, true);
     for (int i = 0; i < M; ++i) {
       const double h = xi[i + 1] - xi[i];
@@ -79,7 +80,8 @@ MeshResult newton_on_mesh(const EnergyBalance& model, const std::vector<double>&
     return 0;
   };
   sys.jacobian = [&](const double* u, BandWriter& set) -> int {
-    if (last_u.size() != static_cast<size_t>(n) || std::memcmp(last_u.data(), u, n * sizeof(double)) != 0) {
+    if (last_u.size() != static_cast<size_t>(n) ||
+        std::memcmp(last_u.data(), u, n * sizeof(double)) != 0) {
       std::vector<double> tmp(n);
       if (sys.residual(u, tmp.data()) != 0) return 1;
     }
@@ -111,8 +113,9 @@ MeshResult newton_on_mesh(const EnergyBalance& model, const std::vector<double>&
   MeshResult res;
   res.iterations = nr.iterations;
   if (!nr.converged) {
-    res.error = fmt::format("Newton stalled with |F| = {:.3g} after {} iterations on {} intervals ({}){}", nr.fnorm,
-                            nr.iterations, M, nr.flag, failure.empty() ? "" : "; last inadmissible point: " + failure);
+    res.error = fmt::format(
+        "Newton stalled with |F| = {:.3g} after {} iterations on {} intervals ({}){}", nr.fnorm,
+        nr.iterations, M, nr.flag, failure.empty() ? "" : "; last inadmissible point: " + failure);
     return res;
   }
   for (int i = 0; i <= M; ++i) y[i] = Eigen::Map<const Vec4>(u.data() + 4 * i);
@@ -155,34 +158,39 @@ std::vector<Vec4> collocation_interpolant(const EnergyBalance& model, const std:
 
 // Per coarse interval: the largest scaled difference between the coarse interpolant and the fine
 // solution at the interval's three fine nodes.
-std::vector<double> local_deviation(const std::vector<Vec4>& coarse, const std::vector<Vec4>& fine) {
+std::vector<double> local_deviation(const std::vector<Vec4>& coarse,
+                                    const std::vector<Vec4>& fine) {
   double qmax = 1e-300;
   for (const auto& v : fine) qmax = std::max(qmax, std::abs(v[1]));
   std::vector<double> local((fine.size() - 1) / 2);
   for (size_t i = 0; i < local.size(); ++i)
-    for (size_t k = 2 * i; k <= 2 * i + 2; ++k) local[i] = std::max(local[i], diff_norm(coarse[k], fine[k], qmax));
+    for (size_t k = 2 * i; k <= 2 * i + 2; ++k)
+      local[i] = std::max(local[i], diff_norm(coarse[k], fine[k], qmax));
   return local;
 }
 
 }  // namespace
 
-SolveReport solve_collocation(const EnergyBalance& model, const SolverSpec& opt, const Guess* warm) {
+SolveReport solve_collocation(const EnergyBalance& model, const SolverSpec& opt,
+                              const Guess* warm) {
   const auto t0 = std::chrono::steady_clock::now();
   SolveReport rep;
   rep.method = SolverMethod::Global;
   std::vector<double> xi;
-  for (int i = 0; i <= opt.initial_intervals; ++i) xi.push_back(static_cast<double>(i) / opt.initial_intervals);
+  for (int i = 0; i <= opt.initial_intervals; ++i)
+    xi.push_back(static_cast<double>(i) / opt.initial_intervals);
   auto finish = [&](const std::string& err, SolveCause cause = SolveCause::NotConverged) {
     rep.error = err;
     rep.converged = err.empty();
     rep.cause = rep.converged ? SolveCause::None : cause;
-    rep.solver_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    rep.solver_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return rep;
   };
 
-  // A warm start brings its coarsest mesh (every fourth node of its finest), adapted to a neighbouring
-  // problem, so a scan usually passes in one round of three meshes; if Newton fails there, the
-  // coarse uniform mesh is tried with the warm values.
+  // A warm start brings its coarsest mesh (every fourth node of its finest), adapted to a
+  // neighbouring problem, so a scan usually passes in one round of three meshes; if Newton fails
+  // there, the coarse uniform mesh is tried with the warm values.
   std::vector<Vec4> y;
   MeshResult mr;
   if (warm && !warm->empty() && warm->xi.size() > 8) {
@@ -220,13 +228,15 @@ SolveReport solve_collocation(const EnergyBalance& model, const SolverSpec& opt,
     const ErrorEstimate d1 = compare_solutions(model, yb_start, yb);
     const ErrorEstimate d2 = compare_solutions(model, yc_start, yc);
     // One ratio for all fields, from the max norms (a single number such as P can show a ratio that
-    // is large by cancellation); the geometric tail assumes it constant, a safety factor 2 covers drift.
+    // is large by cancellation); the geometric tail assumes it constant, a safety factor 2 covers
+    // drift.
     const double ratio = d2.max() > 0.0 ? std::min(d1.max() / d2.max(), 16.0) : 16.0;
     const bool asymptotic = ratio >= 2.0;
     const double tail = 2.0 / (std::max(ratio, 2.0) - 1.0);
     rep.error_estimate = {d2.T * tail, d2.n * tail, d2.q * tail, d2.P * tail};
-    // P is fixed by the whole profile through the mass condition; its own mesh difference can be small
-    // while its error is not (seen on the alpha = 0.6 divergent-chi case), so it gets the largest.
+    // P is fixed by the whole profile through the mass condition; its own mesh difference can be
+    // small while its error is not (seen on the alpha = 0.6 divergent-chi case), so it gets the
+    // largest.
     rep.error_estimate.P = rep.error_estimate.max();
     rep.intervals = static_cast<int>(xc.size()) - 1;
     if (asymptotic && rep.error_estimate.max() <= opt.tol) {
@@ -254,20 +264,24 @@ SolveReport solve_collocation(const EnergyBalance& model, const SolverSpec& opt,
     for (int k = 1, j = 0; k < pieces; ++k) {
       const double c = cumulative[M] * k / pieces;
       while (cumulative[j + 1] < c) ++j;
-      next.push_back(xi[j] + (xi[j + 1] - xi[j]) * (c - cumulative[j]) / (cumulative[j + 1] - cumulative[j]));
+      next.push_back(xi[j] + (xi[j + 1] - xi[j]) * (c - cumulative[j]) /
+                                 (cumulative[j + 1] - cumulative[j]));
     }
     next.push_back(1.0);
-    // Progress guard: a round that did not halve the estimate (noise floor, a kink) bisects instead.
+    // Progress guard: a round that did not halve the estimate (noise floor, a kink) bisects
+    // instead.
     if (rep.error_estimate.max() > 0.5 * previous_estimate && next.size() <= xb.size()) next = xb;
     previous_estimate = rep.error_estimate.max();
     if (round >= 40)
-      return finish(fmt::format("error estimate stalled at {:.2e} after {} mesh rounds (tol {:.1e}): round-off "
-                                "floor or an unresolved feature",
-                                rep.error_estimate.max(), round, opt.tol));
+      return finish(fmt::format(
+          "error estimate stalled at {:.2e} after {} mesh rounds (tol {:.1e}): round-off "
+          "floor or an unresolved feature",
+          rep.error_estimate.max(), round, opt.tol));
     if (4 * (static_cast<int>(next.size()) - 1) > opt.max_intervals)
-      return finish(fmt::format("mesh limit: {} intervals needed for tol {:.1e}, solver.max_intervals = {} "
-                                "(estimated error reached {:.2e})",
-                                4 * (next.size() - 1), opt.tol, opt.max_intervals, rep.error_estimate.max()));
+      return finish(
+          fmt::format("mesh limit: {} intervals needed for tol {:.1e}, solver.max_intervals = {} "
+                      "(estimated error reached {:.2e})",
+                      4 * (next.size() - 1), opt.tol, opt.max_intervals, rep.error_estimate.max()));
     y = model.from_guess(model.to_guess(xc, yc), next);
     xi = std::move(next);
     ++rep.refinements;

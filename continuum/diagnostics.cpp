@@ -23,7 +23,6 @@ double homogeneous_estimate(double v, double alpha, double lambda, double phi0) 
   return (v / eps) * (v / eps) * Z * Z / (kPi * lambda * lambda * c * c);
 }
 
-
 Diagnostics diagnose(const Scene& scene, const EnergyBalance& model, const SolveReport& rep) {
   Diagnostics d;
   const Profiles& p = rep.profiles;

@@ -1,6 +1,7 @@
 // Numbers printed with every solution: wall and centre values, global T0 against the paper's
 // Eq. (1) and the homogeneous estimate (docs/design.md §4), and the conservation check
-// q(x_R) - q(x_L) - integral zeta dx (3-point Gauss on the cubic interpolant, independent of the scheme).
+// q(x_R) - q(x_L) - integral zeta dx (3-point Gauss on the cubic interpolant, independent of the
+// scheme).
 #pragma once
 #include "continuum/solve_report.hpp"
 #include "core/scene.hpp"

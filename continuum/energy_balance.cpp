@@ -16,9 +16,11 @@
 namespace granflux {
 
 double reference_temperature(const Scene& scene, const Closure& closure) {
-  // (v_L + v_R)/2 * P = -integral zeta dx with n = n0 uniform; every closure here has zeta ~ T^{3/2}.
+  // (v_L + v_R)/2 * P = -integral zeta dx with n = n0 uniform; every closure here has zeta ~
+  // T^{3/2}.
   const double n0 = scene.line_density() / scene.Lx;
-  const double vbar = 0.5 * (scene.bc.eta_left * scene.v_left() + scene.bc.eta_right * scene.v_right());
+  const double vbar =
+      0.5 * (scene.bc.eta_left * scene.v_left() + scene.bc.eta_right * scene.v_right());
   const auto* array = dynamic_cast<const ArrayClosure*>(&closure);
   const double Z = array ? array->pressure(n0, 1.0) / n0 : closure.eos().pstar(area_fraction(n0));
   const double z1 = -closure.transport(n0, 1.0).zeta;  // -zeta at T = 1
@@ -32,16 +34,21 @@ EnergyBalance::EnergyBalance(const Scene& scene, const Closure& closure)
       array_(dynamic_cast<const ArrayClosure*>(&closure)),
       x_left_(scene.bc.family == BoundaryFamily::Measured ? scene.bc.x_left : scene.x_left()),
       length_(scene.bc.family == BoundaryFamily::Measured ? scene.bc.x_right - scene.bc.x_left
-                                                           : scene.x_right() - scene.x_left()),
-      lambda_(scene.bc.family == BoundaryFamily::Measured ? scene.bc.disks / scene.Ly : scene.line_density()) {
-  if (scene.bc.family == BoundaryFamily::Measured && !(scene.bc.T_left > 0 && scene.bc.T_right > 0 && scene.bc.disks > 0))
-    throw InputError(fmt::format("continuum: boundary.family = measured needs boundary.T_left, T_right and disks > 0 "
-                                 "(given: {}, {}, {}); granflux compare RUN takes them from the run",
-                                 scene.bc.T_left, scene.bc.T_right, scene.bc.disks));
+                                                          : scene.x_right() - scene.x_left()),
+      lambda_(scene.bc.family == BoundaryFamily::Measured ? scene.bc.disks / scene.Ly
+                                                          : scene.line_density()) {
+  if (scene.bc.family == BoundaryFamily::Measured &&
+      !(scene.bc.T_left > 0 && scene.bc.T_right > 0 && scene.bc.disks > 0))
+    throw InputError(fmt::format(
+        "continuum: boundary.family = measured needs boundary.T_left, T_right and disks > 0 "
+        "(given: {}, {}, {}); granflux compare RUN takes them from the run",
+        scene.bc.T_left, scene.bc.T_right, scene.bc.disks));
   if (scene.left.kind == WallKind::Periodic)
-    throw InputError("continuum: walls.left.kind = periodic: the 1D energy balance needs walls on both x sides");
+    throw InputError(
+        "continuum: walls.left.kind = periodic: the 1D energy balance needs walls on both x sides");
   const BoundaryFamily family = scene.bc.family;
-  const bool temp_family = family == BoundaryFamily::Temperature || family == BoundaryFamily::TemperatureJump ||
+  const bool temp_family = family == BoundaryFamily::Temperature ||
+                           family == BoundaryFamily::TemperatureJump ||
                            family == BoundaryFamily::Measured;
   const Wall* walls[2] = {&scene.left, &scene.right};
   const bool efficiency = family == BoundaryFamily::FluxEfficiency;
@@ -56,7 +63,8 @@ EnergyBalance::EnergyBalance(const Scene& scene, const Closure& closure)
   for (int k = 0; k < 2; ++k) {
     WallCondition& w = wall_[k];
     if (temp_family) {
-      w.kind = family == BoundaryFamily::TemperatureJump ? WallCondition::Jump : WallCondition::Temperature;
+      w.kind = family == BoundaryFamily::TemperatureJump ? WallCondition::Jump
+                                                         : WallCondition::Temperature;
       w.T_wall = Tw[k];
       w.jump = jump[k];
     } else if (walls[k]->kind == WallKind::Thermal) {
@@ -92,12 +100,15 @@ EnergyBalance::EnergyBalance(const Scene& scene, const Closure& closure)
   const double n0 = lambda_ / (family == BoundaryFamily::Measured ? length_ : scene.Lx);
   T_ref_ = nT > 0 ? Tsum / nT : reference_temperature(scene, closure);
   if (!(T_ref_ > 0.0) || !std::isfinite(T_ref_))
-    throw ComputeError(fmt::format("no reference temperature: homogeneous estimate T = {} (zeta(n0 = {:.6g}, T = 1) = "
-                                   "{}, must be finite and < 0)",
-                                   T_ref_, n0, closure.transport(n0, 1.0).zeta));
-  P_ref_ = array_ ? array_->pressure(n0, T_ref_) : n0 * T_ref_ * closure.eos().pstar(area_fraction(n0));
+    throw ComputeError(fmt::format(
+        "no reference temperature: homogeneous estimate T = {} (zeta(n0 = {:.6g}, T = 1) = "
+        "{}, must be finite and < 0)",
+        T_ref_, n0, closure.transport(n0, 1.0).zeta));
+  P_ref_ =
+      array_ ? array_->pressure(n0, T_ref_) : n0 * T_ref_ * closure.eos().pstar(area_fraction(n0));
   if (!(P_ref_ > 0.0) || !std::isfinite(P_ref_))
-    throw ComputeError(fmt::format("no reference pressure: p(n0 = {:.6g}, T = {:.6g}) = {}", n0, T_ref_, P_ref_));
+    throw ComputeError(
+        fmt::format("no reference pressure: p(n0 = {:.6g}, T = {:.6g}) = {}", n0, T_ref_, P_ref_));
   if (input > 0.0) {
     q_ref_ = 0.5 * input * P_ref_;
   } else {
@@ -107,14 +118,17 @@ EnergyBalance::EnergyBalance(const Scene& scene, const Closure& closure)
 }
 
 template <class S>
-PointStatus EnergyBalance::local(const S& s, const S& Phat, S& T, S& n, Transport<S>& tr, S& keff) const {
+PointStatus EnergyBalance::local(const S& s, const S& Phat, S& T, S& n, Transport<S>& tr,
+                                 S& keff) const {
   using std::exp;
   T = exp(s);
   const S P = P_ref_ * Phat;
   if constexpr (std::is_same_v<S, double>) {
     if (array_) {
       const ArrayState st = array_->state(T, P);
-      if (!st.ok) return st.n >= array_->density_limit() ? PointStatus::DensityDiverges : PointStatus::NonFinite;
+      if (!st.ok)
+        return st.n >= array_->density_limit() ? PointStatus::DensityDiverges
+                                               : PointStatus::NonFinite;
       n = st.n;
       tr = Transport<double>{st.kappa, 0.0, st.mu, st.zeta};
       keff = st.kappa + st.mu * st.dn_dT;
@@ -152,8 +166,8 @@ void EnergyBalance::prefetch(const std::vector<Vec4>& ys, bool jacobian) const {
   array_->prefetch(T, P);
 }
 
-PointStatus EnergyBalance::differenced(const Vec4& y, double& keff, double& zeta, double& n, Vec2& dkeff,
-                                       Vec2& dzeta, Vec2& dn) const {
+PointStatus EnergyBalance::differenced(const Vec4& y, double& keff, double& zeta, double& n,
+                                       Vec2& dkeff, Vec2& dzeta, Vec2& dn) const {
   const auto pts = neighbours(y);
   double K[5], Z[5], N[5];
   for (size_t k = 0; k < pts.size(); ++k) {
@@ -231,14 +245,15 @@ PointStatus EnergyBalance::rhs(const Vec4& y, Vec4& f, Mat4* J) const {
   return PointStatus::Ok;
 }
 
-PointStatus EnergyBalance::mass_condition(bool right, const Vec4& y, double& g, Eigen::Matrix<double, 1, 4>& D) const {
+PointStatus EnergyBalance::mass_condition(bool right, const Vec4& y, double& g,
+                                          Eigen::Matrix<double, 1, 4>& D) const {
   const WallCondition& w = wall_[right ? 1 : 0];
   g = y[2] - (right ? 1.0 : 0.0);
   D = Eigen::Matrix<double, 1, 4>::Zero();
   D(0, 2) = 1.0;
   if (w.layer == 0.0) return PointStatus::Ok;
-  // The layer's disks per unit length, c n l_free = c / (2 sqrt2 chi(phi)), enter at the wall: m(0) = +h,
-  // m(1) = lambda - h.
+  // The layer's disks per unit length, c n l_free = c / (2 sqrt2 chi(phi)), enter at the wall: m(0)
+  // = +h, m(1) = lambda - h.
   double n;
   Vec2 dn;
   if (array_) {
@@ -254,7 +269,10 @@ PointStatus EnergyBalance::mass_condition(bool right, const Vec4& y, double& g, 
     n = nad.value(), dn = nad.derivatives();
   }
   const AD nd(n, 2, 0);
-  const AD h = w.layer / (2.0 * std::sqrt(2.0) * chi<AD>(closure_.eos().chi_kind(), AD(area_fraction(1.0)) * nd)) / lambda_;
+  const AD h =
+      w.layer /
+      (2.0 * std::sqrt(2.0) * chi<AD>(closure_.eos().chi_kind(), AD(area_fraction(1.0)) * nd)) /
+      lambda_;
   const double sign = right ? 1.0 : -1.0;
   g += sign * h.value();
   D(0, 0) += sign * h.derivatives()[0] * dn[0];
@@ -349,34 +367,47 @@ double EnergyBalance::density(const Vec4& y) const {
 
 std::string EnergyBalance::describe(PointStatus st, double xi, const Vec4& y) const {
   LocalFields f = fields(xi, y);
-  const bool finite = std::isfinite(f.T) && std::isfinite(f.P) && f.T > 0.0 && f.P > 0.0 &&
-                      (st == PointStatus::DensityDiverges || (std::isfinite(f.kappa_eff) && std::isfinite(f.mu)));
+  const bool finite =
+      std::isfinite(f.T) && std::isfinite(f.P) && f.T > 0.0 && f.P > 0.0 &&
+      (st == PointStatus::DensityDiverges || (std::isfinite(f.kappa_eff) && std::isfinite(f.mu)));
   if (!finite)
-    return fmt::format("the Newton iterate left the admissible range at x = {:.4g} (ln T = {:.4g})", f.x, y[0]);
+    return fmt::format("the Newton iterate left the admissible range at x = {:.4g} (ln T = {:.4g})",
+                       f.x, y[0]);
   switch (st) {
     case PointStatus::KappaEffNonPositive:
-      return fmt::format("kappa_eff = kappa + mu (dn/dT)_P = {:.4g} <= 0 at x = {:.4g} (T = {:.4g}, n = {:.4g}, "
-                         "kappa = {:.4g}, mu = {:.4g}): the heat-flux law is ill-posed there",
-                         f.kappa_eff, f.x, f.T, f.n, f.kappa, f.mu);
+      return fmt::format(
+          "kappa_eff = kappa + mu (dn/dT)_P = {:.4g} <= 0 at x = {:.4g} (T = {:.4g}, n = {:.4g}, "
+          "kappa = {:.4g}, mu = {:.4g}): the heat-flux law is ill-posed there",
+          f.kappa_eff, f.x, f.T, f.n, f.kappa, f.mu);
     case PointStatus::DensityDiverges:
-      return fmt::format("phi reaches the divergence of chi ({:.4g}) at x = {:.4g} (T = {:.4g}, P = {:.4g})",
-                         closure_.eos().phi_max(), f.x, f.T, f.P);
+      return fmt::format(
+          "phi reaches the divergence of chi ({:.4g}) at x = {:.4g} (T = {:.4g}, P = {:.4g})",
+          closure_.eos().phi_max(), f.x, f.T, f.P);
     case PointStatus::NonFinite:
       return fmt::format("non-finite value at x = {:.4g} (T = {:.4g}, P = {:.4g})", f.x, f.T, f.P);
-    case PointStatus::Ok: break;
+    case PointStatus::Ok:
+      break;
   }
   return "ok";
 }
 
-Vec4 EnergyBalance::scaled(const Vec4& p) const { return Vec4(p[0], p[1] / q_ref_, p[2], p[3] / P_ref_); }
-Vec4 EnergyBalance::physical(const Vec4& y) const { return Vec4(y[0], y[1] * q_ref_, y[2], y[3] * P_ref_); }
+Vec4 EnergyBalance::scaled(const Vec4& p) const {
+  return Vec4(p[0], p[1] / q_ref_, p[2], p[3] / P_ref_);
+}
+Vec4 EnergyBalance::physical(const Vec4& y) const {
+  return Vec4(y[0], y[1] * q_ref_, y[2], y[3] * P_ref_);
+}
 
 std::vector<Vec4> EnergyBalance::initial_guess(const std::vector<double>& xi) const {
   std::vector<Vec4> y(xi.size());
-  const double qL = wall_[0].kind == WallCondition::Flux ? wall_[0].v_eta * P_ref_ / (2 * q_ref_) : 0.0;
-  const double qR = wall_[1].kind == WallCondition::Flux ? -wall_[1].v_eta * P_ref_ / (2 * q_ref_) : 0.0;
-  const double sL = wall_[0].kind == WallCondition::Flux ? std::log(T_ref_) : std::log(wall_[0].T_wall);
-  const double sR = wall_[1].kind == WallCondition::Flux ? std::log(T_ref_) : std::log(wall_[1].T_wall);
+  const double qL =
+      wall_[0].kind == WallCondition::Flux ? wall_[0].v_eta * P_ref_ / (2 * q_ref_) : 0.0;
+  const double qR =
+      wall_[1].kind == WallCondition::Flux ? -wall_[1].v_eta * P_ref_ / (2 * q_ref_) : 0.0;
+  const double sL =
+      wall_[0].kind == WallCondition::Flux ? std::log(T_ref_) : std::log(wall_[0].T_wall);
+  const double sR =
+      wall_[1].kind == WallCondition::Flux ? std::log(T_ref_) : std::log(wall_[1].T_wall);
   for (size_t i = 0; i < xi.size(); ++i) {
     const double t = xi[i];
     y[i] << sL + t * (sR - sL), qL + t * (qR - qL), t, 1.0;

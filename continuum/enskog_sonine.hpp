@@ -1,5 +1,6 @@
-// Enskog theory of inelastic hard spheres in d dimensions, first Sonine approximation (Garzo & Dufty,
-// Phys. Rev. E 59, 5895 (1999)); derived from the collision integrals in test_enskog_derivation (design.md §6).
+// Enskog theory of inelastic hard spheres in d dimensions, first Sonine approximation (Garzo &
+// Dufty, Phys. Rev. E 59, 5895 (1999)); derived from the collision integrals in
+// test_enskog_derivation (design.md §6).
 #pragma once
 #include <cmath>
 
@@ -14,24 +15,26 @@ inline double sonine_a2(double alpha, int d) {
          (9.0 + 24.0 * d - alpha * (41.0 - 8.0 * d) + 30.0 * alpha * alpha * (1.0 - alpha));
 }
 
-// Reduced coefficients. Units in d dimensions: eta0 = (d+2)/8 Gamma(d/2) pi^{-(d-1)/2} sqrt(m T) sigma^{1-d},
-// kappa0 = d(d+2)/(2(d-1)) eta0/m, nu0 = n T/eta0; p = n T p*, kappa = kappa0 kappa*, mu = (T kappa0/n) mu*,
-// cooling rate zeta0 = nu0 zeta*. nu_kappa* is also nu_mu* (one trial function, f_M S(c) c, for both).
+// Reduced coefficients. Units in d dimensions: eta0 = (d+2)/8 Gamma(d/2) pi^{-(d-1)/2} sqrt(m T)
+// sigma^{1-d}, kappa0 = d(d+2)/(2(d-1)) eta0/m, nu0 = n T/eta0; p = n T p*, kappa = kappa0 kappa*,
+// mu = (T kappa0/n) mu*, cooling rate zeta0 = nu0 zeta*. nu_kappa* is also nu_mu* (one trial
+// function, f_M S(c) c, for both).
 template <class S>
 struct ReducedCoefficients {
   S p_star, zeta_star, nu_kappa, kappa_k, mu_k, kappa, mu;
 };
 
-// phi_dlnchi = phi d ln chi / d phi. with_zeta = false drops zeta* from the denominators (the reduction to
-// Jenkins-Richman); a2 is passed so that the same reduction can set it to 0.
+// phi_dlnchi = phi d ln chi / d phi. with_zeta = false drops zeta* from the denominators (the
+// reduction to Jenkins-Richman); a2 is passed so that the same reduction can set it to 0.
 template <class S>
-ReducedCoefficients<S> enskog_sonine(int d, const S& phi, const S& chi, const S& phi_dlnchi, double alpha,
-                                     double a2, bool with_zeta) {
+ReducedCoefficients<S> enskog_sonine(int d, const S& phi, const S& chi, const S& phi_dlnchi,
+                                     double alpha, double a2, bool with_zeta) {
   const double dd = d, ap = 1.0 + alpha, am = 1.0 - alpha;
-  const double pd = std::pow(2.0, d - 2);           // p* - 1 = 2^{d-2} (1 + alpha) phi chi
-  const double cd = 3.0 * pd / (dd + 2.0);          // collisional transfer of the kinetic heat flux
-  const double kin = (dd - 1.0) / dd;               // n T (d+2)/2 over kappa0 nu0: sources in reduced units
-  const double bulk = 32.0 * pd * pd * (dd - 1.0) / ((dd + 2.0) * (dd + 2.0) * kPi);  // 2^{2d+1}(d-1)/((d+2)^2 pi)
+  const double pd = std::pow(2.0, d - 2);   // p* - 1 = 2^{d-2} (1 + alpha) phi chi
+  const double cd = 3.0 * pd / (dd + 2.0);  // collisional transfer of the kinetic heat flux
+  const double kin = (dd - 1.0) / dd;       // n T (d+2)/2 over kappa0 nu0: sources in reduced units
+  const double bulk =
+      32.0 * pd * pd * (dd - 1.0) / ((dd + 2.0) * (dd + 2.0) * kPi);  // 2^{2d+1}(d-1)/((d+2)^2 pi)
   const S pc = phi * chi;
   ReducedCoefficients<S> r;
   r.p_star = 1.0 + pd * ap * pc;
@@ -40,7 +43,8 @@ ReducedCoefficients<S> enskog_sonine(int d, const S& phi, const S& chi, const S&
                ((dd - 1.0) / 2.0 + 3.0 / 16.0 * (dd + 8.0) * am +
                 (4.0 + 5.0 * dd - 3.0 * (4.0 - dd) * alpha) * a2 / 512.0);
   const S zd = with_zeta ? r.zeta_star : S(0.0);
-  // grad T: streaming 2(1 + a2), pressure -p*, collisional source (gradient part of the Enskog operator).
+  // grad T: streaming 2(1 + a2), pressure -p*, collisional source (gradient part of the Enskog
+  // operator).
   r.kappa_k = kin * (1.0 + 2.0 * a2 + 0.5 * cd * pc * ap * ap * (2.0 * alpha - 1.0 + a2 * ap)) /
               (r.nu_kappa - 2.0 * zd);
   // grad n: T d(zeta)/dn moves the grad T solution into this source; then streaming and pressure
@@ -50,7 +54,8 @@ ReducedCoefficients<S> enskog_sonine(int d, const S& phi, const S& chi, const S&
                  kin * cd * pc * (1.0 + 0.5 * phi_dlnchi) * ap *
                      (alpha * am + ((dd - 1.0) / 3.0 + 0.5 * alpha * am) * a2);
   r.mu_k = b_mu / (r.nu_kappa - 1.5 * zd);
-  // Collisional transfer of energy: first-order f1 (factor enh) and the temperature gradient across a pair.
+  // Collisional transfer of energy: first-order f1 (factor enh) and the temperature gradient across
+  // a pair.
   const S enh = 1.0 + cd * pc * ap;
   r.kappa = r.kappa_k * enh + bulk * phi * pc * ap * (1.0 + 7.0 * a2 / 16.0);
   r.mu = r.mu_k * enh;
@@ -59,13 +64,15 @@ ReducedCoefficients<S> enskog_sonine(int d, const S& phi, const S& chi, const S&
 
 // The same with the pair correlation of the closures.
 template <class S>
-ReducedCoefficients<S> enskog_sonine(int d, const S& phi, ChiKind kind, double alpha, double a2, bool with_zeta) {
+ReducedCoefficients<S> enskog_sonine(int d, const S& phi, ChiKind kind, double alpha, double a2,
+                                     bool with_zeta) {
   const S c = chi<S>(kind, phi);
   const S pdl = phi * dlog_chi<S>(kind, phi);
   return enskog_sonine<S>(d, phi, c, pdl, alpha, a2, with_zeta);
 }
 
-// Physical coefficients from reduced ones, d = 2 (kappa0 = 2 sqrt(T/pi), eta0 = sqrt(T/pi)/2, m = sigma = 1).
+// Physical coefficients from reduced ones, d = 2 (kappa0 = 2 sqrt(T/pi), eta0 = sqrt(T/pi)/2, m =
+// sigma = 1).
 template <class S>
 S kappa0(const S& T) {
   using std::sqrt;

@@ -1,5 +1,6 @@
-// phi p*(phi) = t on [0, phi_max): with chi = N/D this is h(phi) = D (phi - t) + (1 + alpha) phi^2 N = 0,
-// a low-order polynomial without the pole of chi, solved by Newton inside a bracket (2-7 steps).
+// phi p*(phi) = t on [0, phi_max): with chi = N/D this is h(phi) = D (phi - t) + (1 + alpha) phi^2
+// N = 0, a low-order polynomial without the pole of chi, solved by Newton inside a bracket (2-7
+// steps).
 #include "continuum/equation_of_state.hpp"
 
 namespace granflux {
@@ -16,7 +17,10 @@ double EquationOfState::invert_phi(double P_over_T) const {
     const double dh = f.dD * (phi - t) + f.D + c * (2.0 * phi * f.N + phi * phi * f.dN);
     const double next = phi - h / dh;
     if (std::abs(next - phi) <= 1e-13 * phi) return next;
-    if (h > 0) hi = phi; else lo = phi;
+    if (h > 0)
+      hi = phi;
+    else
+      lo = phi;
     phi = (next >= lo && next <= hi) ? next : 0.5 * (lo + hi);
   }
   return phi;

@@ -22,7 +22,8 @@ S henderson_chi(const S& phi) {
   return (1.0 - 7.0 * phi / 16.0) / ((1.0 - phi) * (1.0 - phi));
 }
 
-// Coefficients of the divergent branch: b/(phi_c - phi_f)^2 = chi_H'(phi_f), a + b/(phi_c - phi_f) = chi_H(phi_f).
+// Coefficients of the divergent branch: b/(phi_c - phi_f)^2 = chi_H'(phi_f), a + b/(phi_c - phi_f)
+// = chi_H(phi_f).
 struct DivergentBranch {
   double a, b;
 };

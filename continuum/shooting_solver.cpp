@@ -33,7 +33,8 @@ class SegmentIntegrator {
     nls_ = SUNNonlinSol_FixedPoint(v_, 0, ctx_);
     CVodeSetNonlinearSolver(mem_, nls_);
     CVodeSetMaxNumSteps(mem_, 200000);
-    CVodeSetErrHandlerFn(mem_, [](int, const char*, const char*, char*, void*) {}, nullptr);
+    CVodeSetErrHandlerFn(
+        mem_, [](int, const char*, const char*, char*, void*) {}, nullptr);
   }
   ~SegmentIntegrator() {
     CVodeFree(&mem_);
@@ -45,8 +46,8 @@ class SegmentIntegrator {
   SegmentIntegrator& operator=(const SegmentIntegrator&) = delete;
 
   // Integrates from a to b. If outputs is given, also records the state at those xi in (a, b].
-  bool integrate(double a, double b, const Vec4& y0, Vec4& yb, Mat4& Phi, const std::vector<double>* out_xi = nullptr,
-                 std::vector<Vec4>* out_y = nullptr) {
+  bool integrate(double a, double b, const Vec4& y0, Vec4& yb, Mat4& Phi,
+                 const std::vector<double>* out_xi = nullptr, std::vector<Vec4>* out_y = nullptr) {
     double* d = N_VGetArrayPointer(v_);
     Eigen::Map<Vec4>{d} = y0;
     Eigen::Map<Mat4>(d + 4) = Mat4::Identity();
@@ -105,7 +106,8 @@ struct ShootResult {
   int iterations = 0;
 };
 
-ShootResult shoot(const EnergyBalance& model, int K, double rtol, std::vector<Vec4>& Y, int max_newton) {
+ShootResult shoot(const EnergyBalance& model, int K, double rtol, std::vector<Vec4>& Y,
+                  int max_newton) {
   SegmentIntegrator integ(model, rtol);
   const int n = 4 * K;
   std::vector<Vec4> Yend(K);
@@ -126,7 +128,8 @@ ShootResult shoot(const EnergyBalance& model, int K, double rtol, std::vector<Ve
     F[0] = g[0];
     F[1] = g[1];
     for (int k = 0; k < K; ++k) {
-      if (!integ.integrate(static_cast<double>(k) / K, static_cast<double>(k + 1) / K, Yk(k), Yend[k], Phi[k])) {
+      if (!integ.integrate(static_cast<double>(k) / K, static_cast<double>(k + 1) / K, Yk(k),
+                           Yend[k], Phi[k])) {
         failure = integ.status() != PointStatus::Ok
                       ? model.describe(integ.status(), integ.bad_xi(), integ.bad_state())
                       : fmt::format("CVODE failed on segment {} of {}", k + 1, K);
@@ -160,25 +163,28 @@ ShootResult shoot(const EnergyBalance& model, int K, double rtol, std::vector<Ve
   NewtonResult nr = solve_banded(sys, u, std::max(1e-13, 0.1 * rtol), max_newton);
   if (nr.initial_point_inadmissible) return {false, "initial guess inadmissible: " + failure, 0};
   if (!nr.converged)
-    return {false,
-            fmt::format("Newton stalled with |F| = {:.3g} after {} iterations with {} shooting segments ({}){}",
-                        nr.fnorm, nr.iterations, K, nr.flag,
-                        failure.empty() ? "" : "; last inadmissible point: " + failure),
-            nr.iterations};
+    return {
+        false,
+        fmt::format(
+            "Newton stalled with |F| = {:.3g} after {} iterations with {} shooting segments ({}){}",
+            nr.fnorm, nr.iterations, K, nr.flag,
+            failure.empty() ? "" : "; last inadmissible point: " + failure),
+        nr.iterations};
   for (int k = 0; k < K; ++k) Y[k] = Eigen::Map<const Vec4>(u.data() + 4 * k);
   return {true, "", nr.iterations};
 }
 
 // Dense output of a converged shooting solution on a uniform grid.
-bool sample(const EnergyBalance& model, int K, double rtol, const std::vector<Vec4>& Y, const std::vector<double>& xo,
-            std::vector<Vec4>& yo) {
+bool sample(const EnergyBalance& model, int K, double rtol, const std::vector<Vec4>& Y,
+            const std::vector<double>& xo, std::vector<Vec4>& yo) {
   SegmentIntegrator integ(model, rtol);
   yo.clear();
   yo.push_back(Y[0]);
   for (int k = 0; k < K; ++k) {
     Vec4 yb;
     Mat4 Phi;
-    if (!integ.integrate(static_cast<double>(k) / K, static_cast<double>(k + 1) / K, Y[k], yb, Phi, &xo, &yo))
+    if (!integ.integrate(static_cast<double>(k) / K, static_cast<double>(k + 1) / K, Y[k], yb, Phi,
+                         &xo, &yo))
       return false;
   }
   return yo.size() == xo.size();
@@ -201,7 +207,8 @@ SolveReport solve_shooting(const EnergyBalance& model, const SolverSpec& opt, co
     rep.error = err;
     rep.converged = err.empty();
     rep.cause = rep.converged ? SolveCause::None : cause;
-    rep.solver_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    rep.solver_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return rep;
   };
   const double rtol = 0.05 * opt.tol;
@@ -221,7 +228,8 @@ SolveReport solve_shooting(const EnergyBalance& model, const SolverSpec& opt, co
   std::vector<double> xo(kOutputPoints);
   for (int i = 0; i < kOutputPoints; ++i) xo[i] = static_cast<double>(i) / (kOutputPoints - 1);
   std::vector<Vec4> coarse, fine;
-  if (!sample(model, K, rtol, Y, xo, coarse)) return finish("CVODE failed while sampling the solution");
+  if (!sample(model, K, rtol, Y, xo, coarse))
+    return finish("CVODE failed while sampling the solution");
   // Re-solve at a 16x tighter integration tolerance: the difference estimates the coarser solve's
   // error, which bounds the finer one's. Tighten until that bound meets the tolerance.
   double r = rtol;
@@ -231,7 +239,8 @@ SolveReport solve_shooting(const EnergyBalance& model, const SolverSpec& opt, co
     ShootResult s2 = shoot(model, K, r, Y2, opt.max_newton);
     rep.newton_iterations += s2.iterations;
     if (!s2.ok) return finish("refined shooting solve failed: " + s2.error);
-    if (!sample(model, K, r, Y2, xo, fine)) return finish("CVODE failed while sampling the solution");
+    if (!sample(model, K, r, Y2, xo, fine))
+      return finish("CVODE failed while sampling the solution");
     rep.error_estimate = compare_solutions(model, coarse, fine);
     // CVODE controls the whole state, not each field: a small difference in one component (P is a
     // single number) can be a cancellation, so every field is given the largest difference.
@@ -244,8 +253,9 @@ SolveReport solve_shooting(const EnergyBalance& model, const SolverSpec& opt, co
   rep.guess = model.to_guess(xo, fine);
   rep.pressure = model.P_ref() * fine[0][3];
   if (rep.error_estimate.max() > opt.tol)
-    return finish(fmt::format("shooting error estimate {:.2e} exceeds tol {:.1e} at CVODE rtol {:.1e}",
-                              rep.error_estimate.max(), opt.tol, r));
+    return finish(
+        fmt::format("shooting error estimate {:.2e} exceeds tol {:.1e} at CVODE rtol {:.1e}",
+                    rep.error_estimate.max(), opt.tol, r));
   const SolveFailure bad = fill_profiles(model, xo, fine, rep.profiles);
   return finish(bad.message, bad.cause);
 }

@@ -56,7 +56,8 @@ SolveFailure fill_profiles(const EnergyBalance& model, const std::vector<double>
   return bad;
 }
 
-ErrorEstimate compare_solutions(const EnergyBalance& model, const std::vector<Vec4>& a, const std::vector<Vec4>& b) {
+ErrorEstimate compare_solutions(const EnergyBalance& model, const std::vector<Vec4>& a,
+                                const std::vector<Vec4>& b) {
   ErrorEstimate e;
   double qmax = 0.0;
   for (const auto& v : b) qmax = std::max(qmax, std::abs(v[1]));

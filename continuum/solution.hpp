@@ -1,4 +1,5 @@
-// Nodal solver states -> the profiles of a SolveReport (solve_report.hpp), and two solutions compared.
+// Nodal solver states -> the profiles of a SolveReport (solve_report.hpp), and two solutions
+// compared.
 #pragma once
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@ namespace granflux {
 SolveFailure fill_profiles(const EnergyBalance& model, const std::vector<double>& xi,
                            const std::vector<Vec4>& y, Profiles& out);
 // Relative differences between two solutions on the same nodes.
-ErrorEstimate compare_solutions(const EnergyBalance& model, const std::vector<Vec4>& a, const std::vector<Vec4>& b);
+ErrorEstimate compare_solutions(const EnergyBalance& model, const std::vector<Vec4>& a,
+                                const std::vector<Vec4>& b);
 
 }  // namespace granflux

@@ -1,17 +1,16 @@
-// What a steady solution reports: one record for `solve --json`, its text summary and the HDF5 group
-// <group> (attributes) with <group>/profiles (datasets with units).
+// What a steady solution reports: one record for `solve --json`, its text summary and the HDF5
+// group <group> (attributes) with <group>/profiles (datasets with units).
 #include <fmt/format.h>
 
-#include <cstdio>
-
 #include <cmath>
+#include <cstdio>
 
 #include "continuum/closure.hpp"
 #include "continuum/pair_correlation.hpp"
+#include "continuum/steady_solution.hpp"
 #include "core/error.hpp"
 #include "core/file_header.hpp"
 #include "core/scene_edit.hpp"
-#include "continuum/steady_solution.hpp"
 
 namespace granflux {
 
@@ -34,12 +33,15 @@ constexpr DiagnosticRow kDiagnosticRows[] = {
     {"n_max", &Diagnostics::n_max, "a^-2", "n maximum", true},
     {"phi_max", &Diagnostics::phi_max, "1", "phi maximum", false},
     {"T0_mean", &Diagnostics::T0_mean, "m v0^2", "T0 of the solution (density-weighted)", true},
-    {"T0_paper_eq1", &Diagnostics::T0_paper_eq1, "m v0^2", "T0 of the paper's Eq. (1) (0: undriven)", true},
-    {"T0_homogeneous", &Diagnostics::T0_homogeneous, "m v0^2", "T0 homogeneous estimate (0: undriven)", true},
+    {"T0_paper_eq1", &Diagnostics::T0_paper_eq1, "m v0^2",
+     "T0 of the paper's Eq. (1) (0: undriven)", true},
+    {"T0_homogeneous", &Diagnostics::T0_homogeneous, "m v0^2",
+     "T0 homogeneous estimate (0: undriven)", true},
     {"q_left", &Diagnostics::q_left, "m v0^3 / a", "q_x at the left wall", true},
     {"q_right", &Diagnostics::q_right, "m v0^3 / a", "q_x at the right wall", true},
     {"integral_zeta", &Diagnostics::integral_zeta, "m v0^3 / a^2", "integral of zeta dx", true},
-    {"conservation_residual", &Diagnostics::conservation_residual, "1", "q(x_R) - q(x_L) - int zeta (relative)", true},
+    {"conservation_residual", &Diagnostics::conservation_residual, "1",
+     "q(x_R) - q(x_L) - int zeta (relative)", true},
 };
 }  // namespace
 
@@ -64,15 +66,16 @@ ResultRecord SteadySolution::summary() const {
     return r;
   }
   r.add("pressure", rep.pressure, "m v0^2 / a^2", "pressure P");
-  for (const auto& row : kDiagnosticRows) r.add(row.name, d.*row.value, row.units, row.label).in_json = row.in_json;
+  for (const auto& row : kDiagnosticRows)
+    r.add(row.name, d.*row.value, row.units, row.label).in_json = row.in_json;
   r.add("error_estimate", rep.error_estimate.max(), "1", "error estimate (relative)");
   const std::pair<const char*, double> parts[] = {{"T", rep.error_estimate.T},
                                                   {"n", rep.error_estimate.n},
                                                   {"q", rep.error_estimate.q},
                                                   {"P", rep.error_estimate.P}};
   for (const auto& [name, v] : parts)
-    r.add(fmt::format("error_estimate_parts.{}", name), v, "1", fmt::format("  of {}", name)).h5_name =
-        fmt::format("error_estimate_{}", name);
+    r.add(fmt::format("error_estimate_parts.{}", name), v, "1", fmt::format("  of {}", name))
+        .h5_name = fmt::format("error_estimate_{}", name);
   r.add("newton_iterations", static_cast<long>(rep.newton_iterations), "", "Newton iterations");
   r.add("intervals", static_cast<long>(rep.intervals), "", "intervals (global method)");
   r.add("segments", static_cast<long>(rep.segments), "", "segments (shooting)");
@@ -114,23 +117,29 @@ std::pair<std::string, std::vector<double>> parse_scan_spec(const std::string& s
   double a = 0, b = 0;
   int n = 0;
   char c1 = 0, c2 = 0;
-  if (eq == std::string::npos || std::sscanf(spec.c_str() + eq + 1, "%lf%c%lf%c%d", &a, &c1, &b, &c2, &n) != 5 ||
-      c1 != ':' || c2 != ':' || n < 1 || n > 100000 || !std::isfinite(a) || !std::isfinite(b))
-    throw InputError(fmt::format("--scan '{}': expected KEY=START:STOP:COUNT with COUNT in [1, 100000]", spec));
+  if (eq == std::string::npos ||
+      std::sscanf(spec.c_str() + eq + 1, "%lf%c%lf%c%d", &a, &c1, &b, &c2, &n) != 5 || c1 != ':' ||
+      c2 != ':' || n < 1 || n > 100000 || !std::isfinite(a) || !std::isfinite(b))
+    throw InputError(
+        fmt::format("--scan '{}': expected KEY=START:STOP:COUNT with COUNT in [1, 100000]", spec));
   for (int i = 0; i < n; ++i) v.push_back(n == 1 ? a : a + (b - a) * i / (n - 1));
   return {spec.substr(0, eq), v};
 }
 
-ParameterScan scan_parameter(const Scene& scene, const std::string& key, const std::vector<double>& values,
+ParameterScan scan_parameter(const Scene& scene, const std::string& key,
+                             const std::vector<double>& values,
                              const std::function<void(size_t, size_t)>& progress) {
   ParameterScan scan{scene, key, values, {}, 0.0, 0};
   Guess warm;
   for (size_t i = 0; i < values.size(); ++i) {
-    scan.points.push_back(SteadySolution::solve(edited(scene, key, values[i]), warm.empty() ? nullptr : &warm));
+    scan.points.push_back(
+        SteadySolution::solve(edited(scene, key, values[i]), warm.empty() ? nullptr : &warm));
     const SteadySolution& s = scan.points.back();
     scan.total_solver_seconds += s.report().solver_seconds;
-    if (s.converged()) warm = s.guess();
-    else ++scan.failures;
+    if (s.converged())
+      warm = s.guess();
+    else
+      ++scan.failures;
     if (progress) progress(i + 1, values.size());
   }
   return scan;

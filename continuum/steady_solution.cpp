@@ -16,8 +16,8 @@ namespace {
 // 5-point Gauss-Legendre on [-1, 1].
 constexpr double kNode[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
                              0.9061798459386640};
-constexpr double kWeight[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665,
-                               0.2369268850561891};
+constexpr double kWeight[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
+                               0.4786286704993665, 0.2369268850561891};
 }  // namespace
 
 SteadySolution SteadySolution::solve(const Scene& scene, const Guess* warm) {
@@ -32,7 +32,8 @@ SteadySolution::SteadySolution(const Scene& scene, SolveReport report)
 }
 
 const EnergyBalance& SteadySolution::balance() const {
-  if (!balance_) throw ComputeError(fmt::format("theory ({}): {}", scene_.closure.name, report_.error));
+  if (!balance_)
+    throw ComputeError(fmt::format("theory ({}): {}", scene_.closure.name, report_.error));
   return *balance_;
 }
 
@@ -67,8 +68,10 @@ FieldIntegrals SteadySolution::integrate(double a, double b) const {
   const std::vector<LocalFields> f = at(x);
   for (size_t k = 0; k < x.size(); ++k) {
     if (!std::isfinite(f[k].n) || !std::isfinite(f[k].zeta))
-      throw ComputeError(fmt::format("theory: the solution is not admissible at x = {:.4g}", f[k].x));
-    r.n += w[k] * f[k].n, r.nT += w[k] * f[k].n * f[k].T, r.q += w[k] * f[k].q, r.zeta += w[k] * f[k].zeta;
+      throw ComputeError(
+          fmt::format("theory: the solution is not admissible at x = {:.4g}", f[k].x));
+    r.n += w[k] * f[k].n, r.nT += w[k] * f[k].n * f[k].T, r.q += w[k] * f[k].q,
+        r.zeta += w[k] * f[k].zeta;
   }
   return r;
 }

@@ -1,6 +1,7 @@
-// A solved steady profile that owns what it was solved with (scene, closure, energy balance), so that
-// every field can be read at any x: T, n, phi, q, kappa, mu, zeta, p from the cubic Hermite interpolant
-// of the solution (4th order, as the collocation), plus the integrals the coupling needs.
+// A solved steady profile that owns what it was solved with (scene, closure, energy balance), so
+// that every field can be read at any x: T, n, phi, q, kappa, mu, zeta, p from the cubic Hermite
+// interpolant of the solution (4th order, as the collocation), plus the integrals the coupling
+// needs.
 #pragma once
 #include <functional>
 #include <memory>
@@ -24,8 +25,9 @@ struct FieldIntegrals {
 
 class SteadySolution {
  public:
-  // Solves `scene` with its own solver options (scene.solver), from `warm` if given. A scene without a
-  // steady state gives converged() == false and the cause; only invalid input throws (InputError).
+  // Solves `scene` with its own solver options (scene.solver), from `warm` if given. A scene
+  // without a steady state gives converged() == false and the cause; only invalid input throws
+  // (InputError).
   static SteadySolution solve(const Scene& scene, const Guess* warm = nullptr);
   SteadySolution(const Scene& scene, SolveReport report);
 
@@ -35,11 +37,12 @@ class SteadySolution {
   const Closure& closure() const { return *closure_; }
   const SolveReport& report() const { return report_; }
   const Profiles& profiles() const { return report_.profiles; }  // on the solver's mesh
-  const Guess& guess() const { return report_.guess; }            // for warm starts
+  const Guess& guess() const { return report_.guess; }           // for warm starts
   double pressure() const { return report_.pressure; }
   const Diagnostics& diagnostics() const { return diagnostics_; }
 
-  // Fields at x in [x_L, x_R] (the centres' range; clamped). Throws ComputeError when not converged.
+  // Fields at x in [x_L, x_R] (the centres' range; clamped). Throws ComputeError when not
+  // converged.
   LocalFields at(double x) const;
   std::vector<LocalFields> at(const std::vector<double>& x) const;
   // 5-point Gauss-Legendre in pieces of at most 0.25 (clamped to the centres' range); throws
@@ -63,8 +66,8 @@ class SteadySolution {
   Diagnostics diagnostics_;
 };
 
-// A warm-started sequence of solves of `scene` with `key` (a dotted scene key) set to each value; each
-// point starts from the last converged one. progress(i, count) after every point.
+// A warm-started sequence of solves of `scene` with `key` (a dotted scene key) set to each value;
+// each point starts from the last converged one. progress(i, count) after every point.
 struct ParameterScan {
   Scene scene;  // the base scene
   std::string key;
@@ -72,12 +75,14 @@ struct ParameterScan {
   std::vector<SteadySolution> points;
   double total_solver_seconds = 0;
   int failures = 0;
-  // /scene, /program, /scan (key, total_solver_seconds) and /scan/point_NNNNN (scan_value) per point.
+  // /scene, /program, /scan (key, total_solver_seconds) and /scan/point_NNNNN (scan_value) per
+  // point.
   void save(const std::string& path) const;
 };
 // "KEY=START:STOP:COUNT" (COUNT in [1, 100000]) as the key and its COUNT evenly spaced values.
 std::pair<std::string, std::vector<double>> parse_scan_spec(const std::string& spec);
-ParameterScan scan_parameter(const Scene& scene, const std::string& key, const std::vector<double>& values,
+ParameterScan scan_parameter(const Scene& scene, const std::string& key,
+                             const std::vector<double>& values,
                              const std::function<void(size_t, size_t)>& progress = {});
 
 }  // namespace granflux

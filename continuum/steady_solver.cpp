@@ -5,8 +5,8 @@
 #include <fmt/format.h>
 
 #include <chrono>
-#include <functional>
 #include <cmath>
+#include <functional>
 
 #include "continuum/closure_registry.hpp"
 #include "continuum/collocation_solver.hpp"
@@ -26,7 +26,8 @@ SolveReport solve_once(const Scene& scene, const Guess* warm) {
   rep.method = scene.solver.method;
   try {
     EnergyBalance model(scene, *closure);
-    if (scene.solver.method == SolverMethod::Shooting) return solve_shooting(model, scene.solver, warm);
+    if (scene.solver.method == SolverMethod::Shooting)
+      return solve_shooting(model, scene.solver, warm);
     return solve_collocation(model, scene.solver, warm);
   } catch (const SolveError& e) {
     rep.error = e.what();
@@ -39,10 +40,11 @@ SolveReport solve_once(const Scene& scene, const Guess* warm) {
   }
 }
 
-// Follows scene_at(theta) from theta = 0, where `last` solves it, to theta = 1 with adaptive steps: a
-// failed step is halved, a successful one grows by 1.5. value_at names the parameter in messages.
-SolveReport follow(const std::function<Scene(double)>& scene_at, const std::function<double(double)>& value_at,
-                   const char* what, SolveReport last, int& newton, int& steps) {
+// Follows scene_at(theta) from theta = 0, where `last` solves it, to theta = 1 with adaptive steps:
+// a failed step is halved, a successful one grows by 1.5. value_at names the parameter in messages.
+SolveReport follow(const std::function<Scene(double)>& scene_at,
+                   const std::function<double(double)>& value_at, const char* what,
+                   SolveReport last, int& newton, int& steps) {
   double theta = 0.0, step = 0.25;
   while (theta < 1.0) {
     const double next = std::min(1.0, theta + step);
@@ -63,8 +65,8 @@ SolveReport follow(const std::function<Scene(double)>& scene_at, const std::func
       last.profiles = Profiles{};
       last.guess = Guess{};
       last.cause = r.cause;
-      last.error = fmt::format("continuation in {} stalled at {} = {:.6g} (target {:.6g}): {}", what, what,
-                               value_at(next), value_at(1.0), r.error);
+      last.error = fmt::format("continuation in {} stalled at {} = {:.6g} (target {:.6g}): {}",
+                               what, what, value_at(next), value_at(1.0), r.error);
       break;
     }
   }
@@ -74,7 +76,9 @@ SolveReport follow(const std::function<Scene(double)>& scene_at, const std::func
 // nested: a solve inside the continuation in lambda, which must not start another one.
 SolveReport solve_from(const Scene& scene, const Guess* warm, bool nested) {
   const auto t0 = std::chrono::steady_clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
   auto done = [&](SolveReport r, int newton, int steps) {
     r.newton_iterations = newton;
     r.continuation_steps = steps;
@@ -84,12 +88,15 @@ SolveReport solve_from(const Scene& scene, const Guess* warm, bool nested) {
   SolveReport direct = solve_once(scene, warm);
   int newton = direct.newton_iterations, steps = 0;
   const bool unreachable = direct.cause == SolveCause::NoSteadyState;
-  if (direct.converged || !scene.solver.continuation || unreachable) return done(direct, newton, steps);
+  if (direct.converged || !scene.solver.continuation || unreachable)
+    return done(direct, newton, steps);
 
-  // 1. Continuation in alpha: from the warm start's alpha if there is one (a scan's previous point),
+  // 1. Continuation in alpha: from the warm start's alpha if there is one (a scan's previous
+  // point),
   //    otherwise from a near-elastic, nearly flat profile.
   const double alpha_easy = 0.995;
-  const bool from_warm = warm && !warm->empty() && std::isfinite(warm->alpha) && warm->alpha != scene.alpha;
+  const bool from_warm =
+      warm && !warm->empty() && std::isfinite(warm->alpha) && warm->alpha != scene.alpha;
   std::string reason = direct.error;
   if (from_warm || scene.alpha < alpha_easy) {
     const double a0 = from_warm ? warm->alpha : alpha_easy;
@@ -102,13 +109,15 @@ SolveReport solve_from(const Scene& scene, const Guess* warm, bool nested) {
       newton += start.newton_iterations;
     }
     if (start.converged) {
-      SolveReport r = follow([&](double t) { return with_alpha(scene, a0 + t * (scene.alpha - a0)); },
-                             [&](double t) { return a0 + t * (scene.alpha - a0); }, "alpha", start, newton, steps);
+      SolveReport r = follow(
+          [&](double t) { return with_alpha(scene, a0 + t * (scene.alpha - a0)); },
+          [&](double t) { return a0 + t * (scene.alpha - a0); }, "alpha", start, newton, steps);
       if (r.converged || r.cause == SolveCause::ClosePacking) return done(r, newton, steps);
       reason = r.error;
       direct.cause = r.cause;
     } else {
-      reason += fmt::format("; continuation in alpha could not start at alpha = {}: {}", alpha_easy, start.error);
+      reason += fmt::format("; continuation in alpha could not start at alpha = {}: {}", alpha_easy,
+                            start.error);
     }
   }
 
@@ -117,17 +126,20 @@ SolveReport solve_from(const Scene& scene, const Guess* warm, bool nested) {
   const double lambda = scene.line_density(), lambda_easy = 8.0;
   if (lambda > 2.0 * lambda_easy && !nested) {
     auto scene_at = [&](double t) {
-      return edited(scene, {{"system.Lx", scene.Lx, ""}, {"system.Ly", scene.Ly * std::pow(lambda / lambda_easy, 1.0 - t), ""}});
+      return edited(scene, {{"system.Lx", scene.Lx, ""},
+                            {"system.Ly", scene.Ly * std::pow(lambda / lambda_easy, 1.0 - t), ""}});
     };
     SolveReport start = solve_from(scene_at(0.0), nullptr, true);
     newton += start.newton_iterations;
     steps += start.continuation_steps;
     if (start.converged) {
-      SolveReport r = follow(scene_at, [&](double t) { return std::pow(lambda_easy, 1 - t) * std::pow(lambda, t); },
-                             "lambda", start, newton, steps);
+      SolveReport r = follow(
+          scene_at, [&](double t) { return std::pow(lambda_easy, 1 - t) * std::pow(lambda, t); },
+          "lambda", start, newton, steps);
       return done(r, newton, steps);
     }
-    reason += fmt::format("; continuation in lambda could not start at lambda = {}: {}", lambda_easy, start.error);
+    reason += fmt::format("; continuation in lambda could not start at lambda = {}: {}",
+                          lambda_easy, start.error);
   }
   direct.error = reason;
   return done(direct, newton, steps);
@@ -135,6 +147,8 @@ SolveReport solve_from(const Scene& scene, const Guess* warm, bool nested) {
 
 }  // namespace
 
-SolveReport solve_steady(const Scene& scene, const Guess* warm) { return solve_from(scene, warm, false); }
+SolveReport solve_steady(const Scene& scene, const Guess* warm) {
+  return solve_from(scene, warm, false);
+}
 
 }  // namespace granflux

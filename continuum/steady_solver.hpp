@@ -9,10 +9,10 @@
 
 namespace granflux {
 
-// Solves with the scene's own options (scene.solver), from `warm` if given (a neighbouring solution).
-// Never throws for a physically impossible scene: the report carries converged = false and the cause.
-// Throws InputError only for scenes the continuum problem does not accept (periodic walls, bad closure).
-// SteadySolution (steady_solution.hpp) is the result to read fields from.
+// Solves with the scene's own options (scene.solver), from `warm` if given (a neighbouring
+// solution). Never throws for a physically impossible scene: the report carries converged = false
+// and the cause. Throws InputError only for scenes the continuum problem does not accept (periodic
+// walls, bad closure). SteadySolution (steady_solution.hpp) is the result to read fields from.
 SolveReport solve_steady(const Scene& scene, const Guess* warm = nullptr);
 
 // The same scene with a new alpha; walls whose v_drive follows eps follow the new eps.

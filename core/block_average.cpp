@@ -1,4 +1,5 @@
-// Block storage with on-the-fly pairwise merging, and the blocking analysis (see block_average.hpp).
+// Block storage with on-the-fly pairwise merging, and the blocking analysis (see
+// block_average.hpp).
 #include "core/block_average.hpp"
 
 #include <fmt/format.h>
@@ -11,7 +12,10 @@
 namespace granflux {
 
 BlockSeries::BlockSeries(size_t width, size_t capacity)
-    : width_(width), capacity_(std::max<size_t>(capacity & ~size_t{1}, 2)), pending_(width, 0.0), totals_(width, 0.0) {
+    : width_(width),
+      capacity_(std::max<size_t>(capacity & ~size_t{1}, 2)),
+      pending_(width, 0.0),
+      totals_(width, 0.0) {
   data_.reserve(capacity_ * width_);
 }
 
@@ -22,7 +26,8 @@ void BlockSeries::push(const double* raw, double duration) {
   if (++pending_count_ < factor_) return;
   if (count_ == capacity_) {  // merge neighbours: half as many blocks, each twice as long
     for (size_t b = 0; b < count_ / 2; ++b) {
-      for (size_t c = 0; c < width_; ++c) data_[b * width_ + c] = data_[2 * b * width_ + c] + data_[(2 * b + 1) * width_ + c];
+      for (size_t c = 0; c < width_; ++c)
+        data_[b * width_ + c] = data_[2 * b * width_ + c] + data_[(2 * b + 1) * width_ + c];
       durations_[b] = durations_[2 * b] + durations_[2 * b + 1];
     }
     count_ /= 2;
@@ -83,7 +88,8 @@ std::vector<BlockEstimate> BlockSeries::analyse(Mode mode, const Estimator& f, s
     }
     std::vector<double> s(dim), ds(dim);
     for (size_t c = 0; c < dim; ++c) {
-      const double mean = sum[c] / nb, var = std::max(0.0, sum2[c] / nb - mean * mean) * nb / (nb - 1.0);
+      const double mean = sum[c] / nb,
+                   var = std::max(0.0, sum2[c] / nb - mean * mean) * nb / (nb - 1.0);
       s[c] = std::sqrt(var / nb);
       ds[c] = s[c] / std::sqrt(2.0 * (nb - 1.0));
     }
@@ -114,8 +120,12 @@ std::vector<BlockEstimate> BlockSeries::analyse(Mode mode, const Estimator& f, s
 }
 
 std::vector<double> BlockSeries::state() const {
-  std::vector<double> s = {static_cast<double>(width_), static_cast<double>(capacity_), static_cast<double>(factor_),
-                           static_cast<double>(count_), static_cast<double>(pending_count_), pending_duration_,
+  std::vector<double> s = {static_cast<double>(width_),
+                           static_cast<double>(capacity_),
+                           static_cast<double>(factor_),
+                           static_cast<double>(count_),
+                           static_cast<double>(pending_count_),
+                           pending_duration_,
                            total_duration_};
   s.insert(s.end(), pending_.begin(), pending_.end());
   s.insert(s.end(), totals_.begin(), totals_.end());
@@ -125,12 +135,16 @@ std::vector<double> BlockSeries::state() const {
 }
 
 void BlockSeries::restore(const std::vector<double>& s) {
-  for (size_t k = 0; k < std::min<size_t>(s.size(), 5); ++k)  // counts: whole numbers a size_t holds
+  for (size_t k = 0; k < std::min<size_t>(s.size(), 5);
+       ++k)  // counts: whole numbers a size_t holds
     if (!(s[k] >= 0 && s[k] <= 1e15 && s[k] == std::floor(s[k])))
-      throw InputError("checkpoint: the measurement block store holds a count that is not a whole number");
+      throw InputError(
+          "checkpoint: the measurement block store holds a count that is not a whole number");
   if (s.size() < 7 || static_cast<size_t>(s[0]) != width_ || static_cast<size_t>(s[1]) != capacity_)
-    throw InputError("checkpoint: the measurement block store does not match this scene's observers");
-  factor_ = static_cast<size_t>(s[2]), count_ = static_cast<size_t>(s[3]), pending_count_ = static_cast<size_t>(s[4]);
+    throw InputError(
+        "checkpoint: the measurement block store does not match this scene's observers");
+  factor_ = static_cast<size_t>(s[2]), count_ = static_cast<size_t>(s[3]),
+  pending_count_ = static_cast<size_t>(s[4]);
   pending_duration_ = s[5], total_duration_ = s[6];
   if (s.size() != 7 + 2 * width_ + count_ * (1 + width_))
     throw InputError("checkpoint: the measurement block store has the wrong length");

@@ -32,7 +32,9 @@ class BlockSeries {
   // f(raw sums, duration, out[dim]) turns sums into the derived quantities; value = f(totals).
   using Estimator = std::function<void(const double* raw, double duration, double* out)>;
   enum Mode { kAnalyse, kValuesOnly };
-  std::vector<BlockEstimate> analyse(const Estimator& f, size_t dim) const { return analyse(kAnalyse, f, dim); }
+  std::vector<BlockEstimate> analyse(const Estimator& f, size_t dim) const {
+    return analyse(kAnalyse, f, dim);
+  }
   std::vector<BlockEstimate> analyse(Mode mode, const Estimator& f, size_t dim) const;
   // The stored blocks except [b0, b1), with totals from the blocks kept (for jackknife resampling).
   BlockSeries without(size_t b0, size_t b1) const;

@@ -16,7 +16,14 @@ namespace granflux {
 
 enum class WallKind { Sawtooth, Elastic, Thermal, Periodic };
 enum class ChiKind { Henderson, Divergent };
-enum class BoundaryFamily { ExactFlux, FluxEfficiency, Temperature, TemperatureJump, KnudsenLayer, Measured };
+enum class BoundaryFamily {
+  ExactFlux,
+  FluxEfficiency,
+  Temperature,
+  TemperatureJump,
+  KnudsenLayer,
+  Measured
+};
 enum class SolverMethod { Global, Shooting };
 enum class MeasureTarget { None, QOuter, Pressure, Temperature };
 enum class StripeObserver {
@@ -106,7 +113,8 @@ template <class E>
 E parse_choice(const std::string& name, const std::string& what) {
   for (const auto& [v, n] : ChoiceNames<E>::table)
     if (name == n) return v;
-  throw InputError(fmt::format("{} = \"{}\" is not allowed (allowed: {})", what, name, fmt::join(choice_names<E>(), ", ")));
+  throw InputError(fmt::format("{} = \"{}\" is not allowed (allowed: {})", what, name,
+                               fmt::join(choice_names<E>(), ", ")));
 }
 
 }  // namespace granflux

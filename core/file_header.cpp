@@ -19,7 +19,8 @@ void write_scene_and_program(H5File& f, const Scene& scene) {
   f.attr(file_paths::kProgram, "version", std::string(kVersion));
 }
 
-Scene read_scene(const H5File& f, const std::string& origin, const std::vector<std::string>& extra) {
+Scene read_scene(const H5File& f, const std::string& origin,
+                 const std::vector<std::string>& extra) {
   if (!f.exists(file_paths::kScene))
     throw InputError(fmt::format("{}: not a granflux result file (no /scene)", origin));
   const std::string echo = f.read_attr_string(file_paths::kScene, "text");

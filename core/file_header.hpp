@@ -18,6 +18,7 @@ void write_scene_and_program(H5File& file, const Scene& scene);
 
 // The scene stored in `file` (its text re-parsed with the stored overrides, then `extra`), named
 // origin in messages. Throws InputError when the file holds no /scene.
-Scene read_scene(const H5File& file, const std::string& origin, const std::vector<std::string>& extra = {});
+Scene read_scene(const H5File& file, const std::string& origin,
+                 const std::vector<std::string>& extra = {});
 
 }  // namespace granflux

@@ -1,8 +1,8 @@
 // Thin RAII layer over the HDF5 C API: groups, 1D datasets with unit attributes, string attributes.
 // A created file is written to <path>.part-<pid> and appears at <path> only by commit(), after a
-// successful close; one destroyed without commit() is removed. Every write and every close is checked.
-// Debian's serial HDF5 is not thread-safe: an open file holds a process-wide (recursive) lock, so threads
-// of a sweep take turns with their short writes.
+// successful close; one destroyed without commit() is removed. Every write and every close is
+// checked. Debian's serial HDF5 is not thread-safe: an open file holds a process-wide (recursive)
+// lock, so threads of a sweep take turns with their short writes.
 #pragma once
 #include <hdf5.h>
 
@@ -22,17 +22,18 @@ class H5File {
 
   void commit();  // Create mode: close, check, rename into place (ComputeError on failure)
   void group(const std::string& path);  // creates intermediate groups
-  void write(const std::string& path, const std::vector<double>& data, const std::string& units = "",
-             const std::string& description = "");
+  void write(const std::string& path, const std::vector<double>& data,
+             const std::string& units = "", const std::string& description = "");
   void attr(const std::string& object, const std::string& name, const std::string& value);
   void attr(const std::string& object, const std::string& name, double value);
   void attr(const std::string& object, const std::string& name, long value);
   // An N-dimensional dataset (row-major data of the given shape), and array attributes (H5MD).
-  void write_array(const std::string& path, const std::vector<double>& data, const std::vector<size_t>& shape,
-                   const std::string& units = "");
+  void write_array(const std::string& path, const std::vector<double>& data,
+                   const std::vector<size_t>& shape, const std::string& units = "");
   void write_integers(const std::string& path, const std::vector<long>& data);
   void attr(const std::string& object, const std::string& name, const std::vector<long>& values);
-  void attr(const std::string& object, const std::string& name, const std::vector<std::string>& values);
+  void attr(const std::string& object, const std::string& name,
+            const std::vector<std::string>& values);
 
   std::vector<double> read(const std::string& path) const;
   // The shape of a numeric dataset (InputError naming the path when it is not one).

@@ -10,7 +10,8 @@ namespace granflux {
 class OutputGuard {
  public:
   // option names the argument in messages ("-o"); InputError when the path cannot be used.
-  OutputGuard(const std::string& path, const std::vector<std::string>& inputs, const std::string& option = "-o");
+  OutputGuard(const std::string& path, const std::vector<std::string>& inputs,
+              const std::string& option = "-o");
   ~OutputGuard();
   OutputGuard(const OutputGuard&) = delete;
   OutputGuard& operator=(const OutputGuard&) = delete;

@@ -1,6 +1,5 @@
 // ResultRecord (see result_record.hpp).
 #include "core/result_record.hpp"
-#include "core/h5file.hpp"
 
 #include <fmt/format.h>
 
@@ -8,10 +7,20 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "core/h5file.hpp"
+
 namespace granflux {
 
-ResultItem& ResultRecord::add(std::string name, ResultValue value, std::string units, std::string description) {
-  items_.push_back({std::move(name), std::move(value), std::move(units), std::move(description), {}, true, true, true});
+ResultItem& ResultRecord::add(std::string name, ResultValue value, std::string units,
+                              std::string description) {
+  items_.push_back({std::move(name),
+                    std::move(value),
+                    std::move(units),
+                    std::move(description),
+                    {},
+                    true,
+                    true,
+                    true});
   return items_.back();
 }
 
@@ -47,10 +56,14 @@ void ResultRecord::write_attributes(H5File& f, const std::string& group) const {
   for (const auto& i : items_) {
     if (!i.in_h5) continue;
     const std::string name = i.h5_name.empty() ? i.name : i.h5_name;
-    if (auto d = std::get_if<double>(&i.value)) f.attr(group, name, *d);
-    else if (auto l = std::get_if<long>(&i.value)) f.attr(group, name, *l);
-    else if (auto b = std::get_if<bool>(&i.value)) f.attr(group, name, static_cast<long>(*b));
-    else if (auto s = std::get_if<std::string>(&i.value)) f.attr(group, name, *s);
+    if (auto d = std::get_if<double>(&i.value))
+      f.attr(group, name, *d);
+    else if (auto l = std::get_if<long>(&i.value))
+      f.attr(group, name, *l);
+    else if (auto b = std::get_if<bool>(&i.value))
+      f.attr(group, name, static_cast<long>(*b));
+    else if (auto s = std::get_if<std::string>(&i.value))
+      f.attr(group, name, *s);
   }
 }
 
@@ -59,13 +72,19 @@ std::string ResultRecord::text() const {
   for (const auto& i : items_) {
     if (!i.in_text) continue;
     std::string v;
-    if (auto d = std::get_if<double>(&i.value)) v = fmt::format("{:.8g}", *d);
-    else if (auto l = std::get_if<long>(&i.value)) v = fmt::format("{}", *l);
-    else if (auto b = std::get_if<bool>(&i.value)) v = *b ? "yes" : "no";
-    else if (auto s = std::get_if<std::string>(&i.value)) v = *s;
-    else continue;
+    if (auto d = std::get_if<double>(&i.value))
+      v = fmt::format("{:.8g}", *d);
+    else if (auto l = std::get_if<long>(&i.value))
+      v = fmt::format("{}", *l);
+    else if (auto b = std::get_if<bool>(&i.value))
+      v = *b ? "yes" : "no";
+    else if (auto s = std::get_if<std::string>(&i.value))
+      v = *s;
+    else
+      continue;
     const std::string label = i.description.empty() ? i.name : i.description;
-    out += fmt::format("  {:<36} {}{}\n", label, v, i.units.empty() || i.units == "1" ? "" : " " + i.units);
+    out += fmt::format("  {:<36} {}{}\n", label, v,
+                       i.units.empty() || i.units == "1" ? "" : " " + i.units);
   }
   return out;
 }

@@ -2,11 +2,9 @@
 // emitted from that one list as JSON (--json), HDF5 attributes and the text summary.
 #pragma once
 #include <nlohmann/json_fwd.hpp>
-
 #include <string>
 #include <variant>
 #include <vector>
-
 
 namespace granflux {
 
@@ -26,7 +24,8 @@ struct ResultItem {
 
 class ResultRecord {
  public:
-  ResultItem& add(std::string name, ResultValue value, std::string units = "", std::string description = "");
+  ResultItem& add(std::string name, ResultValue value, std::string units = "",
+                  std::string description = "");
   const std::vector<ResultItem>& items() const { return items_; }
   const ResultItem* find(const std::string& name) const;
   double number(const std::string& name) const;  // bool, long or double; NaN when absent

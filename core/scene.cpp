@@ -25,7 +25,9 @@ std::vector<std::string> observer_list(const MeasureSpec& m) {
   return out;
 }
 
-double Scene::phi0() const { return static_cast<double>(N) * kPi * kDiameter * kDiameter / (4.0 * Lx * Ly); }
+double Scene::phi0() const {
+  return static_cast<double>(N) * kPi * kDiameter * kDiameter / (4.0 * Lx * Ly);
+}
 double Scene::x_left() const { return -(Lx - kDiameter) / 2.0; }
 double Scene::x_right() const { return (Lx - kDiameter) / 2.0; }
 
@@ -42,7 +44,9 @@ namespace {
 
 void require(bool ok, const std::string& key, double value, const std::string& allowed) {
   if (KeyLog* log = KeyLog::active()) log->allow(key, allowed);
-  if (!ok) throw InputError(fmt::format("scene: key '{}' = {} is out of range (allowed: {})", key, value, allowed));
+  if (!ok)
+    throw InputError(
+        fmt::format("scene: key '{}' = {} is out of range (allowed: {})", key, value, allowed));
 }
 
 Wall read_wall(TableReader& walls, const std::string& side, double epsilon) {
@@ -55,7 +59,8 @@ Wall read_wall(TableReader& walls, const std::string& side, double epsilon) {
     require(w.v_drive >= 0.0, r.key("v_drive"), w.v_drive, ">= 0");
   }
   if (w.kind == WallKind::Thermal) {
-    if (!r.has("T")) throw InputError(fmt::format("scene: key '{}' is required for a thermal wall", r.key("T")));
+    if (!r.has("T"))
+      throw InputError(fmt::format("scene: key '{}' is required for a thermal wall", r.key("T")));
     w.temperature = r.real("T", 0.0);
     require(w.temperature > 0.0, r.key("T"), w.temperature, "> 0");
   }
@@ -65,7 +70,8 @@ Wall read_wall(TableReader& walls, const std::string& side, double epsilon) {
 
 }  // namespace
 
-void set_table_key(toml::table& root, const std::string& key, const KeyValue& value, const std::string& what) {
+void set_table_key(toml::table& root, const std::string& key, const KeyValue& value,
+                   const std::string& what) {
   std::vector<std::string> parts;
   std::stringstream ss(key);
   for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
@@ -76,7 +82,8 @@ void set_table_key(toml::table& root, const std::string& key, const KeyValue& va
       t->insert_or_assign(parts[i], toml::table{});
       child = t->get(parts[i]);
     }
-    if (!child->is_table()) throw InputError(fmt::format("{}: '{}' is not a table in the scene", what, parts[i]));
+    if (!child->is_table())
+      throw InputError(fmt::format("{}: '{}' is not a table in the scene", what, parts[i]));
     t = child->as_table();
   }
   std::visit(
@@ -114,22 +121,27 @@ void read_measure(TableReader& top, Scene& s) {
     const auto* o = std::find_if(std::begin(kStripeObservers), std::end(kStripeObservers),
                                  [&](const StripeObserverInfo& x) { return names[i] == x.name; });
     if (o == std::end(kStripeObservers))
-      throw InputError(fmt::format("scene: measure.observers: \"{}\" is not an observer (allowed: {}, or \"paper\", "
-                                   "\"all\")",
-                                   names[i], fmt::join(choice_names<StripeObserver>(), ", ")));
+      throw InputError(fmt::format(
+          "scene: measure.observers: \"{}\" is not an observer (allowed: {}, or \"paper\", "
+          "\"all\")",
+          names[i], fmt::join(choice_names<StripeObserver>(), ", ")));
     m.observers.push_back(o->id);
   }
   if (m.enabled && m.observers.empty())
-    throw InputError("scene: key 'measure.observers' is required in [measure] (a list such as [\"n\", \"T\"], or "
-                     "\"paper\", \"all\")");
+    throw InputError(
+        "scene: key 'measure.observers' is required in [measure] (a list such as [\"n\", \"T\"], "
+        "or "
+        "\"paper\", \"all\")");
   m.stripe_width = r.real("stripe_width", 1.0);
-  require(m.stripe_width > 0 && m.stripe_width <= s.Lx, "measure.stripe_width", m.stripe_width, "(0, Lx]");
-  require(s.Lx / m.stripe_width <= 100000, "measure.stripe_width", m.stripe_width, "at most 1e5 stripes in Lx");
+  require(m.stripe_width > 0 && m.stripe_width <= s.Lx, "measure.stripe_width", m.stripe_width,
+          "(0, Lx]");
+  require(s.Lx / m.stripe_width <= 100000, "measure.stripe_width", m.stripe_width,
+          "at most 1e5 stripes in Lx");
   if (const toml::node* w = r.raw("warmup")) {
     if (auto v = w->value_exact<std::string>()) {
       if (*v != "auto")
-        throw InputError(fmt::format("scene: key 'measure.warmup' = \"{}\" is not allowed (a time >= 0, or \"auto\")",
-                                     *v));
+        throw InputError(fmt::format(
+            "scene: key 'measure.warmup' = \"{}\" is not allowed (a time >= 0, or \"auto\")", *v));
     } else {
       m.warmup_auto = false;
       m.warmup = r.real("warmup", 0.0);
@@ -138,10 +150,12 @@ void read_measure(TableReader& top, Scene& s) {
   }
   m.target = r.choice<MeasureTarget>("target", m.target);
   m.target_rel_error = r.real("target_rel_error", 0.02);
-  require(m.target_rel_error > 0 && m.target_rel_error < 1, "measure.target_rel_error", m.target_rel_error, "(0, 1)");
+  require(m.target_rel_error > 0 && m.target_rel_error < 1, "measure.target_rel_error",
+          m.target_rel_error, "(0, 1)");
   const long nstripes = std::max(1L, std::lround(s.Lx / m.stripe_width));
   m.histogram_stripes = r.integers("histogram_stripes");
-  if (m.histogram_stripes.empty() && m.wants(StripeObserver::Histograms)) m.histogram_stripes = {0, nstripes / 2, nstripes - 1};
+  if (m.histogram_stripes.empty() && m.wants(StripeObserver::Histograms))
+    m.histogram_stripes = {0, nstripes / 2, nstripes - 1};
   for (long k : m.histogram_stripes)
     require(k >= 0 && k < nstripes, "measure.histogram_stripes", static_cast<double>(k),
             fmt::format("stripe indices 0 to {}", nstripes - 1));
@@ -149,12 +163,15 @@ void read_measure(TableReader& top, Scene& s) {
   require(m.histogram_bins >= 2 && m.histogram_bins <= 10000, "measure.histogram_bins",
           static_cast<double>(m.histogram_bins), "[2, 10000]");
   m.histogram_vmax = r.real("histogram_vmax", 0.0);
-  require(m.histogram_vmax >= 0, "measure.histogram_vmax", m.histogram_vmax, ">= 0 (0 = automatic)");
+  require(m.histogram_vmax >= 0, "measure.histogram_vmax", m.histogram_vmax,
+          ">= 0 (0 = automatic)");
   const bool needs_flux = m.target == MeasureTarget::QOuter;
-  if (needs_flux && !(m.wants(StripeObserver::KineticFlux) && m.wants(StripeObserver::CollisionalFlux)))
+  if (needs_flux &&
+      !(m.wants(StripeObserver::KineticFlux) && m.wants(StripeObserver::CollisionalFlux)))
     throw InputError("scene: measure.target = \"q_outer\" needs the observers q_kin and q_int");
   if (needs_flux && s.left.kind == WallKind::Periodic)
-    throw InputError("scene: measure.target = \"q_outer\" needs walls (the box is periodic, q_x vanishes)");
+    throw InputError(
+        "scene: measure.target = \"q_outer\" needs walls (the box is periodic, q_x vanishes)");
   r.reject_unknown();
 }
 
@@ -174,27 +191,33 @@ void read_scene_table(const toml::table& root, Scene& s) {
   if (sys.has("phi0")) {
     const double phi0 = sys.real("phi0", 0.0);
     if (sys.has("Lx"))
-      throw InputError(fmt::format("scene: keys 'system.Lx' and 'system.phi0' = {} are both given (give one: phi0 "
-                                   "sets Lx)",
-                                   phi0));
-    require(phi0 > 0 && phi0 < kClosePacking, "system.phi0", phi0, fmt::format("(0, {:.4f})", kClosePacking));
+      throw InputError(fmt::format(
+          "scene: keys 'system.Lx' and 'system.phi0' = {} are both given (give one: phi0 "
+          "sets Lx)",
+          phi0));
+    require(phi0 > 0 && phi0 < kClosePacking, "system.phi0", phi0,
+            fmt::format("(0, {:.4f})", kClosePacking));
     s.Lx = static_cast<double>(s.N) * kPi * kDiameter * kDiameter / (4.0 * phi0 * s.Ly);
   }
   require(s.Lx > kDiameter, "system.Lx", s.Lx, "> a = 1");
   s.alpha = sys.real("alpha", 0.0);
-  if (!sys.has("alpha")) throw InputError("scene: key 'system.alpha' is required (restitution, in (0, 1])");
+  if (!sys.has("alpha"))
+    throw InputError("scene: key 'system.alpha' is required (restitution, in (0, 1])");
   require(s.alpha > 0.0 && s.alpha <= 1.0, "system.alpha", s.alpha, "(0, 1]");
   sys.reject_unknown();
   if (s.phi0() >= kClosePacking)
-    throw InputError(fmt::format("scene: system.N, Lx, Ly give phi0 = {:.4f}, beyond close packing {:.4f}",
-                                 s.phi0(), kClosePacking));
+    throw InputError(
+        fmt::format("scene: system.N, Lx, Ly give phi0 = {:.4f}, beyond close packing {:.4f}",
+                    s.phi0(), kClosePacking));
 
   TableReader walls(top.table("walls"), "walls");
   s.left = read_wall(walls, "left", s.epsilon());
   s.right = read_wall(walls, "right", s.epsilon());
   walls.reject_unknown();
   if ((s.left.kind == WallKind::Periodic) != (s.right.kind == WallKind::Periodic))
-    throw InputError("scene: walls.left.kind and walls.right.kind: periodic must be chosen for both sides or neither");
+    throw InputError(
+        "scene: walls.left.kind and walls.right.kind: periodic must be chosen for both sides or "
+        "neither");
 
   TableReader cl(top.table("closure"), "closure");
   s.closure.name = cl.string("name", s.closure.name);
@@ -204,14 +227,15 @@ void read_scene_table(const toml::table& root, Scene& s) {
   s.closure.mu = cl.boolean("mu", true);
   s.closure.zeta = cl.boolean("zeta", true);
   s.closure.kappa_scale = cl.real("kappa_scale", 1.0);
-  require(s.closure.kappa_scale > 0.0 && s.closure.kappa_scale <= 100.0, "closure.kappa_scale", s.closure.kappa_scale,
-          "(0, 100]");
+  require(s.closure.kappa_scale > 0.0 && s.closure.kappa_scale <= 100.0, "closure.kappa_scale",
+          s.closure.kappa_scale, "(0, 100]");
   s.closure.eos = cl.string("eos", "");
   s.closure.kappa = cl.real("kappa", 0.0);
   s.closure.mu_value = cl.real("mu_value", 0.0);
   s.closure.base = cl.string("base", s.closure.base);
   if (s.closure.name == "constant") {
-    if (!cl.has("kappa")) throw InputError("scene: key 'closure.kappa' is required for the constant closure (> 0)");
+    if (!cl.has("kappa"))
+      throw InputError("scene: key 'closure.kappa' is required for the constant closure (> 0)");
     require(s.closure.kappa > 0.0, "closure.kappa", s.closure.kappa, "> 0");
   }
   cl.reject_unknown();
@@ -223,10 +247,12 @@ void read_scene_table(const toml::table& root, Scene& s) {
   require(s.bc.eta_left > 0.0, "boundary.eta_left", s.bc.eta_left, "> 0");
   require(s.bc.eta_right > 0.0, "boundary.eta_right", s.bc.eta_right, "> 0");
   const bool measured = s.bc.family == BoundaryFamily::Measured;
-  const bool needs_T = s.bc.family == BoundaryFamily::Temperature || s.bc.family == BoundaryFamily::TemperatureJump;
+  const bool needs_T =
+      s.bc.family == BoundaryFamily::Temperature || s.bc.family == BoundaryFamily::TemperatureJump;
   for (const char* k : {"T_left", "T_right"}) {
     if (needs_T && !bc.has(k))
-      throw InputError(fmt::format("scene: key 'boundary.{}' is required for family '{}' (> 0)", k, to_string(s.bc.family)));
+      throw InputError(fmt::format("scene: key 'boundary.{}' is required for family '{}' (> 0)", k,
+                                   to_string(s.bc.family)));
   }
   s.bc.T_left = bc.real("T_left", 0.0);
   s.bc.T_right = bc.real("T_right", 0.0);
@@ -241,16 +267,21 @@ void read_scene_table(const toml::table& root, Scene& s) {
   // Negative: the layer holds fewer disks than the continuum profile would.
   s.bc.layer_left = bc.real("layer_left", 0.0);
   s.bc.layer_right = bc.real("layer_right", 0.0);
-  require(std::abs(s.bc.layer_left) <= 100.0, "boundary.layer_left", s.bc.layer_left, "[-100, 100]");
-  require(std::abs(s.bc.layer_right) <= 100.0, "boundary.layer_right", s.bc.layer_right, "[-100, 100]");
+  require(std::abs(s.bc.layer_left) <= 100.0, "boundary.layer_left", s.bc.layer_left,
+          "[-100, 100]");
+  require(std::abs(s.bc.layer_right) <= 100.0, "boundary.layer_right", s.bc.layer_right,
+          "[-100, 100]");
   s.bc.x_left = bc.real("x_left", -s.Lx / 4);
   s.bc.x_right = bc.real("x_right", s.Lx / 4);
   s.bc.disks = bc.real("disks", 0.0);
-  const std::string inside = fmt::format("[{:.6g}, {:.6g}], the range of disk centres, with x_left < x_right",
-                                         s.x_left(), s.x_right());
-  require(s.bc.x_left >= s.x_left() && s.bc.x_left < s.bc.x_right, "boundary.x_left", s.bc.x_left, inside);
+  const std::string inside =
+      fmt::format("[{:.6g}, {:.6g}], the range of disk centres, with x_left < x_right", s.x_left(),
+                  s.x_right());
+  require(s.bc.x_left >= s.x_left() && s.bc.x_left < s.bc.x_right, "boundary.x_left", s.bc.x_left,
+          inside);
   require(s.bc.x_right <= s.x_right(), "boundary.x_right", s.bc.x_right, inside);
-  // The measured family's values may come later, from a run (granflux compare); solving checks them.
+  // The measured family's values may come later, from a run (granflux compare); solving checks
+  // them.
   require(s.bc.disks >= 0.0, "boundary.disks", s.bc.disks, ">= 0");
   if (measured) {
     require(s.bc.T_left >= 0.0, "boundary.T_left", s.bc.T_left, "> 0");
@@ -261,16 +292,18 @@ void read_scene_table(const toml::table& root, Scene& s) {
   TableReader so(top.table("solver"), "solver");
   s.solver.method = so.choice<SolverMethod>("method", s.solver.method);
   s.solver.tol = so.real("tol", s.solver.tol);
-  require(s.solver.tol >= 1e-13 && s.solver.tol <= 1e-2, "solver.tol", s.solver.tol, "[1e-13, 1e-2]");
-  s.solver.initial_intervals = static_cast<int>(so.integer("initial_intervals", s.solver.initial_intervals));
-  require(s.solver.initial_intervals >= 2 && s.solver.initial_intervals <= 100000, "solver.initial_intervals",
-          s.solver.initial_intervals, "[2, 100000]");
+  require(s.solver.tol >= 1e-13 && s.solver.tol <= 1e-2, "solver.tol", s.solver.tol,
+          "[1e-13, 1e-2]");
+  s.solver.initial_intervals =
+      static_cast<int>(so.integer("initial_intervals", s.solver.initial_intervals));
+  require(s.solver.initial_intervals >= 2 && s.solver.initial_intervals <= 100000,
+          "solver.initial_intervals", s.solver.initial_intervals, "[2, 100000]");
   s.solver.max_intervals = static_cast<int>(so.integer("max_intervals", s.solver.max_intervals));
   require(s.solver.max_intervals >= s.solver.initial_intervals && s.solver.max_intervals <= 1000000,
           "solver.max_intervals", s.solver.max_intervals, "[initial_intervals, 1000000]");
   s.solver.max_newton = static_cast<int>(so.integer("max_newton", s.solver.max_newton));
-  require(s.solver.max_newton >= 1 && s.solver.max_newton <= 10000, "solver.max_newton", s.solver.max_newton,
-          "[1, 10000]");
+  require(s.solver.max_newton >= 1 && s.solver.max_newton <= 10000, "solver.max_newton",
+          s.solver.max_newton, "[1, 10000]");
   s.solver.segments = static_cast<int>(so.integer("segments", 0));
   require(s.solver.segments >= 0 && s.solver.segments <= 4096, "solver.segments", s.solver.segments,
           "0 (automatic) to 4096");
@@ -285,37 +318,41 @@ void read_scene_table(const toml::table& root, Scene& s) {
   require(s.simulation.temperature >= 0.0, "simulation.temperature", s.simulation.temperature,
           ">= 0 (0 = homogeneous estimate)");
   s.simulation.collisions = sim.integer("collisions", s.simulation.collisions);
-  require(s.simulation.collisions > 0, "simulation.collisions", static_cast<double>(s.simulation.collisions),
-          "integer > 0");
+  require(s.simulation.collisions > 0, "simulation.collisions",
+          static_cast<double>(s.simulation.collisions), "integer > 0");
   s.simulation.time = sim.real("time", 0.0);
-  require(s.simulation.time >= 0.0, "simulation.time", s.simulation.time, ">= 0 (0 = no time limit)");
+  require(s.simulation.time >= 0.0, "simulation.time", s.simulation.time,
+          ">= 0 (0 = no time limit)");
   s.simulation.tc = sim.real("tc", -1.0);
   s.simulation.sample_interval = sim.real("sample_interval", 0.0);
-  require(s.simulation.sample_interval >= 0.0, "simulation.sample_interval", s.simulation.sample_interval,
-          ">= 0 (0 = automatic)");
+  require(s.simulation.sample_interval >= 0.0, "simulation.sample_interval",
+          s.simulation.sample_interval, ">= 0 (0 = automatic)");
   s.simulation.check = sim.boolean("check", false);
   s.simulation.snapshot_every = sim.real("snapshot_every", 0.0);
-  require(s.simulation.snapshot_every >= 0.0, "simulation.snapshot_every", s.simulation.snapshot_every,
-          ">= 0 (time between snapshots; 0 = none)");
+  require(s.simulation.snapshot_every >= 0.0, "simulation.snapshot_every",
+          s.simulation.snapshot_every, ">= 0 (time between snapshots; 0 = none)");
   s.simulation.snapshot_file = sim.string("snapshot_file", "");
   s.simulation.checkpoint_every = sim.integer("checkpoint_every", 100);
   require(s.simulation.checkpoint_every >= 1, "simulation.checkpoint_every",
-          static_cast<double>(s.simulation.checkpoint_every), "integer >= 1 (samples between checkpoints)");
+          static_cast<double>(s.simulation.checkpoint_every),
+          "integer >= 1 (samples between checkpoints)");
   sim.reject_unknown();
 
   read_measure(top, s);
   top.reject_unknown();
   s.keys = log.take();
-  for (auto& r : s.keys) {  // the values the keys resolve to where the reader's default is a placeholder
+  for (auto& r :
+       s.keys) {  // the values the keys resolve to where the reader's default is a placeholder
     if (r.key == "system.Lx") r.value = s.Lx;
     if (r.key == "measure.warmup" && s.measure.warmup_auto) r.value = std::string("auto");
     if (r.key == "measure.histogram_stripes" && !r.given) r.value = s.measure.histogram_stripes;
   }
   // The scene travels in every result file as one HDF5 attribute, which holds at most 64 KiB.
   if (s.echo().size() > kMaxSceneBytes)
-    throw InputError(fmt::format("scene {}: {} bytes with its overrides (allowed: at most {}, what a result file "
-                                 "stores)",
-                                 s.path, s.echo().size(), kMaxSceneBytes));
+    throw InputError(fmt::format(
+        "scene {}: {} bytes with its overrides (allowed: at most {}, what a result file "
+        "stores)",
+        s.path, s.echo().size(), kMaxSceneBytes));
 }
 
 Scene parse_scene_text(const std::string& text, const std::string& origin,
@@ -327,18 +364,20 @@ Scene parse_scene_text(const std::string& text, const std::string& origin,
   try {
     root = toml::parse(text, origin);
   } catch (const toml::parse_error& e) {
-    throw InputError(fmt::format("scene {}: TOML syntax error at line {}: {}", origin, e.source().begin.line,
-                                 e.description()));
+    throw InputError(fmt::format("scene {}: TOML syntax error at line {}: {}", origin,
+                                 e.source().begin.line, e.description()));
   }
   apply(root, s);
   read_scene_table(root, s);
   return s;
 }
 
-Scene parse_scene(const std::string& text, const std::string& origin, const std::vector<std::string>& overrides) {
+Scene parse_scene(const std::string& text, const std::string& origin,
+                  const std::vector<std::string>& overrides) {
   return parse_scene_text(text, origin, [&](toml::table& root, Scene& s) {
     for (const auto& o : overrides) {
-      for (const SceneEdit& e : parse_assignment(o)) set_table_key(root, e.key, e.value, fmt::format("--set '{}'", o));
+      for (const SceneEdit& e : parse_assignment(o))
+        set_table_key(root, e.key, e.value, fmt::format("--set '{}'", o));
       s.overrides.emplace_back(o.substr(0, o.find('=')), o.substr(o.find('=') + 1));
     }
   });
@@ -370,7 +409,8 @@ std::string dynamics_difference(const Scene& a, const Scene& b) {
       {"measure", a.measure.enabled == b.measure.enabled},
       {"measure.observers", a.measure.observers == b.measure.observers},
       {"measure.stripe_width", a.measure.stripe_width == b.measure.stripe_width},
-      {"measure.warmup", a.measure.warmup_auto == b.measure.warmup_auto && a.measure.warmup == b.measure.warmup},
+      {"measure.warmup",
+       a.measure.warmup_auto == b.measure.warmup_auto && a.measure.warmup == b.measure.warmup},
       {"measure.target", a.measure.target == b.measure.target},
       {"measure.histogram_stripes", a.measure.histogram_stripes == b.measure.histogram_stripes},
       {"measure.histogram_bins", a.measure.histogram_bins == b.measure.histogram_bins},

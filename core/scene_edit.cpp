@@ -5,7 +5,6 @@
 #include <fmt/ranges.h>
 
 #include <nlohmann/json.hpp>
-
 #include <sstream>
 
 #include "core/error.hpp"
@@ -20,8 +19,10 @@ struct Field {
   const char* key;
   Getter get;
 };
-#define GRANFLUX_FIELD(k, expr) \
-  Field { k, [](const Scene& s) -> KeyValue { return expr; } }
+#define GRANFLUX_FIELD(k, expr)                        \
+  Field {                                              \
+    k, [](const Scene& s) -> KeyValue { return expr; } \
+  }
 #define GRANFLUX_CHOICE(k, expr) GRANFLUX_FIELD(k, std::string(to_string(expr)))
 
 // Every scene key and the field that holds its value, in the types the parser records.
@@ -78,8 +79,8 @@ const Field kFields[] = {
     GRANFLUX_FIELD("simulation.checkpoint_every", s.simulation.checkpoint_every),
     GRANFLUX_FIELD("measure.observers", observer_list(s.measure)),
     GRANFLUX_FIELD("measure.stripe_width", s.measure.stripe_width),
-    GRANFLUX_FIELD("measure.warmup",
-                   s.measure.warmup_auto ? KeyValue(std::string("auto")) : KeyValue(s.measure.warmup)),
+    GRANFLUX_FIELD("measure.warmup", s.measure.warmup_auto ? KeyValue(std::string("auto"))
+                                                           : KeyValue(s.measure.warmup)),
     GRANFLUX_CHOICE("measure.target", s.measure.target),
     GRANFLUX_FIELD("measure.target_rel_error", s.measure.target_rel_error),
     GRANFLUX_FIELD("measure.histogram_stripes", s.measure.histogram_stripes),
@@ -125,16 +126,20 @@ KeyValue node_value(const toml::node& n, const std::string& assignment) {
     std::vector<std::string> strings;
     std::vector<long> integers;
     for (const auto& e : *a) {
-      if (auto v = e.value_exact<std::string>()) strings.push_back(*v);
-      else if (auto i = e.value_exact<int64_t>()) integers.push_back(static_cast<long>(*i));
-      else break;
+      if (auto v = e.value_exact<std::string>())
+        strings.push_back(*v);
+      else if (auto i = e.value_exact<int64_t>())
+        integers.push_back(static_cast<long>(*i));
+      else
+        break;
     }
     if (strings.size() == a->size()) return strings;
     if (integers.size() == a->size()) return integers;
   }
-  throw InputError(fmt::format("--set '{}': the value must be a boolean, a number, a string or a list of strings "
-                               "or of integers",
-                               assignment));
+  throw InputError(fmt::format(
+      "--set '{}': the value must be a boolean, a number, a string or a list of strings "
+      "or of integers",
+      assignment));
 }
 
 void collect(const toml::node& n, const std::string& key, const std::string& assignment,
@@ -174,13 +179,15 @@ std::string toml_literal(const KeyValue& v) {
 std::vector<SceneEdit> parse_assignment(const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw InputError(fmt::format("--set '{}': expected KEY=VALUE with a dotted KEY such as system.alpha=0.8",
-                                 assignment));
+    throw InputError(fmt::format(
+        "--set '{}': expected KEY=VALUE with a dotted KEY such as system.alpha=0.8", assignment));
   const std::string key = assignment.substr(0, eq), value = assignment.substr(eq + 1);
   std::stringstream ss(key);
   for (std::string p; std::getline(ss, p, '.');)
-    if (p.empty()) throw InputError(fmt::format("--set '{}': empty part in key '{}'", assignment, key));
-  if (key.back() == '.') throw InputError(fmt::format("--set '{}': empty part in key '{}'", assignment, key));
+    if (p.empty())
+      throw InputError(fmt::format("--set '{}': empty part in key '{}'", assignment, key));
+  if (key.back() == '.')
+    throw InputError(fmt::format("--set '{}': empty part in key '{}'", assignment, key));
   toml::table parsed;
   try {
     parsed = toml::parse("v = " + value);
@@ -211,7 +218,8 @@ Scene edited(const Scene& scene, const std::vector<SceneEdit>& edits) {
   return s;
 }
 
-Scene parse_scene_with(const std::string& text, const std::string& origin, const std::vector<SceneEdit>& edits) {
+Scene parse_scene_with(const std::string& text, const std::string& origin,
+                       const std::vector<SceneEdit>& edits) {
   Scene s = parse_scene_text(text, origin, [&](toml::table& root, Scene& scene) {
     for (const SceneEdit& e : edits) {
       const std::string t = e.text.empty() ? toml_literal(e.value) : e.text;

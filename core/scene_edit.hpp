@@ -1,7 +1,7 @@
 // Typed scene edits: a scene changed by setting keys to typed values, validated by the parser's own
-// reading of every key (same ranges, same one-line errors). The scene's fields are the truth: an edit
-// writes the fields' TOML (to_toml), sets the edited keys in it and reads it back. `--set KEY=VALUE`
-// and with_overrides are one front end of this API (docs/library.md, "Scenes").
+// reading of every key (same ranges, same one-line errors). The scene's fields are the truth: an
+// edit writes the fields' TOML (to_toml), sets the edited keys in it and reads it back. `--set
+// KEY=VALUE` and with_overrides are one front end of this API (docs/library.md, "Scenes").
 #pragma once
 #include <string>
 #include <vector>
@@ -17,21 +17,23 @@ struct SceneEdit {
 };
 
 // The scene with the edits applied together (later ones win), recorded among its overrides so that
-// echo() and every result file show them. Throws InputError naming the key, the value and the range.
+// echo() and every result file show them. Throws InputError naming the key, the value and the
+// range.
 Scene edited(const Scene& scene, const std::vector<SceneEdit>& edits);
 Scene edited(const Scene& scene, const std::string& key, KeyValue value);
 
 // A scene file (or text) read with typed edits applied before validation, as --set applies its
 // assignments: the file need not be valid without them.
 Scene load_scene_with(const std::string& path, const std::vector<SceneEdit>& edits);
-Scene parse_scene_with(const std::string& text, const std::string& origin, const std::vector<SceneEdit>& edits);
+Scene parse_scene_with(const std::string& text, const std::string& origin,
+                       const std::vector<SceneEdit>& edits);
 
 // VALUE as TOML (numbers in the shortest form that reads back to the same value): the text an edit
 // leaves among the overrides.
 std::string toml_literal(const KeyValue& value);
 
-// KEY=VALUE with VALUE in TOML syntax, or a bare string: the edits it makes (an inline table sets each
-// of its keys). Throws InputError for a malformed assignment.
+// KEY=VALUE with VALUE in TOML syntax, or a bare string: the edits it makes (an inline table sets
+// each of its keys). Throws InputError for a malformed assignment.
 std::vector<SceneEdit> parse_assignment(const std::string& assignment);
 
 // The scene re-read with more --set assignments after its own (validated like --set).

@@ -1,5 +1,6 @@
-// The scene keys as the parser reads them (type, value used, allowed range): the source of scene["key"]
-// in Python and of `granflux scene --keys`, so that the reference cannot drift from the parser.
+// The scene keys as the parser reads them (type, value used, allowed range): the source of
+// scene["key"] in Python and of `granflux scene --keys`, so that the reference cannot drift from
+// the parser.
 #pragma once
 #include <string>
 #include <variant>
@@ -7,14 +8,17 @@
 
 namespace granflux {
 
-// One key as the parser read it: its type, the value used (the default when absent) and what is allowed.
-using KeyValue = std::variant<bool, long, double, std::string, std::vector<std::string>, std::vector<long>>;
+// One key as the parser read it: its type, the value used (the default when absent) and what is
+// allowed.
+using KeyValue =
+    std::variant<bool, long, double, std::string, std::vector<std::string>, std::vector<long>>;
 struct KeyRecord {
   std::string key, type, allowed;
   KeyValue value, fallback;  // the value used; the default when the key is absent
   bool given = false;
 };
-// While a KeyLog is alive on a thread, every TableReader (context "scene") records the keys it reads.
+// While a KeyLog is alive on a thread, every TableReader (context "scene") records the keys it
+// reads.
 class KeyLog {
  public:
   KeyLog();

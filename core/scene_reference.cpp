@@ -11,8 +11,8 @@
 namespace granflux {
 
 std::vector<KeyRecord> scene_key_reference() {
-  // Scenes that together make the parser read every key: both wall kinds on each side, Lx or phi0, a
-  // closure and a boundary family that take their optional keys, and a [measure] table.
+  // Scenes that together make the parser read every key: both wall kinds on each side, Lx or phi0,
+  // a closure and a boundary family that take their optional keys, and a [measure] table.
   auto scene_text = [](const char* left, const char* right, const char* length) {
     return fmt::format(R"([system]
 N = 100
@@ -39,7 +39,8 @@ warmup = 1.0
   const char* saw = "kind = \"sawtooth\"";
   const char* hot = "kind = \"thermal\"\nT = 1.0";
   std::vector<KeyRecord> out;
-  for (const std::string& t : {scene_text(saw, hot, "Lx = 20.0"), scene_text(hot, saw, "phi0 = 0.2")})
+  for (const std::string& t :
+       {scene_text(saw, hot, "Lx = 20.0"), scene_text(hot, saw, "phi0 = 0.2")})
     for (const auto& r : parse_scene(t, "reference").keys) {
       bool known = false;
       for (const auto& k : out) known = known || k.key == r.key;
@@ -61,7 +62,8 @@ const std::map<std::string, Meaning>& meanings() {
       {"system.Ly", {"box width, periodic (y), in a", "required"}},
       {"system.phi0", {"mean area fraction N pi a^2/(4 Lx Ly); sets Lx instead", "none"}},
       {"system.alpha", {"normal restitution coefficient of disk-disk collisions", "required"}},
-      {"walls.left.kind", {"left wall (x = -Lx/2): sawtooth drive, elastic, thermal or periodic", nullptr}},
+      {"walls.left.kind",
+       {"left wall (x = -Lx/2): sawtooth drive, elastic, thermal or periodic", nullptr}},
       {"walls.left.v_drive", {"sawtooth speed of the left wall, in v0", "1 - alpha^2"}},
       {"walls.left.T", {"temperature of a thermal left wall (required for it)", "required"}},
       {"walls.right.kind", {"right wall (x = +Lx/2), as walls.left.kind", nullptr}},
@@ -73,47 +75,73 @@ const std::map<std::string, Meaning>& meanings() {
       {"closure.kappa_collisional", {"keep the collisional part of kappa", nullptr}},
       {"closure.mu", {"keep mu (the density-gradient heat flux)", nullptr}},
       {"closure.zeta", {"keep the collisional energy loss zeta", nullptr}},
-      {"closure.eos", {"a registered closure whose equation of state p*(phi) this closure uses: a common EOS ranks closures by transport alone", "\"\" (its own)"}},
-      {"closure.kappa_scale", {"multiplies kappa (both parts): the alternative in which a comparison states its resolution", nullptr}},
+      {"closure.eos",
+       {"a registered closure whose equation of state p*(phi) this closure uses: a common EOS "
+        "ranks closures by transport alone",
+        "\"\" (its own)"}},
+      {"closure.kappa_scale",
+       {"multiplies kappa (both parts): the alternative in which a comparison states its "
+        "resolution",
+        nullptr}},
       {"closure.kappa", {"constant closure: kappa (required for it)", nullptr}},
       {"closure.mu_value", {"constant closure: mu", nullptr}},
-      {"closure.base", {"constant closure: the closure giving zeta and the equation of state", nullptr}},
-      {"boundary.family", {"wall condition of the continuum problem (design notes, boundary families)", nullptr}},
+      {"closure.base",
+       {"constant closure: the closure giving zeta and the equation of state", nullptr}},
+      {"boundary.family",
+       {"wall condition of the continuum problem (design notes, boundary families)", nullptr}},
       {"boundary.eta_left", {"flux-efficiency family: q(left) = eta v_drive P/2", nullptr}},
       {"boundary.eta_right", {"flux-efficiency family: q(right) = -eta v_drive P/2", nullptr}},
-      {"boundary.T_left", {"temperature families: wall T left (required); measured: T at x_left", "required"}},
-      {"boundary.T_right", {"temperature families: wall T right (required); measured: T at x_right", "required"}},
+      {"boundary.T_left",
+       {"temperature families: wall T left (required); measured: T at x_left", "required"}},
+      {"boundary.T_right",
+       {"temperature families: wall T right (required); measured: T at x_right", "required"}},
       {"boundary.jump_left", {"temperature-jump family: jump length left, in a", nullptr}},
       {"boundary.jump_right", {"temperature-jump family: jump length right, in a", nullptr}},
-      {"boundary.layer_left", {"knudsen-layer family: disks held by the left wall layer beyond the continuum profile, in local mean free paths 1/(2√2 n χ) of wall density", nullptr}},
+      {"boundary.layer_left",
+       {"knudsen-layer family: disks held by the left wall layer beyond the continuum profile, in "
+        "local mean free paths 1/(2√2 n χ) of wall density",
+        nullptr}},
       {"boundary.layer_right", {"knudsen-layer family: the same at the right wall", nullptr}},
       {"boundary.x_left", {"measured family: left end of the inner interval, in a", "-Lx/4"}},
       {"boundary.x_right", {"measured family: right end of the inner interval, in a", "Lx/4"}},
-      {"boundary.disks", {"measured family: disks between x_left and x_right (compare takes it from the run)", nullptr}},
+      {"boundary.disks",
+       {"measured family: disks between x_left and x_right (compare takes it from the run)",
+        nullptr}},
       {"solver.method", {"collocation on an adaptive mesh (global) or multiple shooting", nullptr}},
       {"solver.tol", {"target relative error of T, n, q and P", nullptr}},
       {"solver.initial_intervals", {"global: intervals of the first mesh", nullptr}},
       {"solver.max_intervals", {"global: largest mesh before giving up", nullptr}},
       {"solver.max_newton", {"Newton iterations per mesh or shooting solve", nullptr}},
       {"solver.segments", {"shooting: number of segments", nullptr}},
-      {"solver.continuation", {"continue in alpha, then in N/Ly, when the direct solve fails", nullptr}},
+      {"solver.continuation",
+       {"continue in alpha, then in N/Ly, when the direct solve fails", nullptr}},
       {"simulation.seed", {"random seed of the initial state", nullptr}},
-      {"simulation.temperature", {"initial temperature (0: the homogeneous estimate, 1 without drive)", nullptr}},
+      {"simulation.temperature",
+       {"initial temperature (0: the homogeneous estimate, 1 without drive)", nullptr}},
       {"simulation.collisions", {"stop after this many disk-disk collisions", nullptr}},
       {"simulation.time", {"or at this time, in a/v0 (whichever comes first)", nullptr}},
-      {"simulation.tc", {"TC-model duration (< 0: 1e-4 mean free times; 0: off)", "-1 (automatic)"}},
-      {"simulation.sample_interval", {"time between samples, in a/v0 (0: 100 mean free times)", nullptr}},
-      {"simulation.check", {"check overlaps and the energy bookkeeping after every event", nullptr}},
+      {"simulation.tc",
+       {"TC-model duration (< 0: 1e-4 mean free times; 0: off)", "-1 (automatic)"}},
+      {"simulation.sample_interval",
+       {"time between samples, in a/v0 (0: 100 mean free times)", nullptr}},
+      {"simulation.check",
+       {"check overlaps and the energy bookkeeping after every event", nullptr}},
       {"simulation.snapshot_every", {"time between particle snapshots (H5MD)", nullptr}},
-      {"simulation.snapshot_file", {"file for the snapshots (empty: the run file)", "\"\" (the run file)"}},
+      {"simulation.snapshot_file",
+       {"file for the snapshots (empty: the run file)", "\"\" (the run file)"}},
       {"simulation.checkpoint_every", {"samples between checkpoints", nullptr}},
-      {"measure.observers", {"what to measure: n T u q_kin q_int zeta p_xx histograms, or \"paper\", \"all\"",
-                             "required in [measure]"}},
-      {"measure.stripe_width", {"width of the measurement stripes, in a (a whole number fits Lx)", nullptr}},
-      {"measure.warmup", {"time discarded before measuring, or \"auto\" (a drift test)", "\"auto\""}},
+      {"measure.observers",
+       {"what to measure: n T u q_kin q_int zeta p_xx histograms, or \"paper\", \"all\"",
+        "required in [measure]"}},
+      {"measure.stripe_width",
+       {"width of the measurement stripes, in a (a whole number fits Lx)", nullptr}},
+      {"measure.warmup",
+       {"time discarded before measuring, or \"auto\" (a drift test)", "\"auto\""}},
       {"measure.target", {"measure until this quantity reaches target_rel_error", nullptr}},
-      {"measure.target_rel_error", {"relative error at which measure.target stops the run", nullptr}},
-      {"measure.histogram_stripes", {"stripes whose velocity histograms are kept", "first, middle, last"}},
+      {"measure.target_rel_error",
+       {"relative error at which measure.target stops the run", nullptr}},
+      {"measure.histogram_stripes",
+       {"stripes whose velocity histograms are kept", "first, middle, last"}},
       {"measure.histogram_bins", {"bins per velocity component", nullptr}},
       {"measure.histogram_vmax", {"histogram range +-vmax (0: 6 sqrt(T) at the start)", nullptr}},
   };
@@ -125,11 +153,15 @@ std::string format_key_value(const KeyValue& v) {
   return std::visit(
       [](const auto& x) -> std::string {
         using T = std::decay_t<decltype(x)>;
-        if constexpr (std::is_same_v<T, bool>) return x ? "true" : "false";
-        else if constexpr (std::is_same_v<T, std::string>) return "\"" + x + "\"";
-        else if constexpr (std::is_same_v<T, std::vector<std::string>> || std::is_same_v<T, std::vector<long>>)
+        if constexpr (std::is_same_v<T, bool>)
+          return x ? "true" : "false";
+        else if constexpr (std::is_same_v<T, std::string>)
+          return "\"" + x + "\"";
+        else if constexpr (std::is_same_v<T, std::vector<std::string>> ||
+                           std::is_same_v<T, std::vector<long>>)
           return fmt::format("[{}]", fmt::join(x, ", "));
-        else return fmt::format("{}", x);
+        else
+          return fmt::format("{}", x);
       },
       v);
 }
@@ -144,7 +176,8 @@ std::vector<KeyDoc> scene_key_docs() {
     if (r.key == "boundary.x_left" || r.key == "boundary.x_right")
       allowed = "inside the range of disk centres, x_left < x_right";
     if (allowed.empty() && r.type == "boolean") allowed = "true, false";
-    out.push_back({r.key, r.type, it->second.default_text ? it->second.default_text : format_key_value(r.fallback),
+    out.push_back({r.key, r.type,
+                   it->second.default_text ? it->second.default_text : format_key_value(r.fallback),
                    allowed, it->second.meaning});
   }
   for (const auto& [key, m] : meanings()) {
@@ -158,7 +191,8 @@ std::vector<KeyDoc> scene_key_docs() {
 std::string scene_key_markdown() {
   std::string s = "| key | type | default | allowed | meaning |\n|---|---|---|---|---|\n";
   for (const KeyDoc& d : scene_key_docs())
-    s += fmt::format("| `{}` | {} | {} | {} | {} |\n", d.key, d.type, d.default_text, d.allowed, d.meaning);
+    s += fmt::format("| `{}` | {} | {} | {} | {} |\n", d.key, d.type, d.default_text, d.allowed,
+                     d.meaning);
   return s;
 }
 

@@ -1,5 +1,5 @@
-// The two halves of scene parsing that typed edits share with parse_scene (core-internal): setting a
-// dotted key in a TOML table, and reading a whole table into a validated scene.
+// The two halves of scene parsing that typed edits share with parse_scene (core-internal): setting
+// a dotted key in a TOML table, and reading a whole table into a validated scene.
 #pragma once
 #include <toml++/toml.h>
 
@@ -10,9 +10,10 @@
 
 namespace granflux {
 
-// Sets KEY (dotted) to `value` in `root`, creating the tables on its path. `what` starts the message
-// when a part of the path is not a table ("--set 'a.b=1'").
-void set_table_key(toml::table& root, const std::string& key, const KeyValue& value, const std::string& what);
+// Sets KEY (dotted) to `value` in `root`, creating the tables on its path. `what` starts the
+// message when a part of the path is not a table ("--set 'a.b=1'").
+void set_table_key(toml::table& root, const std::string& key, const KeyValue& value,
+                   const std::string& what);
 
 // The text parsed as TOML (one-line syntax error naming the origin), changed by `apply` (the
 // overrides it records in the scene), then read by read_scene_table.

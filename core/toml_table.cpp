@@ -18,7 +18,8 @@ KeyLog::~KeyLog() { current_log = outer_; }
 KeyLog* KeyLog::active() { return current_log; }
 
 const char* key_type_name(const KeyValue& v) {
-  static const char* names[] = {"boolean", "integer", "real", "string", "list of strings", "list of integers"};
+  static const char* names[] = {"boolean", "integer",         "real",
+                                "string",  "list of strings", "list of integers"};
   return names[v.index()];
 }
 
@@ -40,18 +41,21 @@ void KeyLog::allow(const std::string& key, const std::string& allowed) {
 std::string TableReader::describe(const toml::node& n) {
   std::ostringstream os;
   n.visit([&](const auto& x) { os << x; });
-  return fmt::format("{} ({})", os.str(), toml::impl::node_type_friendly_names[static_cast<int>(n.type())]);
+  return fmt::format("{} ({})", os.str(),
+                     toml::impl::node_type_friendly_names[static_cast<int>(n.type())]);
 }
 
 void TableReader::fail(const std::string& k, const char* expected, const toml::node& n) const {
-  throw InputError(fmt::format("{}: key '{}' must be {}, got {}", context_, key(k), expected, describe(n)));
+  throw InputError(
+      fmt::format("{}: key '{}' must be {}, got {}", context_, key(k), expected, describe(n)));
 }
 
 double TableReader::real(const std::string& k, double def) {
   const toml::node* n = get(k);
   if (!n) return logged(k, def, def);
   if (auto v = n->value_exact<double>()) {
-    if (!std::isfinite(*v)) throw InputError(fmt::format("{}: key '{}' = {} must be finite", context_, key(k), *v));
+    if (!std::isfinite(*v))
+      throw InputError(fmt::format("{}: key '{}' = {} must be finite", context_, key(k), *v));
     return logged(k, *v, def);
   }
   if (auto v = n->value_exact<int64_t>()) return logged(k, static_cast<double>(*v), def);
@@ -86,8 +90,8 @@ std::string TableReader::choice(const std::string& k, const std::string& def,
     log->allow(key(k), fmt::format("{}", fmt::join(allowed, ", ")));
   for (const auto& a : allowed)
     if (v == a) return v;
-  throw InputError(fmt::format("{}: key '{}' = \"{}\" is not allowed (allowed: {})", context_, key(k), v,
-                               fmt::join(allowed, ", ")));
+  throw InputError(fmt::format("{}: key '{}' = \"{}\" is not allowed (allowed: {})", context_,
+                               key(k), v, fmt::join(allowed, ", ")));
 }
 
 std::vector<std::string> TableReader::strings(const std::string& k) {
@@ -131,8 +135,8 @@ void TableReader::reject_unknown() const {
   for (const auto& [k, v] : *t_) {
     const std::string name(k.str());
     if (!seen_.count(name))
-      throw InputError(
-          fmt::format("{}: unknown key '{}' (allowed here: {})", context_, key(name), fmt::join(seen_, ", ")));
+      throw InputError(fmt::format("{}: unknown key '{}' (allowed here: {})", context_, key(name),
+                                   fmt::join(seen_, ", ")));
   }
 }
 

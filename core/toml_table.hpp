@@ -1,16 +1,17 @@
-// Typed, validated reading of one TOML table: every key read is remembered so that unknown keys can be
-// rejected, and every rejection is one line naming the dotted key, the value and what is allowed.
+// Typed, validated reading of one TOML table: every key read is remembered so that unknown keys can
+// be rejected, and every rejection is one line naming the dotted key, the value and what is
+// allowed.
 #pragma once
+#include <toml++/toml.h>
+
 #include <set>
 #include <string>
-#include <toml++/toml.h>
 #include <vector>
 
 #include "core/choices.hpp"
 #include "core/scene_keys.hpp"
 
 namespace granflux {
-
 
 class TableReader {
  public:
@@ -26,7 +27,8 @@ class TableReader {
   long integer(const std::string& k, long def);
   bool boolean(const std::string& k, bool def);
   std::string string(const std::string& k, const std::string& def);
-  std::string choice(const std::string& k, const std::string& def, const std::vector<std::string>& allowed);
+  std::string choice(const std::string& k, const std::string& def,
+                     const std::vector<std::string>& allowed);
   template <class E>
   E choice(const std::string& k, E def) {
     const std::string v = string(k, to_string(def));
@@ -49,7 +51,8 @@ class TableReader {
   }
   template <class T>
   T logged(const std::string& k, T v, const T& def) {
-    if (KeyLog* log = context_ == "scene" ? KeyLog::active() : nullptr) log->record(key(k), v, def, has(k));
+    if (KeyLog* log = context_ == "scene" ? KeyLog::active() : nullptr)
+      log->record(key(k), v, def, has(k));
     return v;
   }
   [[noreturn]] void fail(const std::string& k, const char* expected, const toml::node& n) const;

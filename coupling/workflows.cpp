@@ -17,19 +17,23 @@ SimulationResult simulate_to_file(const Scene& scene, const SimulateToFile& requ
   if (!scene.simulation.snapshot_file.empty()) {
     std::vector<std::string> others = request.inputs;
     others.push_back(request.output);
-    snapshot_guard = std::make_unique<OutputGuard>(scene.simulation.snapshot_file, others, "simulation.snapshot_file");
+    snapshot_guard = std::make_unique<OutputGuard>(scene.simulation.snapshot_file, others,
+                                                   "simulation.snapshot_file");
   }
   SimulationRun run(scene, request.check);
   if (!request.resume.empty()) run.resume(request.resume);
   run.set_checkpoint_path(request.output + ".checkpoint");
-  if (drive) drive(run);
-  else run.run();
+  if (drive)
+    drive(run);
+  else
+    run.run();
   const SimulationResult r = run.result();
   run.write(request.output, r);
   return r;
 }
 
-SteadySolution solve_to_file(const Scene& scene, const std::string& output, const std::vector<std::string>& inputs) {
+SteadySolution solve_to_file(const Scene& scene, const std::string& output,
+                             const std::vector<std::string>& inputs) {
   const OutputGuard guard(output, inputs);
   SteadySolution s = SteadySolution::solve(scene);
   s.save(output);
@@ -45,9 +49,11 @@ ResultRecord ClosureComparison::record() const {
 
 std::vector<ClosureComparison> compare_closures(const RunData& run, const Observed& obs,
                                                 const std::vector<std::string>& closures,
-                                                const std::vector<SceneEdit>& edits, const CompareOptions& options) {
+                                                const std::vector<SceneEdit>& edits,
+                                                const CompareOptions& options) {
   if (obs.T.empty() || obs.n.empty())
-    throw InputError(fmt::format("{}: compare needs the measured T and n (observers n, T)", run.path));
+    throw InputError(
+        fmt::format("{}: compare needs the measured T and n (observers n, T)", run.path));
   std::vector<std::string> names = closures;
   if (names.empty()) names.push_back(run.scene.closure.name);
   std::vector<ClosureComparison> out;

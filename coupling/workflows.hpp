@@ -1,5 +1,5 @@
-// The workflows the command line, the Python module and sweeps share, each defined once: simulate to
-// a file (with its output guards), solve to a file, and compare closures against a run
+// The workflows the command line, the Python module and sweeps share, each defined once: simulate
+// to a file (with its output guards), solve to a file, and compare closures against a run
 // (docs/library.md, "Workflows"). The front ends parse, call one of these and print.
 #pragma once
 #include <functional>
@@ -22,23 +22,25 @@ struct SimulateToFile {
   std::string resume;               // a checkpoint or run file to continue ("" = a new run)
   bool check = false;               // overlap and bookkeeping checks after every event
 };
-// Guards the run file and the snapshot file (simulation.snapshot_file) before the run starts, runs it
-// with `drive` (default: to its end), then writes the run file complete with what was measured, also
-// when `drive` stopped it early. Throws InputError before anything runs when an output cannot be used.
+// Guards the run file and the snapshot file (simulation.snapshot_file) before the run starts, runs
+// it with `drive` (default: to its end), then writes the run file complete with what was measured,
+// also when `drive` stopped it early. Throws InputError before anything runs when an output cannot
+// be used.
 SimulationResult simulate_to_file(const Scene& scene, const SimulateToFile& request,
                                   const std::function<void(SimulationRun&)>& drive = {});
 
 // Guards `output`, solves the scene and writes /scene, /program and /continuum.
-SteadySolution solve_to_file(const Scene& scene, const std::string& output, const std::vector<std::string>& inputs);
+SteadySolution solve_to_file(const Scene& scene, const std::string& output,
+                             const std::vector<std::string>& inputs);
 
-// One closure judged against a run: the theory scene (the run's, with the closure and the edits), the
-// comparison of its profiles, and the local tests.
+// One closure judged against a run: the theory scene (the run's, with the closure and the edits),
+// the comparison of its profiles, and the local tests.
 struct ClosureComparison {
   Scene scene;
   Comparison comparison;
-  std::optional<LocalEosTest> eos;      // when the run measured p_xx
-  std::optional<LocalFluxTest> local;   // when asked for
-  ResultRecord record() const;          // the comparison's numbers with the local tests'
+  std::optional<LocalEosTest> eos;     // when the run measured p_xx
+  std::optional<LocalFluxTest> local;  // when asked for
+  ResultRecord record() const;         // the comparison's numbers with the local tests'
 };
 struct CompareOptions {
   double wall_layer = 2.0;  // stripes within this distance of a wall are not bulk
@@ -48,6 +50,7 @@ struct CompareOptions {
 // with `edits` (closure.*, solver.*, boundary.* only) on top of the run's scene.
 std::vector<ClosureComparison> compare_closures(const RunData& run, const Observed& obs,
                                                 const std::vector<std::string>& closures,
-                                                const std::vector<SceneEdit>& edits, const CompareOptions& options);
+                                                const std::vector<SceneEdit>& edits,
+                                                const CompareOptions& options);
 
 }  // namespace granflux

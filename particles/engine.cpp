@@ -5,10 +5,9 @@
 
 #include <fmt/format.h>
 
-#include <chrono>
-
 #include <algorithm>
 #include <bit>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <type_traits>
@@ -472,7 +471,8 @@ void Engine::run_impl(double t_stop, long max_collisions) {
       if (stop_flag_ && *stop_flag_ && stop_requested_too_long()) break;
     }
   }
-  if (!interrupted_ && totals_.collisions < max_collisions && std::isfinite(t_stop) && t_stop > now_) {
+  if (!interrupted_ && totals_.collisions < max_collisions && std::isfinite(t_stop) &&
+      t_stop > now_) {
     totals_.kinetic_time_integral += kinetic_ * (t_stop - now_);
     totals_.vxx_time_integral += vxx_ * (t_stop - now_);
     now_ = t_stop;
@@ -483,7 +483,8 @@ void Engine::run_impl(double t_stop, long max_collisions) {
 }
 
 bool Engine::stop_requested_too_long() {
-  const double now = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  const double now =
+      std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
   if (stop_seen_at_ < 0) stop_seen_at_ = now;
   interrupted_ = now - stop_seen_at_ >= stop_grace_;
   return interrupted_;

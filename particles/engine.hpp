@@ -54,8 +54,8 @@ class Engine {
   // Processes events until time t_stop or until the collision count reaches max_collisions,
   // whichever is first; particles are then synchronised to the engine time.
   void run(double t_stop, long max_collisions);
-  // A stop request (non-zero *flag, a signal number) that a run has seen for `grace` seconds of wall
-  // time ends it early, at an event, with interrupted() true; read every 4 N events, where the
+  // A stop request (non-zero *flag, a signal number) that a run has seen for `grace` seconds of
+  // wall time ends it early, at an event, with interrupted() true; read every 4 N events, where the
   // epoch moves, so the event loop pays nothing for it. nullptr: never.
   void set_stop_flag(const std::atomic<int>* flag, double grace_seconds) {
     stop_flag_ = flag, stop_grace_ = grace_seconds, stop_seen_at_ = -1.0;
@@ -153,7 +153,8 @@ class Engine {
   // before time t. A pair meeting at t is then left to j: at that event j predicts afresh from
   // all its neighbours, so the pair is found again if it still meets.
   bool changes_course_before(int j, double t) const {  // without branches: it is random
-    return (int{leave_to_partner_} & int{d_[j].ev_t < t} & int{d_[j].type() < kCellX}) != 0;  // branch-free
+    return (int{leave_to_partner_} & int{d_[j].ev_t < t} & int{d_[j].type() < kCellX}) !=
+           0;  // branch-free
   }
   bool leave_to_partner_ = true;
   void commit_event(int i, double t_boundary, uint8_t boundary_type, double t_coll, int partner);

@@ -125,11 +125,14 @@ void Engine::serialize(Archive& a) {
   }
 }
 
-// A state read from a file is used only if it is one this engine could have made: every index in range
-// and every disk in the cell it claims (a file edited by hand must not send the engine out of bounds).
+// A state read from a file is used only if it is one this engine could have made: every index in
+// range and every disk in the cell it claims (a file edited by hand must not send the engine out of
+// bounds).
 void Engine::check_restored_state() const {
   const long N = cfg_.N;
-  auto bad = [](const std::string& what) { throw InputError("checkpoint: the engine state is inconsistent: " + what); };
+  auto bad = [](const std::string& what) {
+    throw InputError("checkpoint: the engine state is inconsistent: " + what);
+  };
   for (int v : members_)
     if (v < -1 || v >= N) bad(fmt::format("a cell holds disk {} (allowed: 0 to {})", v, N - 1));
   long members = 0;
@@ -138,7 +141,8 @@ void Engine::check_restored_state() const {
   for (long i = 0; i < N; ++i) {
     const Disk& d = d_[i];
     if (cx_of(d) >= ncx_ || cy_of(d) >= ncy_ || d.type() > kCellY)
-      bad(fmt::format("disk {} has cell ({}, {}) or event type {} out of range", i, cx_of(d), cy_of(d), d.type()));
+      bad(fmt::format("disk {} has cell ({}, {}) or event type {} out of range", i, cx_of(d),
+                      cy_of(d), d.type()));
     if (d.type() == kCollision && (d.partner < 0 || d.partner >= N))
       bad(fmt::format("disk {} waits for partner {} (allowed: 0 to {})", i, d.partner, N - 1));
     const int* m = cell(cell_index(cx_of(d), cy_of(d)));

@@ -1,7 +1,7 @@
-// The observers a scene asks for, fed by the engine and cut into time blocks (docs/design.md §3). Each
-// block holds extensive sums: the flight moments and collisional parts per stripe, the velocity
-// histograms, and the engine totals over the block (wall hits, energy and momentum per wall,
-// kinetic energy, virial).
+// The observers a scene asks for, fed by the engine and cut into time blocks (docs/design.md §3).
+// Each block holds extensive sums: the flight moments and collisional parts per stripe, the
+// velocity histograms, and the engine totals over the block (wall hits, energy and momentum per
+// wall, kinetic energy, virial).
 #pragma once
 #include <memory>
 #include <optional>

@@ -1,5 +1,5 @@
-// What an observer sees of the dynamics (docs/design.md §3): every free-flight segment (a disk's x at
-// the segment start, its velocity and duration) and every disk-disk collision with the energy
+// What an observer sees of the dynamics (docs/design.md §3): every free-flight segment (a disk's x
+// at the segment start, its velocity and duration) and every disk-disk collision with the energy
 // changes of Eqs. (4)-(5). Observers only read; the engine calls them only when one is attached (a
 // compile-time branch).
 #pragma once

@@ -299,15 +299,16 @@ MeasuredProfiles analyse_measurement(const Measurement& m, const ProfileOptions&
                        }});
   }
   if (walls) {
-    specs.push_back({"wall_identity",
-                     "wall power - (v_drive/2) wall force, left and right (exact, docs/design.md §2)",
-                     {g.edge(0), g.edge(n)},
-                     [&](const double* v, double* out) {
-                       out[0] = v[d.at(kPowerL)] - 0.5 * c.v_left * v[d.at(kForceL)];
-                       out[1] = v[d.at(kPowerR)] - 0.5 * c.v_right * v[d.at(kForceR)];
-                     },
-                     0,
-                     true});
+    specs.push_back(
+        {"wall_identity",
+         "wall power - (v_drive/2) wall force, left and right (exact, docs/design.md §2)",
+         {g.edge(0), g.edge(n)},
+         [&](const double* v, double* out) {
+           out[0] = v[d.at(kPowerL)] - 0.5 * c.v_left * v[d.at(kForceL)];
+           out[1] = v[d.at(kPowerR)] - 0.5 * c.v_right * v[d.at(kForceR)];
+         },
+         0,
+         true});
   }
   if (walls && opt.symmetric_driving && d.at(kN) != Measurement::npos) {
     std::vector<double> where;
@@ -369,9 +370,9 @@ MeasuredProfiles analyse_measurement(const Measurement& m, const ProfileOptions&
     ch.exact = specs[i].exact;
     const size_t len = specs[i].where.empty() ? 1 : specs[i].where.size();
     score_check(ch,
-             std::vector<BlockEstimate>(est.begin() + check_offset[i],
-                                        est.begin() + check_offset[i] + len),
-             specs[i].dof_offset);
+                std::vector<BlockEstimate>(est.begin() + check_offset[i],
+                                           est.begin() + check_offset[i] + len),
+                specs[i].dof_offset);
     if (ch.exact) {
       const double scale = std::abs(r.global("wall_power_left")->v[0].value) +
                            std::abs(r.global("wall_power_right")->v[0].value) + 1e-300;

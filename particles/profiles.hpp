@@ -1,5 +1,5 @@
-// Profiles, global values and balance checks from the measurement's blocks (docs/design.md §1-§3), each
-// with a block-averaged error bar. Stripe area A = dx Ly; per stripe of block duration D:
+// Profiles, global values and balance checks from the measurement's blocks (docs/design.md §1-§3),
+// each with a block-averaged error bar. Stripe area A = dx Ly; per stripe of block duration D:
 //   n = t/(A D), u = <v>, T_xx = <v_x^2> - u_x^2, T = (T_xx + T_yy)/2, q_kin = sum t v^2 v_x/2 /(A
 //   D), q_int, zeta, p_xx from the segment sums /(A D); q_x = q_kin + q_int, p_xx = kinetic +
 //   collisional.
@@ -32,8 +32,8 @@ struct BalanceCheck {
   bool pass = false;
 };
 
-// Scores residuals r (value, error) of a check: z = value/error, dof = |r| - dof_offset (at least 1),
-// chi2/dof = sum z^2 / dof, pass when every |z| < 4.
+// Scores residuals r (value, error) of a check: z = value/error, dof = |r| - dof_offset (at least
+// 1), chi2/dof = sum z^2 / dof, pass when every |z| < 4.
 void score_check(BalanceCheck& c, const std::vector<BlockEstimate>& r, int dof_offset);
 
 struct MeasuredProfiles {

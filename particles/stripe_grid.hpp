@@ -1,7 +1,7 @@
-// Stripes of width w covering x in [-Lx/2, Lx/2] (docs/design.md §3). An x-interval [xa, xb] is split
-// exactly: stripe k receives the fraction |[xa, xb] ∩ stripe k| / |xb - xa| (all of it if xa ==
-// xb). Flights use it for the time spent per stripe, collisions for the segment distribution of Eq.
-// (5).
+// Stripes of width w covering x in [-Lx/2, Lx/2] (docs/design.md §3). An x-interval [xa, xb] is
+// split exactly: stripe k receives the fraction |[xa, xb] ∩ stripe k| / |xb - xa| (all of it if xa
+// == xb). Flights use it for the time spent per stripe, collisions for the segment distribution of
+// Eq. (5).
 #pragma once
 #include <algorithm>
 #include <cmath>

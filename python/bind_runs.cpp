@@ -1,13 +1,14 @@
-// Runs in Python: simulate (the engine without the GIL; Ctrl-C stops it at a sample boundary), run files
-// read back, compare with theory and the transport fit: the library calls of simulate, compare and fit.
+// Runs in Python: simulate (the engine without the GIL; Ctrl-C stops it at a sample boundary), run
+// files read back, compare with theory and the transport fit: the library calls of simulate,
+// compare and fit.
 #include <fmt/format.h>
 
 #include <chrono>
 #include <condition_variable>
 #include <csignal>
 #include <mutex>
-#include <thread>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "core/error.hpp"
 #include "core/file_header.hpp"
@@ -21,9 +22,10 @@ namespace granflux::python {
 
 namespace {
 
-// Runs `run` in a worker thread while this (the calling) thread, holding the GIL only for a moment every
-// 50 ms, lets Python handle signals: a KeyboardInterrupt becomes a stop request at the next sample
-// boundary. Returns true when Python raised (the error stays set for the caller to re-raise).
+// Runs `run` in a worker thread while this (the calling) thread, holding the GIL only for a moment
+// every 50 ms, lets Python handle signals: a KeyboardInterrupt becomes a stop request at the next
+// sample boundary. Returns true when Python raised (the error stays set for the caller to
+// re-raise).
 bool run_interruptibly(SimulationRun& run, bool progress) {
   std::atomic<int> stop{0};
   std::exception_ptr failure;
@@ -36,8 +38,8 @@ bool run_interruptibly(SimulationRun& run, bool progress) {
     const auto now = std::chrono::steady_clock::now();
     if (now - last < std::chrono::seconds(2)) return;
     last = now;
-    fmt::print(stderr, "granflux.simulate: {:.1f}% collisions {} t = {:.6g} {:.3g} coll/s\n", 100 * p.fraction(),
-               p.collisions, p.time, p.collisions_per_second);
+    fmt::print(stderr, "granflux.simulate: {:.1f}% collisions {} t = {:.6g} {:.3g} coll/s\n",
+               100 * p.fraction(), p.collisions, p.time, p.collisions_per_second);
   };
   {
     py::gil_scoped_release nogil;
@@ -80,8 +82,9 @@ py::dict profiles_dict(const std::vector<MeasuredValue>& values) {
   for (const MeasuredValue& v : values) {
     std::vector<double> value, error;
     for (const auto& e : v.v) value.push_back(e.value), error.push_back(e.error);
-    d[py::str(v.name)] = py::dict(py::arg("value") = to_numpy(value), py::arg("error") = to_numpy(error),
-                                  py::arg("units") = v.units, py::arg("description") = v.description);
+    d[py::str(v.name)] =
+        py::dict(py::arg("value") = to_numpy(value), py::arg("error") = to_numpy(error),
+                 py::arg("units") = v.units, py::arg("description") = v.description);
   }
   return d;
 }
@@ -103,7 +106,8 @@ void bind_runs(py::module_& m) {
             interrupted = run_interruptibly(run, progress);
           });
         }
-        if (interrupted) throw py::error_already_set();  // the KeyboardInterrupt, after the file is complete
+        if (interrupted)
+          throw py::error_already_set();  // the KeyboardInterrupt, after the file is complete
         py::list warnings;
         for (const auto& w : r.warnings) warnings.append(w);
         return py::make_tuple(r.summary.json().dump(), warnings, r.failure);
@@ -125,7 +129,8 @@ void bind_runs(py::module_& m) {
           py::dict ts;
           ts["time"] = to_numpy(s.time), ts["kinetic_energy_per_particle"] = to_numpy(s.ke);
           ts["collisions"] = to_numpy(s.collisions), ts["wall_energy_left"] = to_numpy(s.wall_left);
-          ts["wall_energy_right"] = to_numpy(s.wall_right), ts["collisional_loss"] = to_numpy(s.loss);
+          ts["wall_energy_right"] = to_numpy(s.wall_right),
+          ts["collisional_loss"] = to_numpy(s.loss);
           ts["momentum_x"] = to_numpy(s.px), ts["momentum_y"] = to_numpy(s.py);
           d["timeseries"] = ts;
           if (f.exists(run_paths::kObservables)) data = std::make_shared<RunData>();
@@ -149,7 +154,8 @@ void bind_runs(py::module_& m) {
       "_compare",
       [](const RunData& run, const std::string& closure, double wall_layer,
          const std::vector<std::pair<std::string, KeyValue>>& sets, bool local, int groups) {
-        if (!(wall_layer >= 0)) throw InputError(fmt::format("wall_layer = {}: must be >= 0", wall_layer));
+        if (!(wall_layer >= 0))
+          throw InputError(fmt::format("wall_layer = {}: must be >= 0", wall_layer));
         const Observed obs = observed_with_samples(run, groups);
         std::vector<SceneEdit> edits;
         for (const auto& [k, v] : sets) edits.push_back({k, v, ""});
@@ -163,27 +169,31 @@ void bind_runs(py::module_& m) {
         py::object local_arrays = py::none(), eos_arrays = py::none();
         if (const auto& t = done[0].eos)
           eos_arrays = py::dict(py::arg("x") = to_numpy(t->x), py::arg("phi") = to_numpy(t->phi),
-                                py::arg("ratio") = to_numpy(t->ratio), py::arg("residual_error") = to_numpy(t->residual_err),
+                                py::arg("ratio") = to_numpy(t->ratio),
+                                py::arg("residual_error") = to_numpy(t->residual_err),
                                 py::arg("pstar") = to_numpy(t->pstar));
         if (const auto& t = done[0].local)
-          local_arrays = py::dict(py::arg("x") = to_numpy(t->x), py::arg("q") = to_numpy(t->q),
-                                  py::arg("q_error") = to_numpy(t->q_err), py::arg("predicted") = to_numpy(t->predicted),
-                                  py::arg("predicted_error") = to_numpy(t->predicted_err),
-                                  py::arg("kappa_loc") = to_numpy(t->kappa_loc), py::arg("mu_loc") = to_numpy(t->mu_loc),
-                                  py::arg("z") = to_numpy(t->z));
+          local_arrays =
+              py::dict(py::arg("x") = to_numpy(t->x), py::arg("q") = to_numpy(t->q),
+                       py::arg("q_error") = to_numpy(t->q_err),
+                       py::arg("predicted") = to_numpy(t->predicted),
+                       py::arg("predicted_error") = to_numpy(t->predicted_err),
+                       py::arg("kappa_loc") = to_numpy(t->kappa_loc),
+                       py::arg("mu_loc") = to_numpy(t->mu_loc), py::arg("z") = to_numpy(t->z));
         py::dict fields;
         for (const auto& f : c.fields)
           fields[py::str(f.name)] = py::dict(
               py::arg("measured") = to_numpy(f.measured), py::arg("error") = to_numpy(f.error),
               py::arg("theory") = to_numpy(f.theory), py::arg("z") = to_numpy(f.z),
               py::arg("chi2_dof_all") = f.chi2_dof_all, py::arg("chi2_dof_bulk") = f.chi2_dof_bulk,
-              py::arg("worst_z_bulk") = f.worst_z_bulk, py::arg("theory_error") = to_numpy(f.theory_error),
+              py::arg("worst_z_bulk") = f.worst_z_bulk,
+              py::arg("theory_error") = to_numpy(f.theory_error),
               py::arg("p_value") = f.bulk_test.p_value, py::arg("dof") = f.bulk_test.dof,
               py::arg("p_value_all") = f.all.p_value, py::arg("dof_all") = f.all.dof);
         std::vector<double> bulk(c.bulk.begin(), c.bulk.end());
         return py::dict(py::arg("summary_json") = rec.json().dump(), py::arg("x") = to_numpy(c.x),
-                        py::arg("bulk") = to_numpy(bulk), py::arg("fields") = fields, py::arg("local") = local_arrays,
-                        py::arg("eos") = eos_arrays);
+                        py::arg("bulk") = to_numpy(bulk), py::arg("fields") = fields,
+                        py::arg("local") = local_arrays, py::arg("eos") = eos_arrays);
       },
       py::arg("run"), py::arg("closure"), py::arg("wall_layer"), py::arg("sets"), py::arg("local"),
       py::arg("groups") = 0);
@@ -198,8 +208,10 @@ void bind_runs(py::module_& m) {
         }
         const EffectiveConductivity& e = r.kappa_eff;
         const py::dict kappa_eff(py::arg("x") = to_numpy(e.x), py::arg("value") = to_numpy(e.value),
-                                 py::arg("error") = to_numpy(e.error), py::arg("closure") = to_numpy(e.closure));
-        return py::dict(py::arg("summary_json") = r.record().json().dump(), py::arg("kappa_eff") = kappa_eff);
+                                 py::arg("error") = to_numpy(e.error),
+                                 py::arg("closure") = to_numpy(e.closure));
+        return py::dict(py::arg("summary_json") = r.record().json().dump(),
+                        py::arg("kappa_eff") = kappa_eff);
       },
       py::arg("run"), py::arg("groups"), py::arg("closure") = "");
 }

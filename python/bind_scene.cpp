@@ -1,4 +1,5 @@
-// granflux.Scene: load, from_toml, typed edits (with_overrides), to_toml and read access to every key the parser read.
+// granflux.Scene: load, from_toml, typed edits (with_overrides), to_toml and read access to every
+// key the parser read.
 #include <fmt/format.h>
 
 #include "core/error.hpp"
@@ -24,8 +25,10 @@ py::object key_value(const KeyValue& v) {
 
 void bind_scene(py::module_& m) {
   py::class_<Scene>(m, "Scene")
-      .def_static(
-          "_load", [](const std::string& path, const std::vector<std::string>& sets) { return load_scene(path, sets); })
+      .def_static("_load",
+                  [](const std::string& path, const std::vector<std::string>& sets) {
+                    return load_scene(path, sets);
+                  })
       .def_static("_from_toml",
                   [](const std::string& text, const std::vector<std::string>& sets) {
                     return parse_scene(text, "<string>", sets);
@@ -36,16 +39,20 @@ void bind_scene(py::module_& m) {
              for (const auto& [k, v] : edits) e.push_back({k, v, ""});
              return edited(s, e);
            })
-      .def("to_toml", [](const Scene& s) { return to_toml(s); }, "The scene as one TOML document with every override applied.")
+      .def(
+          "to_toml", [](const Scene& s) { return to_toml(s); },
+          "The scene as one TOML document with every override applied.")
       .def("echo", &Scene::echo, "The scene file verbatim, followed by its overrides as comments.")
       .def(
           "__getitem__",
           [](const Scene& s, const std::string& key) {
             if (const KeyRecord* r = s.key(key)) return key_value(r->value);
-            throw py::key_error(fmt::format("scene: '{}' is not a scene key (see Scene.keys())", key));
+            throw py::key_error(
+                fmt::format("scene: '{}' is not a scene key (see Scene.keys())", key));
           },
           py::arg("key"))
-      .def("__contains__", [](const Scene& s, const std::string& key) { return s.key(key) != nullptr; })
+      .def("__contains__",
+           [](const Scene& s, const std::string& key) { return s.key(key) != nullptr; })
       .def("keys",
            [](const Scene& s) {
              std::vector<std::string> k;
@@ -57,12 +64,14 @@ void bind_scene(py::module_& m) {
       .def_property_readonly("phi0", &Scene::phi0)
       .def_property_readonly("epsilon", &Scene::epsilon)
       .def("__repr__", [](const Scene& s) {
-        return fmt::format("<granflux.Scene {} N={} Lx={:g} Ly={:g} alpha={:g}>", s.path, s.N, s.Lx, s.Ly, s.alpha);
+        return fmt::format("<granflux.Scene {} N={} Lx={:g} Ly={:g} alpha={:g}>", s.path, s.N, s.Lx,
+                           s.Ly, s.alpha);
       });
   m.def("_scene_key_reference", [] {
     py::list out;
     for (const auto& r : scene_key_reference())
-      out.append(py::dict(py::arg("key") = r.key, py::arg("type") = r.type, py::arg("default") = key_value(r.fallback),
+      out.append(py::dict(py::arg("key") = r.key, py::arg("type") = r.type,
+                          py::arg("default") = key_value(r.fallback),
                           py::arg("allowed") = r.allowed));
     return out;
   });

@@ -12,8 +12,8 @@ namespace granflux::python {
 
 namespace py = pybind11;
 
-// A KeyboardInterrupt raised inside a Python callable that the C++ side called (a PythonClosure): it
-// ends the computation as an input error would and reaches Python again as KeyboardInterrupt.
+// A KeyboardInterrupt raised inside a Python callable that the C++ side called (a PythonClosure):
+// it ends the computation as an input error would and reaches Python again as KeyboardInterrupt.
 struct PythonInterrupt : InputError {
   using InputError::InputError;
 };

@@ -1,9 +1,8 @@
-// Constant kappa and mu (the paper's fit with constant coefficients); zeta and the equation of state
-// come from the closure named by closure.base.
-#include "continuum/closure_registry.hpp"
-
+// Constant kappa and mu (the paper's fit with constant coefficients); zeta and the equation of
+// state come from the closure named by closure.base.
 #include <fmt/format.h>
 
+#include "continuum/closure_registry.hpp"
 #include "core/error.hpp"
 
 namespace granflux {
@@ -37,7 +36,8 @@ class ConstantClosure : public GenericClosure<ConstantClosure> {
 
 std::unique_ptr<Closure> make_constant(const ClosureParams& p) {
   if (p.spec.base == "constant")
-    throw InputError("scene: closure.base = \"constant\" is not allowed (name the closure that supplies zeta)");
+    throw InputError(
+        "scene: closure.base = \"constant\" is not allowed (name the closure that supplies zeta)");
   ClosureParams bp = p;
   bp.spec = ClosureSpec{};
   bp.spec.name = p.spec.base;
@@ -45,8 +45,9 @@ std::unique_ptr<Closure> make_constant(const ClosureParams& p) {
   return std::make_unique<ConstantClosure>(p, make_closure(bp));
 }
 ClosureInfo info_constant() {
-  return {"constant", "user-given kappa, mu",
-          "Constant kappa (closure.kappa) and mu (closure.mu_value); zeta and EOS from closure.base"};
+  return {
+      "constant", "user-given kappa, mu",
+      "Constant kappa (closure.kappa) and mu (closure.mu_value); zeta and EOS from closure.base"};
 }
 
 }  // namespace granflux

@@ -1,6 +1,7 @@
-// Elastic Enskog reference: kappa/kappa0 = 1/chi + 3 phi + (9/4 + 4/pi) phi^2 chi, p* at alpha = 1, mu = 0.
-// zeta is the first order in eps = 1 - alpha^2 of the Enskog loss, -sqrt(pi) eps chi n^2 T^{3/2}
-// (zero at alpha = 1), so that the paper's elastic scaling limit (v_drive = eps) stays well posed.
+// Elastic Enskog reference: kappa/kappa0 = 1/chi + 3 phi + (9/4 + 4/pi) phi^2 chi, p* at alpha = 1,
+// mu = 0. zeta is the first order in eps = 1 - alpha^2 of the Enskog loss, -sqrt(pi) eps chi n^2
+// T^{3/2} (zero at alpha = 1), so that the paper's elastic scaling limit (v_drive = eps) stays well
+// posed.
 #include "continuum/closure_registry.hpp"
 #include "continuum/enskog_sonine.hpp"
 
@@ -34,7 +35,9 @@ class ElasticEnskog : public GenericClosure<ElasticEnskog> {
 
 }  // namespace
 
-std::unique_ptr<Closure> make_elastic_enskog(const ClosureParams& p) { return std::make_unique<ElasticEnskog>(p); }
+std::unique_ptr<Closure> make_elastic_enskog(const ClosureParams& p) {
+  return std::make_unique<ElasticEnskog>(p);
+}
 ClosureInfo info_elastic_enskog() {
   return {"elastic-enskog", "reference (alpha = 1 transport)",
           "Elastic Enskog kappa and equation of state, mu = 0, zeta to first order in eps"};

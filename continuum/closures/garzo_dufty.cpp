@@ -36,7 +36,9 @@ class GarzoDufty : public GenericClosure<GarzoDufty> {
 
 }  // namespace
 
-std::unique_ptr<Closure> make_garzo_dufty(const ClosureParams& p) { return std::make_unique<GarzoDufty>(p); }
+std::unique_ptr<Closure> make_garzo_dufty(const ClosureParams& p) {
+  return std::make_unique<GarzoDufty>(p);
+}
 ClosureInfo info_garzo_dufty() {
   return {"garzo-dufty", "derived and tested",
           "Garzo-Dufty Enskog theory, first Sonine approximation, d = 2, with a2(alpha)"};

@@ -39,7 +39,9 @@ class JenkinsRichman : public GenericClosure<JenkinsRichman> {
 
 }  // namespace
 
-std::unique_ptr<Closure> make_jenkins_richman(const ClosureParams& p) { return std::make_unique<JenkinsRichman>(p); }
+std::unique_ptr<Closure> make_jenkins_richman(const ClosureParams& p) {
+  return std::make_unique<JenkinsRichman>(p);
+}
 ClosureInfo info_jenkins_richman() {
   return {"jenkins-richman", "paper (kappa, zeta); reconstructed (mu)",
           "Jenkins & Richman: the paper's kappa (Eq. 8) and zeta; mu reconstructed"};

@@ -53,7 +53,8 @@ std::string verdict(const Chi2Result& t, const std::string& in) {
   if (t.p_value < 1e-300) return "rejected (p < 1e-300)";
   if (t.p_value < 0.01) return fmt::format("rejected (p = {:.2g})", t.p_value);
   if (t.resolution < 0) return fmt::format("consistent (p = {:.2g})", t.p_value);
-  return fmt::format("consistent within ±{:.2g} % in {} (p = {:.2g})", 100 * t.resolution, in, t.p_value);
+  return fmt::format("consistent within ±{:.2g} % in {} (p = {:.2g})", 100 * t.resolution, in,
+                     t.p_value);
 }
 
 namespace {
@@ -167,10 +168,10 @@ Chi2Result chi2_test(const Chi2Problem& pr, int draws, std::uint64_t seed) {
   for (double x : a) mean += x / draws;
   for (double x : a) var += (x - mean) * (x - mean) / (draws - 1);
   res.null_mean = mean, res.null_sd = std::sqrt(var);
-  // Without shrinkage the statistic is Hotelling's T^2 of G pseudo-values in dof dimensions, exactly
-  // dof (G - 1)/(G - dof) F(dof, G - dof) for Gaussian ones. With shrinkage, the null as the same
-  // family, c F(dof, nu2), matched to the draws' first two moments (var/mean^2 = 2 (dof + nu2 - 2) /
-  // (dof (nu2 - 4))), or as c chi2_nu when the draws are lighter-tailed than any F.
+  // Without shrinkage the statistic is Hotelling's T^2 of G pseudo-values in dof dimensions,
+  // exactly dof (G - 1)/(G - dof) F(dof, G - dof) for Gaussian ones. With shrinkage, the null as
+  // the same family, c F(dof, nu2), matched to the draws' first two moments (var/mean^2 = 2 (dof +
+  // nu2 - 2) / (dof (nu2 - 4))), or as c chi2_nu when the draws are lighter-tailed than any F.
   const double d1 = res.dof, R = var / (mean * mean);
   double c_scale = 0, d2 = 0, nu = 0;
   const bool hotelling = res.shrinkage == 0 && G > res.dof;
@@ -187,9 +188,12 @@ Chi2Result chi2_test(const Chi2Problem& pr, int draws, std::uint64_t seed) {
   if (hotelling) {
     res.p_value = tail_Q(res.chi2_raw);
   } else {
-    // The draws' own fraction above chi2_raw where at least 10 of them lie there; the matched tail beyond.
-    const auto above = std::count_if(a.begin(), a.end(), [&](double x) { return x >= res.chi2_raw; });
-    res.p_value = above >= 10 ? static_cast<double>(above) / draws : std::min(tail_Q(res.chi2_raw), 10.0 / draws);
+    // The draws' own fraction above chi2_raw where at least 10 of them lie there; the matched tail
+    // beyond.
+    const auto above =
+        std::count_if(a.begin(), a.end(), [&](double x) { return x >= res.chi2_raw; });
+    res.p_value = above >= 10 ? static_cast<double>(above) / draws
+                              : std::min(tail_Q(res.chi2_raw), 10.0 / draws);
   }
   res.chi2 = res.p_value > 1e-300 ? gsl_cdf_chisq_Qinv(res.p_value, res.dof)
                                   : res.chi2_raw * res.dof / mean;

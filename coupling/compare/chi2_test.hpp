@@ -1,12 +1,12 @@
-// A calibrated chi^2 test of residuals r = P (m - E m) with the covariance of the measured components m
-// estimated from G pseudo-values (for G < M + 3 components its correlations shrunk toward zero: Schafer &
-// Strimmer, Stat. Appl. Genet. Mol. Biol. 4, 32 (2005), target D): chi2 = r' (P S P')^+ r on the range of
-// P, dof = its rank.
-// With known errors chi2 follows chi2_dof. An estimated covariance inflates it: unshrunk, it is
-// Hotelling's T^2 and its F distribution gives the p-value; shrunk, the null distribution of the same
-// estimator is drawn by Monte Carlo from the estimate (the draws' fraction above the value, or in the
-// far tail a c F(dof, nu2) matched to their moments). The power: the smallest step s along an alternative direction that reaches
-// p = 0.01 with probability 1/2 (noncentral chi^2 for known errors, the same draws otherwise).
+// A calibrated chi^2 test of residuals r = P (m - E m) with the covariance of the measured
+// components m estimated from G pseudo-values (for G < M + 3 components its correlations shrunk
+// toward zero: Schafer & Strimmer, Stat. Appl. Genet. Mol. Biol. 4, 32 (2005), target D): chi2 = r'
+// (P S P')^+ r on the range of P, dof = its rank. With known errors chi2 follows chi2_dof. An
+// estimated covariance inflates it: unshrunk, it is Hotelling's T^2 and its F distribution gives
+// the p-value; shrunk, the null distribution of the same estimator is drawn by Monte Carlo from the
+// estimate (the draws' fraction above the value, or in the far tail a c F(dof, nu2) matched to
+// their moments). The power: the smallest step s along an alternative direction that reaches p =
+// 0.01 with probability 1/2 (noncentral chi^2 for known errors, the same draws otherwise).
 #pragma once
 #include <Eigen/Dense>
 #include <cstdint>
@@ -16,23 +16,24 @@
 namespace granflux {
 
 struct Chi2Problem {
-  Eigen::VectorXd r;          // residuals (p)
-  Eigen::MatrixXd P;          // p x M: residuals as a linear map of the measured components
-  Eigen::MatrixXd Y;          // G x M pseudo-values of the measured components; empty: sigma is exact
-  Eigen::VectorXd sigma;      // M errors, used when Y is empty
+  Eigen::VectorXd r;      // residuals (p)
+  Eigen::MatrixXd P;      // p x M: residuals as a linear map of the measured components
+  Eigen::MatrixXd Y;      // G x M pseudo-values of the measured components; empty: sigma is exact
+  Eigen::VectorXd sigma;  // M errors, used when Y is empty
   Eigen::VectorXd direction;  // p: dr/ds of an alternative (empty: no resolution)
 };
 
 struct Chi2Result {
   int points = 0, dof = 0, groups = 0, draws = 0;
-  double chi2 = 0;      // calibrated: the chi2_dof quantile of p_value (follows chi2_dof under the null)
+  double chi2 =
+      0;  // calibrated: the chi2_dof quantile of p_value (follows chi2_dof under the null)
   double chi2_raw = 0;  // with the estimated covariance
   double p_value = 1;
   double null_mean = 0, null_sd = 0;  // of chi2_raw under the null
   double shrinkage = 0;               // lambda of the correlations: 0 none, 1 diagonal
-  double resolution = -1;             // |s| rejected at p = 0.01 with probability 1/2 (-1: no direction)
+  double resolution = -1;  // |s| rejected at p = 0.01 with probability 1/2 (-1: no direction)
   double chi2_dof() const { return dof > 0 ? chi2 / dof : 0; }
-  std::string covariance() const;     // how the covariance was obtained, for every result that uses it
+  std::string covariance() const;  // how the covariance was obtained, for every result that uses it
 };
 
 // The covariance of the mean of the rows of Y (G x M), shrunk when G < M + 3, and lambda.
@@ -42,10 +43,11 @@ Eigen::MatrixXd shrunk_mean_covariance(const Eigen::MatrixXd& Y, double* lambda 
 // in: what the resolution's step scales (kappa for the bulk tests).
 std::string verdict(const Chi2Result& t, const std::string& in = "kappa");
 
-// P(chi'^2_dof(lambda) > x) of the noncentral chi^2, as a Poisson(lambda/2) mixture of central ones.
+// P(chi'^2_dof(lambda) > x) of the noncentral chi^2, as a Poisson(lambda/2) mixture of central
+// ones.
 double noncentral_chi2_Q(double x, int dof, double lambda);
-// The noncentrality at which a chi2_dof test at level `alpha` rejects with probability 1/2: the power
-// of known errors and of tests combined over independent runs.
+// The noncentrality at which a chi2_dof test at level `alpha` rejects with probability 1/2: the
+// power of known errors and of tests combined over independent runs.
 double half_power_noncentrality(int dof, double alpha = 0.01);
 // Several independent tests of the same alternative combined: chi2 and dof add, and so do the
 // noncentralities per unit step, lambda*(dof_k) / resolution_k^2.

@@ -18,7 +18,8 @@ double chi2_dof_error(const std::vector<double>& values, int points) {
   if (k == 0 || points <= 0) return 0;
   if (k == 1) {
     const double nu = points, chi2 = values[0] * nu;
-    return std::sqrt(2.0 * std::max(2.0 * chi2 - nu, nu)) / nu;  // at least the central chi^2's sqrt(2/nu)
+    return std::sqrt(2.0 * std::max(2.0 * chi2 - nu, nu)) /
+           nu;  // at least the central chi^2's sqrt(2/nu)
   }
   double mean = 0, ss = 0;
   for (double v : values) mean += v / static_cast<double>(k);
@@ -35,7 +36,8 @@ std::vector<ClosureRank> rank_closures(const std::vector<std::string>& runs, dou
   std::vector<double> amp_w, amp_wy;
   for (const auto& info : registered_closures()) {
     if (info.name == "constant") continue;
-    rows.push_back({}), tests.emplace_back(), eos_tests.emplace_back(), amp_w.push_back(0), amp_wy.push_back(0);
+    rows.push_back({}), tests.emplace_back(), eos_tests.emplace_back(), amp_w.push_back(0),
+        amp_wy.push_back(0);
     rows.back().name = info.name, rows.back().status = info.status;
   }
   std::vector<int> points(rows.size(), 0), raw_runs(rows.size(), 0);
@@ -54,13 +56,16 @@ std::vector<ClosureRank> rank_closures(const std::vector<std::string>& runs, dou
           r.eos_from = e.eos_from;
           eos_tests[i].push_back(e.test);
           if (e.amplitude_err > 0)
-            amp_w[i] += std::pow(e.amplitude_err, -2), amp_wy[i] += e.amplitude * std::pow(e.amplitude_err, -2);
+            amp_w[i] += std::pow(e.amplitude_err, -2),
+                amp_wy[i] += e.amplitude * std::pow(e.amplitude_err, -2);
         }
         const Comparison c = compare_run(scene, obs, wall_layer);
         r.worst_z_bulk = std::max(r.worst_z_bulk, c.worst_z_bulk);
         r.chi2_dof_runs.push_back(c.chi2_dof_bulk);
-        if (c.bulk_test.dof > 0) r.chi2_raw_dof += c.bulk_test.chi2_raw / c.bulk_test.dof, ++raw_runs[i];
-        r.p_value_runs.push_back(c.p_value()), r.kappa_resolution_runs.push_back(c.kappa_resolution());
+        if (c.bulk_test.dof > 0)
+          r.chi2_raw_dof += c.bulk_test.chi2_raw / c.bulk_test.dof, ++raw_runs[i];
+        r.p_value_runs.push_back(c.p_value()),
+            r.kappa_resolution_runs.push_back(c.kappa_resolution());
         tests[i].push_back(c.bulk_test);
         points[i] = c.bulk_test.dof;
       } catch (const ComputeError& e) {
@@ -70,17 +75,20 @@ std::vector<ClosureRank> rank_closures(const std::vector<std::string>& runs, dou
   }
   for (size_t i = 0; i < rows.size(); ++i) {
     ClosureRank& r = rows[i];
-    for (double v : r.chi2_dof_runs) r.chi2_dof_bulk += v / static_cast<double>(r.chi2_dof_runs.size());
+    for (double v : r.chi2_dof_runs)
+      r.chi2_dof_bulk += v / static_cast<double>(r.chi2_dof_runs.size());
     if (raw_runs[i] > 0) r.chi2_raw_dof /= raw_runs[i];
     r.chi2_dof_bulk_err = chi2_dof_error(r.chi2_dof_runs, points[i]);
-    r.error_from = r.chi2_dof_runs.size() >= 2 ? "run-to-run scatter" : "noncentral chi2 (lower bound)";
+    r.error_from =
+        r.chi2_dof_runs.size() >= 2 ? "run-to-run scatter" : "noncentral chi2 (lower bound)";
     const Chi2Result all = combine_tests(tests[i]);
     r.p_value = all.p_value, r.kappa_resolution = all.resolution, r.dof = all.dof;
     r.verdict = verdict(all);
     if (!eos_tests[i].empty()) {
       r.eos = combine_tests(eos_tests[i]);
       r.eos_verdict = verdict(r.eos, "p* - 1");
-      if (amp_w[i] > 0) r.eos_amplitude = amp_wy[i] / amp_w[i], r.eos_amplitude_err = 1 / std::sqrt(amp_w[i]);
+      if (amp_w[i] > 0)
+        r.eos_amplitude = amp_wy[i] / amp_w[i], r.eos_amplitude_err = 1 / std::sqrt(amp_w[i]);
     }
   }
   std::stable_sort(rows.begin(), rows.end(), [](const ClosureRank& a, const ClosureRank& b) {

@@ -1,11 +1,12 @@
-// Closures ranked by how well they describe measured runs: the calibrated bulk chi^2/dof of T, n and q_x
-// (compare.hpp) averaged over the runs, best first; closures without a solution rank last with the cause.
-// The verdict combines the runs (independent): chi^2 and dof add, giving one p-value, and the kappa
-// resolutions combine through their noncentralities (chi2_test.hpp).
-// Its error: over K >= 2 runs the standard error of the mean of the runs' values (their scatter); for one
-// run the spread of a noncentral chi^2 with nu points and noncentrality chi^2 - nu,
-// sd(chi^2/nu) = sqrt(2 (2 chi^2 - nu)) / nu (Gaussian errors, the misfit taken as fixed): a lower bound,
-// since a run also moves the theory it is compared with (measured family: the imposed values).
+// Closures ranked by how well they describe measured runs: the calibrated bulk chi^2/dof of T, n
+// and q_x (compare.hpp) averaged over the runs, best first; closures without a solution rank last
+// with the cause. The verdict combines the runs (independent): chi^2 and dof add, giving one
+// p-value, and the kappa resolutions combine through their noncentralities (chi2_test.hpp). Its
+// error: over K >= 2 runs the standard error of the mean of the runs' values (their scatter); for
+// one run the spread of a noncentral chi^2 with nu points and noncentrality chi^2 - nu,
+// sd(chi^2/nu) = sqrt(2 (2 chi^2 - nu)) / nu (Gaussian errors, the misfit taken as fixed): a lower
+// bound, since a run also moves the theory it is compared with (measured family: the imposed
+// values).
 #pragma once
 #include <optional>
 #include <string>
@@ -24,8 +25,8 @@ struct ClosureRank {
   std::vector<double> chi2_dof_runs;  // per run, in the order given
   std::vector<double> p_value_runs, kappa_resolution_runs;
   double p_value = 1, kappa_resolution = -1;
-  // chi2/dof with the estimated covariance, before calibration: the size of the misfit (the calibrated
-  // value is bounded by what G groups can show), averaged over the runs.
+  // chi2/dof with the estimated covariance, before calibration: the size of the misfit (the
+  // calibrated value is bounded by what G groups can show), averaged over the runs.
   double chi2_raw_dof = 0;
   int dof = 0;
   std::string verdict;

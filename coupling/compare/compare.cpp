@@ -15,7 +15,8 @@ namespace granflux {
 std::vector<bool> bulk_stripes(const StripeGrid& g, double Lx, double wall_layer) {
   std::vector<bool> b;
   for (int k = 0; k < g.size(); ++k)
-    b.push_back(g.edge(k) >= -Lx / 2 + wall_layer - 1e-12 && g.edge(k + 1) <= Lx / 2 - wall_layer + 1e-12);
+    b.push_back(g.edge(k) >= -Lx / 2 + wall_layer - 1e-12 &&
+                g.edge(k + 1) <= Lx / 2 - wall_layer + 1e-12);
   return b;
 }
 
@@ -136,9 +137,10 @@ Comparison compare_run(const Scene& scene, const Observed& obs, double wall_laye
     c.bulk = bulk_stripes(obs.grid, scene.Lx, wall_layer);
   }
   if (!(wall_layer >= 0) || std::find(c.bulk.begin(), c.bulk.end(), true) == c.bulk.end())
-    throw InputError(fmt::format("--wall-layer {}: no stripe of the box (Lx = {:.4g}) is left in the bulk (allowed: 0 "
-                                 "to {:.4g})",
-                                 wall_layer, scene.Lx, scene.Lx / 2 - obs.grid.width()));
+    throw InputError(fmt::format(
+        "--wall-layer {}: no stripe of the box (Lx = {:.4g}) is left in the bulk (allowed: 0 "
+        "to {:.4g})",
+        wall_layer, scene.Lx, scene.Lx / 2 - obs.grid.width()));
   // The imposed values' errors: one solve per value at +1 sigma (the theory is smooth in them).
   std::vector<TheoryStripes> shifted, kappa;
   if (c.measured_family)
@@ -182,7 +184,8 @@ Comparison compare_run(const Scene& scene, const Observed& obs, double wall_laye
     double share = 0;
     for (int k = 0; k < lay.stripes; ++k) {
       const bool counted = obs.f[k] > 0 && e[k] > 0 && (!c.measured_family || c.bulk[k]);
-      if (!counted) {  // unreachable stripe, an exact value, or outside the measured family's interval
+      if (!counted) {  // unreachable stripe, an exact value, or outside the measured family's
+                       // interval
         fc.z.push_back(0.0);
         continue;
       }
@@ -219,7 +222,8 @@ Comparison compare_run(const Scene& scene, const Observed& obs, double wall_laye
         z_all += f.z[k] * f.z[k], z_bulk += c.bulk[k] ? f.z[k] * f.z[k] : 0;
   c.wall_layer_share = z_all > 0 ? (z_all - z_bulk) / z_all : 0;
   c.T0_measured = obs.T0, c.T0_measured_err = obs.T0_err, c.T0_theory = c.theory.T0;
-  if (c.measured_family) {  // the density-weighted T of the inner stripes, like the theory's T0 there
+  if (c.measured_family) {  // the density-weighted T of the inner stripes, like the theory's T0
+                            // there
     double nT = 0, n = 0, var = 0;
     for (int k = c.imposed.first; k < c.imposed.last; ++k)
       nT += obs.n[k] * obs.T[k], n += obs.n[k], var += std::pow(obs.n[k] * obs.T_err[k], 2);

@@ -53,9 +53,12 @@ LocalFluxTest local_flux_test(const Scene& scene, const Observed& obs) {
 void LocalFluxTest::add_to(ResultRecord& rec) const {
   for (const auto& r : regions) {
     const std::string g = "local." + r.region + ".";
-    rec.add(g + "points", static_cast<long>(r.points), "", "local test, " + r.region + ": stripes").in_h5 = false;
-    rec.add(g + "chi2_dof", r.chi2_dof, "1", "local test, " + r.region + ": chi2/dof of q_x").in_h5 = false;
-    rec.add(g + "ratio", r.ratio, "1", "local test, " + r.region + ": predicted / measured q_x").in_h5 = false;
+    rec.add(g + "points", static_cast<long>(r.points), "", "local test, " + r.region + ": stripes")
+        .in_h5 = false;
+    rec.add(g + "chi2_dof", r.chi2_dof, "1", "local test, " + r.region + ": chi2/dof of q_x")
+        .in_h5 = false;
+    rec.add(g + "ratio", r.ratio, "1", "local test, " + r.region + ": predicted / measured q_x")
+        .in_h5 = false;
     rec.add(g + "ratio_error", r.ratio_err, "1", "its error").in_h5 = false;
   }
 }

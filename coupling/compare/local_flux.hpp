@@ -1,7 +1,8 @@
-// The paper's local test of a closure (its text around Fig. 3): kappa and mu evaluated at the measured
-// n(x), T(x), with the measured gradients, predict q_x = -kappa dT/dx - mu dn/dx stripe by stripe, to be
-// set against the measured q_x. Gradients as the fit takes them (transport_fit.hpp); the prediction's error
-// from the gradients' errors, sigma^2 = kappa^2 sigma_T'^2 + mu^2 sigma_n'^2.
+// The paper's local test of a closure (its text around Fig. 3): kappa and mu evaluated at the
+// measured n(x), T(x), with the measured gradients, predict q_x = -kappa dT/dx - mu dn/dx stripe by
+// stripe, to be set against the measured q_x. Gradients as the fit takes them (transport_fit.hpp);
+// the prediction's error from the gradients' errors, sigma^2 = kappa^2 sigma_T'^2 + mu^2
+// sigma_n'^2.
 #pragma once
 #include <string>
 #include <vector>

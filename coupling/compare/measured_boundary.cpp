@@ -13,8 +13,8 @@ namespace granflux {
 namespace {
 constexpr double kEdgeWeights[4] = {-1.0 / 12, 7.0 / 12, 7.0 / 12, -1.0 / 12};
 
-// The first stripe edge at or inside x (inward: up for the left end, down for the right), with stripes
-// j-2 .. j+1 around it inside the box and fully reachable.
+// The first stripe edge at or inside x (inward: up for the left end, down for the right), with
+// stripes j-2 .. j+1 around it inside the box and fully reachable.
 int edge_inside(double x, const Observed& o, const char* key, bool left) {
   const StripeGrid& g = o.grid;
   const double u = (x - g.edge(0)) / g.width();
@@ -22,14 +22,15 @@ int edge_inside(double x, const Observed& o, const char* key, bool left) {
   bool ok = j >= 2 && j + 1 < g.size();
   for (int k = j - 2; ok && k <= j + 1; ++k) ok = o.f[k] >= 1.0 - 1e-12;
   if (!ok)
-    throw InputError(fmt::format("boundary.{} = {}: the stripe edge inside it needs two fully reachable stripes on each "
-                                 "side (stripes of width {:.4g} from {:.4g} to {:.4g})",
-                                 key, x, g.width(), g.edge(0), g.edge(g.size())));
+    throw InputError(fmt::format(
+        "boundary.{} = {}: the stripe edge inside it needs two fully reachable stripes on each "
+        "side (stripes of width {:.4g} from {:.4g} to {:.4g})",
+        key, x, g.width(), g.edge(0), g.edge(g.size())));
   return j;
 }
 
-// T at the edge j from n T and n reconstructed separately; its error from the T errors with the same
-// weights; dT, dn: its derivatives by each stripe's T and n.
+// T at the edge j from n T and n reconstructed separately; its error from the T errors with the
+// same weights; dT, dn: its derivatives by each stripe's T and n.
 void edge_temperature(const Observed& o, int j, double& T, double& err, std::vector<double>& dT,
                       std::vector<double>& dn) {
   double nT = 0, n = 0, var = 0;
@@ -72,9 +73,12 @@ void jackknife_errors(const Observed& o, MeasuredBoundary& m) {
 }  // namespace
 
 std::vector<SceneEdit> MeasuredBoundary::edits() const {
-  return {{"boundary.family", std::string("measured"), ""}, {"boundary.x_left", x_left, ""},
-          {"boundary.x_right", x_right, ""},                 {"boundary.T_left", T_left, ""},
-          {"boundary.T_right", T_right, ""},                 {"boundary.disks", disks, ""}};
+  return {{"boundary.family", std::string("measured"), ""},
+          {"boundary.x_left", x_left, ""},
+          {"boundary.x_right", x_right, ""},
+          {"boundary.T_left", T_left, ""},
+          {"boundary.T_right", T_right, ""},
+          {"boundary.disks", disks, ""}};
 }
 
 std::vector<SceneEdit> MeasuredBoundary::edits_shifted(int which) const {
@@ -92,8 +96,9 @@ MeasuredBoundary measured_boundary(const Scene& scene, const Observed& obs) {
   m.first = edge_inside(scene.bc.x_left, obs, "x_left", true);
   m.last = edge_inside(scene.bc.x_right, obs, "x_right", false);
   if (m.last - m.first < 2)
-    throw InputError(fmt::format("boundary.x_left = {}, x_right = {}: at least two stripes must lie between them",
-                                 scene.bc.x_left, scene.bc.x_right));
+    throw InputError(fmt::format(
+        "boundary.x_left = {}, x_right = {}: at least two stripes must lie between them",
+        scene.bc.x_left, scene.bc.x_right));
   m.x_left = obs.grid.edge(m.first);
   m.x_right = obs.grid.edge(m.last);
   edge_temperature(obs, m.first, m.T_left, m.T_left_err, m.dT[0], m.dn[0]);

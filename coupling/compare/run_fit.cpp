@@ -7,22 +7,24 @@
 
 #include "continuum/closure_registry.hpp"
 #include "core/error.hpp"
-#include "particles/measurement.hpp"
 #include "core/file_header.hpp"
 #include "core/scene_edit.hpp"
 #include "core/units.hpp"
+#include "particles/measurement.hpp"
 
 namespace granflux {
 
 void check_closure(RunFit& r, const RunData& run, const std::string& closure) {
-  const Scene scene = closure.empty() ? run.scene : theory_scene(run, {{"closure.name", closure, ""}});
+  const Scene scene =
+      closure.empty() ? run.scene : theory_scene(run, {{"closure.name", closure, ""}});
   const auto cl = make_closure(scene);
   r.checked_closure = cl->name(), r.check_status = cl->status();
   const Observed obs = observed_from(run.profiles);
   const GradientData g = gradients(obs);
   r.kappa_eff = effective_conductivity(g, closure_at_points(*cl, obs, g));
   r.checks = closure_checks(scene, obs, r.check_warning);
-  // The amplitudes' jackknife errors over groups of the run's blocks (the same weights, as for kappa, mu).
+  // The amplitudes' jackknife errors over groups of the run's blocks (the same weights, as for
+  // kappa, mu).
   const size_t nb = run.measurement->blocks().blocks();
   const int groups = static_cast<int>(std::min<size_t>(r.groups, nb));
   if (groups < 4) return;
@@ -45,7 +47,8 @@ void check_closure(RunFit& r, const RunData& run, const std::string& closure) {
 }
 
 RunFit fit_run(const RunData& run, int groups, const std::string& closure) {
-  if (groups < 4 || groups > 1024) throw InputError(fmt::format("--groups {}: allowed 4 to 1024", groups));
+  if (groups < 4 || groups > 1024)
+    throw InputError(fmt::format("--groups {}: allowed 4 to 1024", groups));
   RunFit r;
   r.run = run.path, r.scene = run.scene, r.groups = groups;
   const Observed obs = observed_from(run.profiles);
@@ -68,7 +71,8 @@ RunFit fit_run(const RunData& run, int groups, const std::string& closure) {
   }
   const TransportFit& whole = r.fits[0];
   r.feed_back_kappa = whole.kappa, r.feed_back_mu = whole.mu;
-  r.feed_back_base = run.scene.closure.name == "constant" ? run.scene.closure.base : run.scene.closure.name;
+  r.feed_back_base =
+      run.scene.closure.name == "constant" ? run.scene.closure.base : run.scene.closure.name;
   check_closure(r, run, closure);
   return r;
 }
@@ -106,7 +110,8 @@ ResultRecord RunFit::record() const {
       num(g + "mu_on_closure_profile", c.mu_fit, "m v0^3 a");
       num(g + "kappa_bias", c.kappa_bias(), "m v0 / a");
       num(g + "mu_bias", c.mu_bias(), "m v0^3 a");
-      if (c.kappa_closure != 0) num(g + "kappa_bias_relative", c.kappa_bias() / std::abs(c.kappa_closure));
+      if (c.kappa_closure != 0)
+        num(g + "kappa_bias_relative", c.kappa_bias() / std::abs(c.kappa_closure));
       if (c.mu_closure != 0) num(g + "mu_bias_relative", c.mu_bias() / std::abs(c.mu_closure));
     }
     const AmplitudeFit& a = c.amplitude;
@@ -116,7 +121,8 @@ ResultRecord RunFit::record() const {
     if (a.B_defined) {
       num(g + "amplitude_B", a.B), num(g + "amplitude_B_error", a.B_err);
       num(g + "amplitude_B_error_jackknife", a.B_jk_err);
-      num(g + "amplitude_covariance", a.covariance), num(g + "amplitude_correlation", a.correlation);
+      num(g + "amplitude_covariance", a.covariance),
+          num(g + "amplitude_correlation", a.correlation);
     }
     num(g + "amplitude_chi2_dof", a.chi2_dof);
     if (c.solved) {
@@ -137,7 +143,8 @@ ResultRecord RunFit::record() const {
     r.add("kappa_eff.value", kappa_eff.value, "m v0 / a").in_h5 = false;
     r.add("kappa_eff.error", kappa_eff.error, "m v0 / a").in_h5 = false;
     r.add("kappa_eff.closure", kappa_eff.closure, "m v0 / a").in_h5 = false;
-    r.add("kappa_eff.left_out", static_cast<long>(kappa_eff.left_out)).h5_name = "kappa_eff_left_out";
+    r.add("kappa_eff.left_out", static_cast<long>(kappa_eff.left_out)).h5_name =
+        "kappa_eff_left_out";
   }
   if (!feed_back.empty()) r.add("feed_back", feed_back);
   return r;
@@ -151,7 +158,8 @@ void RunFit::save(const std::string& path) const {
     const std::string g = fmt::format("/fit/{}", f.region);
     h.write(fmt::format("{}/kappa", g), {f.kappa, f.kappa_err, f.kappa_jk_err}, "m v0 / a",
             "value, error (normal equations), error (jackknife)");
-    h.write(fmt::format("{}/mu", g), {f.mu, f.mu_err, f.mu_jk_err}, "m v0^3 a", "value, error (normal equations), error (jackknife)");
+    h.write(fmt::format("{}/mu", g), {f.mu, f.mu_err, f.mu_jk_err}, "m v0^3 a",
+            "value, error (normal equations), error (jackknife)");
     h.attr(g, "correlation", f.correlation);
     h.attr(g, "condition", f.condition);
     h.attr(g, "chi2_dof", f.chi2_dof);
@@ -188,7 +196,8 @@ void RunFit::save(const std::string& path) const {
     h.write(k + "/x", kappa_eff.x, "a", "centres of the stripes where |dT/dx| > 2 sigma");
     h.write(k + "/value", kappa_eff.value, "m v0 / a", "-q_x / (dT/dx)");
     h.write(k + "/error", kappa_eff.error, "m v0 / a", "from the errors of q_x and dT/dx");
-    h.write(k + "/closure", kappa_eff.closure, "m v0 / a", "kappa_cl + mu_cl (dn/dx)/(dT/dx) at the measured n, T");
+    h.write(k + "/closure", kappa_eff.closure, "m v0 / a",
+            "kappa_cl + mu_cl (dn/dx)/(dT/dx) at the measured n, T");
     h.attr(k, "closure", checked_closure);
     h.attr(k, "left_out", static_cast<long>(kappa_eff.left_out));
     h.attr("/fit", "check_closure", checked_closure);
@@ -197,8 +206,10 @@ void RunFit::save(const std::string& path) const {
   }
   for (const auto& c : closures) {
     const std::string g = fmt::format("/fit/closures/{}", c.name);
-    h.write(fmt::format("{}/kappa_loc", g), c.kappa_loc, "m v0 / a", "closure at the measured n(x), T(x)");
-    h.write(fmt::format("{}/mu_loc", g), c.mu_loc, "m v0^3 a", "closure at the measured n(x), T(x)");
+    h.write(fmt::format("{}/kappa_loc", g), c.kappa_loc, "m v0 / a",
+            "closure at the measured n(x), T(x)");
+    h.write(fmt::format("{}/mu_loc", g), c.mu_loc, "m v0^3 a",
+            "closure at the measured n(x), T(x)");
     h.attr(g, "kappa0", c.kappa0);
     h.attr(g, "mu0", c.mu0);
     h.attr(g, "status", c.status);

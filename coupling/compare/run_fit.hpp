@@ -1,5 +1,6 @@
-// The fit of a run as `granflux fit` reports it: kappa and mu per region (transport_fit.hpp), kappa0 and
-// mu0 of every closure at phi0 and the measured T0, the checks of one closure, and its /fit file.
+// The fit of a run as `granflux fit` reports it: kappa and mu per region (transport_fit.hpp),
+// kappa0 and mu0 of every closure at phi0 and the measured T0, the checks of one closure, and its
+// /fit file.
 #pragma once
 #include <string>
 #include <vector>
@@ -30,7 +31,8 @@ struct RunFit {
   void save(const std::string& path) const;  // /fit
 };
 // Throws InputError for groups outside [4, 1024]. The closure checks use `closure` (empty: the run
-// scene's); a closure solution that does not converge leaves checks empty and says why in check_warning.
+// scene's); a closure solution that does not converge leaves checks empty and says why in
+// check_warning.
 RunFit fit_run(const RunData& run, int groups, const std::string& closure = "");
 // The closure checks of fit_run.
 void check_closure(RunFit& r, const RunData& run, const std::string& closure);

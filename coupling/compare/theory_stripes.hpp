@@ -1,6 +1,6 @@
 // Continuum theory averaged over the measurement's stripes, like with like: the centre density and
-// the fluxes are stripe averages (zero where centres cannot be), the temperature is density-weighted,
-// and p_xx carries the stripe's reachable fraction, as the measured values do.
+// the fluxes are stripe averages (zero where centres cannot be), the temperature is
+// density-weighted, and p_xx carries the stripe's reachable fraction, as the measured values do.
 #pragma once
 #include <vector>
 
@@ -19,6 +19,7 @@ struct TheoryStripes {
 // Throws ComputeError with the solver's named cause when the solution has not converged.
 TheoryStripes theory_on_stripes(const SteadySolution& solution, const StripeGrid& g);
 // Solves the scene (from `warm` if given) and averages it over the stripes.
-TheoryStripes theory_on_stripes(const Scene& scene, const StripeGrid& g, const Guess* warm = nullptr);
+TheoryStripes theory_on_stripes(const Scene& scene, const StripeGrid& g,
+                                const Guess* warm = nullptr);
 
 }  // namespace granflux

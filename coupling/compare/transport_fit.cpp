@@ -9,8 +9,8 @@
 
 #include "continuum/closure_registry.hpp"
 #include "core/error.hpp"
-#include "particles/measurement.hpp"
 #include "coupling/compare/theory_stripes.hpp"
+#include "particles/measurement.hpp"
 
 namespace granflux {
 
@@ -21,7 +21,8 @@ GradientData gradients(const Observed& o) {
   const int n = o.grid.size();
   const double h = 2.0 * o.grid.width();
   for (int k = 1; k + 1 < n; ++k) {
-    const double full = 1 - 1e-9;  // reachable fractions carry round-off (edges of n stripes of Lx/n)
+    const double full =
+        1 - 1e-9;  // reachable fractions carry round-off (edges of n stripes of Lx/n)
     if (o.f[k - 1] < full || o.f[k] < full || o.f[k + 1] < full) continue;
     g.x.push_back(o.grid.centre(k)), g.stripe.push_back(k);
     g.q.push_back(o.q[k]), g.q_err.push_back(o.q_err[k]);
@@ -43,11 +44,13 @@ std::vector<size_t> region_points(const GradientData& g, const std::string& regi
   std::vector<size_t> use;
   for (size_t i = 0; i < g.x.size(); ++i) {
     const bool inner = std::abs(g.x[i]) < Lx / 4;
-    if (region == "whole" || (region == "inner" && inner) || (region == "outer" && !inner)) use.push_back(i);
+    if (region == "whole" || (region == "inner" && inner) || (region == "outer" && !inner))
+      use.push_back(i);
   }
   if (use.size() < 3)
-    throw InputError(fmt::format("fit: region '{}' has {} usable stripes (need at least 3; use narrower stripes)",
-                                 region, use.size()));
+    throw InputError(fmt::format(
+        "fit: region '{}' has {} usable stripes (need at least 3; use narrower stripes)", region,
+        use.size()));
   return use;
 }
 
@@ -60,9 +63,10 @@ struct Wls {
 // The residuals' covariance V(p) of b - X p.
 using ResidualCovariance = std::function<Eigen::MatrixXd(const Eigen::VectorXd& p)>;
 
-// b = X p by weighted least squares, weights 1 / V_ii(p) iterated to convergence. The covariance of p:
-// N^-1 (N = X^T W X) for a diagonal V, else the sandwich N^-1 X^T W V W X N^-1.
-Wls weighted_fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& b, const ResidualCovariance& V, bool sandwich) {
+// b = X p by weighted least squares, weights 1 / V_ii(p) iterated to convergence. The covariance of
+// p: N^-1 (N = X^T W X) for a diagonal V, else the sandwich N^-1 X^T W V W X N^-1.
+Wls weighted_fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& b, const ResidualCovariance& V,
+                 bool sandwich) {
   const Eigen::Index m = X.rows(), c = X.cols();
   Wls r;
   r.p = Eigen::VectorXd::Zero(c), r.w = Eigen::VectorXd(m);
@@ -101,7 +105,8 @@ double jackknife_error(const std::vector<double>& v) {
 
 bool TransportFit::mu_identifiable() const { return std::abs(mu) > std::max(mu_err, mu_jk_err); }
 
-TransportFit fit_transport(const GradientData& g, const std::string& region, double Lx, bool require_gradients) {
+TransportFit fit_transport(const GradientData& g, const std::string& region, double Lx,
+                           bool require_gradients) {
   TransportFit r;
   r.region = region;
   const std::vector<size_t> use = region_points(g, region, Lx);
@@ -109,12 +114,15 @@ TransportFit fit_transport(const GradientData& g, const std::string& region, dou
   if (require_gradients) {
     // Both gradients zero within their errors (an equilibrium or undriven run): nothing to fit.
     double zT = 0, zn = 0;
-    for (size_t i : use) zT += std::pow(g.dT[i] / g.dT_err[i], 2), zn += std::pow(g.dn[i] / g.dn_err[i], 2);
-    const double d = static_cast<double>(use.size()), limit = d + 3.29 * std::sqrt(2.0 * d);  // 99.9 % of chi^2
+    for (size_t i : use)
+      zT += std::pow(g.dT[i] / g.dT_err[i], 2), zn += std::pow(g.dn[i] / g.dn_err[i], 2);
+    const double d = static_cast<double>(use.size()),
+                 limit = d + 3.29 * std::sqrt(2.0 * d);  // 99.9 % of chi^2
     if (zT < limit && zn < limit)
-      throw InputError(fmt::format("fit: in region '{}' dT/dx and dn/dx vanish within their errors (chi^2 {:.3g} and "
-                                   "{:.3g} for {} stripes): kappa and mu cannot be fitted from this run",
-                                   region, zT, zn, use.size()));
+      throw InputError(fmt::format(
+          "fit: in region '{}' dT/dx and dn/dx vanish within their errors (chi^2 {:.3g} and "
+          "{:.3g} for {} stripes): kappa and mu cannot be fitted from this run",
+          region, zT, zn, use.size()));
   }
   const Eigen::Index m = static_cast<Eigen::Index>(use.size());
   Eigen::MatrixXd X(m, 2), X_err(m, 2);
@@ -123,7 +131,8 @@ TransportFit fit_transport(const GradientData& g, const std::string& region, dou
     const size_t k = use[i];
     X(i, 0) = -g.dT[k], X(i, 1) = -g.dn[k], X_err(i, 0) = g.dT_err[k], X_err(i, 1) = g.dn_err[k];
     b(i) = g.q[k], b_err(i) = g.q_err[k];
-    if (!(g.q_err[k] > 0)) throw InputError("fit: a heat-flux error bar is zero; the run is too short");
+    if (!(g.q_err[k] > 0))
+      throw InputError("fit: a heat-flux error bar is zero; the run is too short");
   }
   // The effective variance sigma_q^2 + kappa^2 sigma_T'^2 + mu^2 sigma_n'^2, points as independent.
   const auto V = [&](const Eigen::VectorXd& p) -> Eigen::MatrixXd {
@@ -138,14 +147,16 @@ TransportFit fit_transport(const GradientData& g, const std::string& region, dou
   r.chi2_dof = r.points > 2 ? w.chi2 / (r.points - 2) : 0;
   if (std::abs(r.correlation) > 0.95 || r.condition > 30) {
     r.ill_conditioned = true;
-    r.warning = fmt::format("ill-conditioned: dT/dx and dn/dx are nearly proportional (condition {:.3g}, "
-                            "correlation {:+.3f}); kappa and mu cannot be separated well",
-                            r.condition, r.correlation);
+    r.warning = fmt::format(
+        "ill-conditioned: dT/dx and dn/dx are nearly proportional (condition {:.3g}, "
+        "correlation {:+.3f}); kappa and mu cannot be separated well",
+        r.condition, r.correlation);
   }
   return r;
 }
 
-AmplitudeFit fit_amplitudes(const GradientData& g, const ClosurePoints& c, const std::string& region, double Lx) {
+AmplitudeFit fit_amplitudes(const GradientData& g, const ClosurePoints& c,
+                            const std::string& region, double Lx) {
   const std::vector<size_t> use = region_points(g, region, Lx);
   AmplitudeFit r;
   r.points = static_cast<int>(use.size());
@@ -158,12 +169,14 @@ AmplitudeFit fit_amplitudes(const GradientData& g, const ClosurePoints& c, const
     sigma2(s) = std::pow(g.T_err_stripes[s], 2), sigma2(G + s) = std::pow(g.n_err_stripes[s], 2);
   for (Eigen::Index i = 0; i < m; ++i) {
     const size_t k = use[i];
-    if (!(g.q_err[k] > 0)) throw InputError("fit: a heat-flux error bar is zero; the run is too short");
+    if (!(g.q_err[k] > 0))
+      throw InputError("fit: a heat-flux error bar is zero; the run is too short");
     X(i, 0) = -c.kappa[k] * g.dT[k];
     if (r.B_defined) X(i, 1) = -c.mu[k] * g.dn[k];
     b(i) = g.q[k], q_var(i) = g.q_err[k] * g.q_err[k];
   }
-  // Residual q + A kappa T' + B mu n' to first order in the stripe values T_s, n_s (q_k enters once).
+  // Residual q + A kappa T' + B mu n' to first order in the stripe values T_s, n_s (q_k enters
+  // once).
   const auto V = [&](const Eigen::VectorXd& p) -> Eigen::MatrixXd {
     const double A = p(0), B = r.B_defined ? p(1) : 0.0;
     Eigen::MatrixXd J = Eigen::MatrixXd::Zero(m, 2 * G);
@@ -207,13 +220,15 @@ EffectiveConductivity effective_conductivity(const GradientData& g, const Closur
   EffectiveConductivity e;
   for (size_t i = 0; i < g.x.size(); ++i) {
     const double d = g.dT[i];
-    const double value = -g.q[i] / d, error = std::hypot(g.q_err[i] / d, g.q[i] * g.dT_err[i] / (d * d));
+    const double value = -g.q[i] / d,
+                 error = std::hypot(g.q_err[i] / d, g.q[i] * g.dT_err[i] / (d * d));
     const double closure = c.kappa[i] + c.mu[i] * g.dn[i] / d;
     if (!(std::abs(d) > 2 * g.dT_err[i]) || !std::isfinite(value + error + closure)) {
       ++e.left_out;
       continue;
     }
-    e.x.push_back(g.x[i]), e.value.push_back(value), e.error.push_back(error), e.closure.push_back(closure);
+    e.x.push_back(g.x[i]), e.value.push_back(value), e.error.push_back(error),
+        e.closure.push_back(closure);
   }
   return e;
 }
@@ -236,7 +251,8 @@ TransportFit fit_transport(const RunData& run, const std::string& region, int gr
   return r;
 }
 
-std::vector<ClosureCheck> closure_checks(const Scene& scene, const Observed& obs, std::string& warning) {
+std::vector<ClosureCheck> closure_checks(const Scene& scene, const Observed& obs,
+                                         std::string& warning) {
   const auto cl = make_closure(scene);
   const GradientData g = gradients(obs);
   const ClosurePoints kc = closure_at_points(*cl, obs, g);
@@ -252,8 +268,8 @@ std::vector<ClosureCheck> closure_checks(const Scene& scene, const Observed& obs
     gs = gradients(syn);
     kcs = closure_at_points(*cl, syn, gs);
   } else {
-    warning = fmt::format("the {} solution of the scene did not converge ({}): no bias estimate", cl->name(),
-                          sol.cause());
+    warning = fmt::format("the {} solution of the scene did not converge ({}): no bias estimate",
+                          cl->name(), sol.cause());
   }
   std::vector<ClosureCheck> checks;
   for (const auto& region : fit_regions()) {
@@ -265,7 +281,8 @@ std::vector<ClosureCheck> closure_checks(const Scene& scene, const Observed& obs
       const TransportFit fs = fit_transport(gs, region, scene.Lx, false);
       c.kappa_fit = fs.kappa, c.mu_fit = fs.mu;
       const std::vector<size_t> use = region_points(gs, region, scene.Lx);
-      for (size_t i : use) c.kappa_closure += kcs.kappa[i] / use.size(), c.mu_closure += kcs.mu[i] / use.size();
+      for (size_t i : use)
+        c.kappa_closure += kcs.kappa[i] / use.size(), c.mu_closure += kcs.mu[i] / use.size();
       c.amplitude_closure = fit_amplitudes(gs, kcs, region, scene.Lx);
     }
     checks.push_back(c);

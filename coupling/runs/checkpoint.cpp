@@ -10,7 +10,6 @@
 #include "core/file_header.hpp"
 #include "coupling/runs/run_paths.hpp"
 
-
 namespace granflux {
 
 void write_checkpoint(H5File& f, const Checkpoint& c) {
@@ -19,7 +18,8 @@ void write_checkpoint(H5File& f, const Checkpoint& c) {
   if (c.has_measure) {
     const MeasureCheckpoint& m = c.measure;
     f.write(kDriftHistory, m.drift_history);
-    f.write(kMeasureControl, {m.measuring ? 1.0 : 0.0, m.warmup_end, m.last_kinetic_integral, m.last_time});
+    f.write(kMeasureControl,
+            {m.measuring ? 1.0 : 0.0, m.warmup_end, m.last_kinetic_integral, m.last_time});
     f.attr(kMeasure, "warmup_method", std::string(to_string(m.warmup_method)));
     if (m.measuring) f.write(kMeasureState, m.state);
   }
@@ -27,11 +27,13 @@ void write_checkpoint(H5File& f, const Checkpoint& c) {
   f.attr(kCheckpoint, "collisions", c.collisions);
 }
 
-std::vector<double> read_finite(const H5File& f, const std::string& path, const std::string& origin) {
+std::vector<double> read_finite(const H5File& f, const std::string& path,
+                                const std::string& origin) {
   std::vector<double> v = f.read(path);
   for (size_t i = 0; i < v.size(); ++i)
     if (!std::isfinite(v[i]))
-      throw InputError(fmt::format("--resume {}: {} holds a non-finite value at index {}", origin, path, i));
+      throw InputError(
+          fmt::format("--resume {}: {} holds a non-finite value at index {}", origin, path, i));
   return v;
 }
 
@@ -48,8 +50,10 @@ Checkpoint read_checkpoint(const H5File& f, const std::string& origin) {
     MeasureCheckpoint& m = c.measure;
     const std::vector<double> ctl = read_finite(f, kMeasureControl, origin);
     if (ctl.size() != 4)
-      throw InputError(fmt::format("--resume {}: {} holds {} values (expected 4)", origin, kMeasureControl, ctl.size()));
-    m.measuring = ctl[0] > 0, m.warmup_end = ctl[1], m.last_kinetic_integral = ctl[2], m.last_time = ctl[3];
+      throw InputError(fmt::format("--resume {}: {} holds {} values (expected 4)", origin,
+                                   kMeasureControl, ctl.size()));
+    m.measuring = ctl[0] > 0, m.warmup_end = ctl[1], m.last_kinetic_integral = ctl[2],
+    m.last_time = ctl[3];
     m.warmup_method = parse_choice<WarmupMethod>(
         f.read_attr_string(kMeasure, "warmup_method"),
         fmt::format("--resume {}: {} attribute warmup_method", origin, kMeasure));
@@ -59,8 +63,10 @@ Checkpoint read_checkpoint(const H5File& f, const std::string& origin) {
   return c;
 }
 
-void write_checkpoint_file(const std::string& path, const Scene& scene, const std::function<void(H5File&)>& body) {
-  H5File f(path, H5File::Mode::Create);  // renamed into place only when complete: the previous one stays until then
+void write_checkpoint_file(const std::string& path, const Scene& scene,
+                           const std::function<void(H5File&)>& body) {
+  H5File f(path, H5File::Mode::Create);  // renamed into place only when complete: the previous one
+                                         // stays until then
   write_scene_and_program(f, scene);
   body(f);
   f.commit();

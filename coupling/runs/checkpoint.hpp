@@ -1,5 +1,6 @@
 // /checkpoint of the run file (and of the periodic checkpoint file): the engine state, the
-// measurement's blocks and control state, and how the warm-up ended: everything a resumed run needs.
+// measurement's blocks and control state, and how the warm-up ended: everything a resumed run
+// needs.
 #pragma once
 #include <array>
 #include <functional>
@@ -48,10 +49,12 @@ struct Checkpoint {
 void write_checkpoint(H5File& f, const Checkpoint& c);
 // The dataset at `path`, refused (InputError naming origin) unless whole and finite: a poisoned
 // checkpoint would run on as NaN.
-std::vector<double> read_finite(const H5File& f, const std::string& path, const std::string& origin);
+std::vector<double> read_finite(const H5File& f, const std::string& path,
+                                const std::string& origin);
 // Throws InputError naming `origin` when the file holds no /checkpoint group.
 Checkpoint read_checkpoint(const H5File& f, const std::string& origin);
 // A checkpoint file of its own (the header, then body), written to path.tmp and renamed into place.
-void write_checkpoint_file(const std::string& path, const Scene& scene, const std::function<void(H5File&)>& body);
+void write_checkpoint_file(const std::string& path, const Scene& scene,
+                           const std::function<void(H5File&)>& body);
 
 }  // namespace granflux

@@ -9,8 +9,8 @@
 
 #include "core/error.hpp"
 #include "core/file_header.hpp"
-#include "coupling/runs/run_setup.hpp"
 #include "coupling/runs/run_paths.hpp"
+#include "coupling/runs/run_setup.hpp"
 
 namespace granflux {
 
@@ -18,7 +18,8 @@ namespace {
 void write_value(H5File& f, const std::string& g, const MeasuredValue& v) {
   std::vector<double> val, err, blocks, conv;
   for (const auto& e : v.v) {
-    val.push_back(e.value), err.push_back(e.error), blocks.push_back(e.blocks), conv.push_back(e.converged ? 1 : 0);
+    val.push_back(e.value), err.push_back(e.error), blocks.push_back(e.blocks),
+        conv.push_back(e.converged ? 1 : 0);
   }
   f.write(g + "/value", val, v.units, v.description);
   f.write(g + "/error", err, v.units, "one standard error, block averaging");
@@ -43,14 +44,16 @@ std::vector<std::string> requested_profiles(const MeasureSpec& m) {
   return out;
 }
 
-void write_observables(H5File& f, const MeasuredProfiles& p, const MeasureSpec& spec, const WarmupInfo& w) {
+void write_observables(H5File& f, const MeasuredProfiles& p, const MeasureSpec& spec,
+                       const WarmupInfo& w) {
   const std::string g = run_paths::kObservables;
   std::vector<double> edges, centres;
   for (int k = 0; k <= p.grid.size(); ++k) edges.push_back(p.grid.edge(k));
   for (int k = 0; k < p.grid.size(); ++k) centres.push_back(p.grid.centre(k));
   f.write(g + "/stripes/edges", edges, "a");
   f.write(g + "/stripes/centres", centres, "a");
-  f.write(g + "/stripes/accessible_fraction", p.accessible, "1", "fraction of the stripe that disk centres reach");
+  f.write(g + "/stripes/accessible_fraction", p.accessible, "1",
+          "fraction of the stripe that disk centres reach");
   f.attr(g, "stripes", static_cast<long>(p.grid.size()));
   f.attr(g, "stripe_width", p.grid.width());
   f.attr(g, "duration", p.duration);
@@ -60,8 +63,10 @@ void write_observables(H5File& f, const MeasuredProfiles& p, const MeasureSpec& 
   f.attr(g, "warmup_duration", w.duration);
   f.attr(g, "unconverged_error_bars", static_cast<long>(p.unconverged));
   f.attr(g, "normalisation",
-         "per stripe area dx*Ly and elapsed time; exact time averages over free flights; collisional parts "
-         "spread along the segment between the centres (paper Eqs. 4-5); q_x = -kappa dT/dx - mu dn/dx sign "
+         "per stripe area dx*Ly and elapsed time; exact time averages over free flights; "
+         "collisional parts "
+         "spread along the segment between the centres (paper Eqs. 4-5); q_x = -kappa dT/dx - mu "
+         "dn/dx sign "
          "convention (docs/design.md §1)");
   for (const auto& name : requested_profiles(spec))
     if (const MeasuredValue* v = p.profile(name)) write_value(f, g + "/" + name, *v);
@@ -111,13 +116,16 @@ std::string measurement_table(const MeasuredProfiles& p, const WarmupInfo& w) {
   row("q_x, outer quarters", "q_outer");
   for (const auto& c : p.checks) {
     if (c.exact)
-      out += fmt::format("  check {:<22} relative residual {:.2e}  {}\n", c.name, c.relative, c.pass ? "PASS" : "FAIL");
+      out += fmt::format("  check {:<22} relative residual {:.2e}  {}\n", c.name, c.relative,
+                         c.pass ? "PASS" : "FAIL");
     else
-      out += fmt::format("  check {:<22} max|z| = {:5.2f}  chi2/dof = {:5.2f} ({} dof)  {}\n", c.name, c.max_abs_z,
-                 c.chi2_per_dof, c.dof, c.pass ? "PASS" : "FAIL");
+      out += fmt::format("  check {:<22} max|z| = {:5.2f}  chi2/dof = {:5.2f} ({} dof)  {}\n",
+                         c.name, c.max_abs_z, c.chi2_per_dof, c.dof, c.pass ? "PASS" : "FAIL");
   }
   if (p.unconverged > 0)
-    out += fmt::format("  note: {} error bars found no plateau in the blocking analysis (run longer)\n", p.unconverged);
+    out += fmt::format(
+        "  note: {} error bars found no plateau in the blocking analysis (run longer)\n",
+        p.unconverged);
   return out;
 }
 

@@ -1,5 +1,5 @@
-// /observables of the run file: the measured profiles and globals with their error bars (design notes
-// "Run file"), and their text table.
+// /observables of the run file: the measured profiles and globals with their error bars (design
+// notes "Run file"), and their text table.
 #pragma once
 #include <string>
 #include <vector>
@@ -13,7 +13,8 @@ namespace granflux {
 
 // Profile names written for the observers a scene lists.
 std::vector<std::string> requested_profiles(const MeasureSpec& m);
-void write_observables(H5File& f, const MeasuredProfiles& p, const MeasureSpec& spec, const WarmupInfo& w);
+void write_observables(H5File& f, const MeasuredProfiles& p, const MeasureSpec& spec,
+                       const WarmupInfo& w);
 // The measured values as a short text table (globals ± errors, the balance checks).
 std::string measurement_table(const MeasuredProfiles& p, const WarmupInfo& w);
 

@@ -1,5 +1,6 @@
-// The measurement side of a SimulationRun (its two .cpp files share it): warm-up (given or detected),
-// then observers attached and one block per sample interval, optionally until a target accuracy.
+// The measurement side of a SimulationRun (its two .cpp files share it): warm-up (given or
+// detected), then observers attached and one block per sample interval, optionally until a target
+// accuracy.
 #pragma once
 #include <memory>
 #include <string>

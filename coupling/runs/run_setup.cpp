@@ -14,9 +14,12 @@ namespace granflux {
 namespace {
 WallLaw wall_law(const Wall& w) {
   switch (w.kind) {
-    case WallKind::Sawtooth: return {WallLawKind::Sawtooth, w.v_drive, 0.0};
-    case WallKind::Thermal: return {WallLawKind::Thermal, 0.0, w.temperature};
-    default: return {WallLawKind::Elastic, 0.0, 0.0};
+    case WallKind::Sawtooth:
+      return {WallLawKind::Sawtooth, w.v_drive, 0.0};
+    case WallKind::Thermal:
+      return {WallLawKind::Thermal, 0.0, w.temperature};
+    default:
+      return {WallLawKind::Elastic, 0.0, 0.0};
   }
 }
 }  // namespace
@@ -34,8 +37,9 @@ EngineConfig engine_config(const Scene& s, bool check) {
   c.check = check || s.simulation.check;
   const double v = 0.5 * (s.v_left() + s.v_right());
   c.temperature = s.simulation.temperature > 0 ? s.simulation.temperature
-                  : (v > 0 && s.alpha < 1)     ? paper_eq1_temperature(v, s.alpha, s.line_density(), s.phi0())
-                                               : 1.0;
+                  : (v > 0 && s.alpha < 1)
+                      ? paper_eq1_temperature(v, s.alpha, s.line_density(), s.phi0())
+                      : 1.0;
   const double n = s.N / (s.Lx * s.Ly);
   const double tau = 1.0 / (2.0 * n * std::sqrt(kPi * c.temperature));  // dilute mean free time
   c.tc = s.simulation.tc >= 0 ? s.simulation.tc : (s.alpha < 1 ? 1e-4 * tau : 0.0);
@@ -43,8 +47,8 @@ EngineConfig engine_config(const Scene& s, bool check) {
 }
 
 bool symmetric_driving(const Scene& s) {
-  return s.left.kind == s.right.kind && s.left.kind != WallKind::Periodic && s.v_left() == s.v_right() &&
-         s.left.temperature == s.right.temperature;
+  return s.left.kind == s.right.kind && s.left.kind != WallKind::Periodic &&
+         s.v_left() == s.v_right() && s.left.temperature == s.right.temperature;
 }
 
 MeasurementConfig measurement_config(const Scene& s) {
@@ -54,7 +58,8 @@ MeasurementConfig measurement_config(const Scene& s) {
   c.periodic = s.left.kind == WallKind::Periodic;
   c.stripes = static_cast<int>(std::max(1L, std::lround(s.Lx / m.stripe_width)));
   for (const StripeObserverInfo& o : kStripeObservers)
-    if (m.wants(o.id)) c.flight = c.flight || o.flight, c.collisional = c.collisional || o.collisional;
+    if (m.wants(o.id))
+      c.flight = c.flight || o.flight, c.collisional = c.collisional || o.collisional;
   if (m.wants(StripeObserver::Histograms))
     for (long k : m.histogram_stripes) c.histogram_stripes.push_back(static_cast<int>(k));
   c.histogram_bins = static_cast<int>(m.histogram_bins);

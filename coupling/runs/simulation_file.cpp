@@ -8,10 +8,9 @@
 
 #include "core/error.hpp"
 #include "core/file_header.hpp"
-
-#include "particles/engine.hpp"
-#include "coupling/runs/run_paths.hpp"
 #include "coupling/runs/checkpoint.hpp"
+#include "coupling/runs/run_paths.hpp"
+#include "particles/engine.hpp"
 
 namespace granflux {
 
@@ -26,8 +25,10 @@ constexpr SeriesField kSeriesFields[] = {
     {"time", &TimeSeries::time, "a / v0", ""},
     {"kinetic_energy_per_particle", &TimeSeries::ke, "m v0^2", ""},
     {"collisions", &TimeSeries::collisions, "1", ""},
-    {"wall_energy_left", &TimeSeries::wall_left, "m v0^2", "energy delivered by the left wall so far"},
-    {"wall_energy_right", &TimeSeries::wall_right, "m v0^2", "energy delivered by the right wall so far"},
+    {"wall_energy_left", &TimeSeries::wall_left, "m v0^2",
+     "energy delivered by the left wall so far"},
+    {"wall_energy_right", &TimeSeries::wall_right, "m v0^2",
+     "energy delivered by the right wall so far"},
     {"collisional_loss", &TimeSeries::loss, "m v0^2", "energy lost in collisions so far"},
     {"momentum_x", &TimeSeries::px, "m v0", ""},
     {"momentum_y", &TimeSeries::py, "m v0", ""},
@@ -50,7 +51,8 @@ void TimeSeries::sample(const Engine& e) {
 
 void write_series(H5File& f, const std::string& group, const TimeSeries& series, bool with_units) {
   for (const auto& s : kSeriesFields)
-    f.write(group + "/" + s.name, series.*s.values, with_units ? s.units : "", with_units ? s.description : "");
+    f.write(group + "/" + s.name, series.*s.values, with_units ? s.units : "",
+            with_units ? s.description : "");
 }
 
 TimeSeries read_series(const H5File& f, const std::string& group) {
@@ -59,8 +61,8 @@ TimeSeries read_series(const H5File& f, const std::string& group) {
   for (const auto& s : kSeriesFields) {
     series.*s.values = read_finite(f, group + "/" + s.name, f.path());
     if (s.values != &TimeSeries::time && (series.*s.values).size() != n)
-      throw InputError(fmt::format("{}: {}/{} holds {} samples, {}/time {}", f.path(), group, s.name,
-                                   (series.*s.values).size(), group, n));
+      throw InputError(fmt::format("{}: {}/{} holds {} samples, {}/time {}", f.path(), group,
+                                   s.name, (series.*s.values).size(), group, n));
     n = series.time.size();
   }
   return series;

@@ -1,5 +1,5 @@
-// /simulation of the run file: the summary as attributes and the global diagnostics sampled at every
-// sample boundary (time series).
+// /simulation of the run file: the summary as attributes and the global diagnostics sampled at
+// every sample boundary (time series).
 #pragma once
 #include <string>
 #include <vector>

@@ -6,12 +6,12 @@
 #include <filesystem>
 
 #include "core/file_header.hpp"
-#include "coupling/runs/run_setup.hpp"
-#include "coupling/runs/simulation_run.hpp"
 #include "coupling/runs/observables_file.hpp"
 #include "coupling/runs/run_control.hpp"
 #include "coupling/runs/run_paths.hpp"
+#include "coupling/runs/run_setup.hpp"
 #include "coupling/runs/simulation_file.hpp"
+#include "coupling/runs/simulation_run.hpp"
 #include "particles/engine.hpp"
 #include "particles/measurement.hpp"
 
@@ -28,18 +28,21 @@ SimulationResult SimulationRun::result() {
   r.failure = failure_;
   r.resumable = !mid_interval_;
   if (mid_interval_)
-    r.warnings.push_back(fmt::format("stopped inside a sample interval: the file holds what was measured up to the "
-                                     "last sample boundary and no /checkpoint{}",
-                                     checkpoint_path_.empty() ? "" : "; resume from " + checkpoint_path_ +
-                                                                        " (the last periodic checkpoint) if it exists"));
+    r.warnings.push_back(
+        fmt::format("stopped inside a sample interval: the file holds what was measured up to the "
+                    "last sample boundary and no /checkpoint{}",
+                    checkpoint_path_.empty() ? ""
+                                             : "; resume from " + checkpoint_path_ +
+                                                   " (the last periodic checkpoint) if it exists"));
   const double cpu = started_ ? static_cast<double>(std::clock() - c0_) / CLOCKS_PER_SEC : 0.0;
   const Engine& e = *engine_;
   const auto& t = e.totals();
   const double T = e.time() > 0 ? e.time() : 1.0, Ly = scene_.Ly;
   const double NT = t.kinetic_time_integral / T;
-  const double pressure = engine_->config().periodic_x
-                              ? (NT + t.virial / (2.0 * T)) / (scene_.Lx * Ly)
-                              : (t.vxx_time_integral / T + t.virial_xx / T) / ((scene_.Lx - 1.0) * Ly);
+  const double pressure =
+      engine_->config().periodic_x
+          ? (NT + t.virial / (2.0 * T)) / (scene_.Lx * Ly)
+          : (t.vxx_time_integral / T + t.virial_xx / T) / ((scene_.Lx - 1.0) * Ly);
   const double E0 = e.initial_kinetic_energy(), gained = E0 + t.wall_energy[0] + t.wall_energy[1];
   const double residual =
       (e.recomputed_kinetic_energy() - (gained - t.collision_loss)) / (gained + t.collision_loss);
@@ -48,19 +51,25 @@ SimulationResult SimulationRun::result() {
   if (!r.failure.empty()) s.add("error", r.failure, "", "cause");
   s.add("collisions", t.collisions, "", "collisions");
   s.add("cpu_seconds", cpu, "s", "CPU time");
-  s.add("collisions_per_second", cpu > 0 ? (t.collisions - coll0_) / cpu : 0.0, "1/s", "collisions per CPU second");
+  s.add("collisions_per_second", cpu > 0 ? (t.collisions - coll0_) / cpu : 0.0, "1/s",
+        "collisions per CPU second");
   s.add("time", e.time(), "a / v0", "time");
   s.add("kinetic_energy_per_particle", e.kinetic_energy() / scene_.N, "m v0^2", "T now");
   s.add("mean_kinetic_energy_per_particle", NT / scene_.N, "m v0^2", "T, run mean");
-  s.add("wall_power_left", t.wall_energy[0] / (T * Ly), "m v0^3 / a^2", "wall power left, per length");
-  s.add("wall_power_right", t.wall_energy[1] / (T * Ly), "m v0^3 / a^2", "wall power right, per length");
+  s.add("wall_power_left", t.wall_energy[0] / (T * Ly), "m v0^3 / a^2",
+        "wall power left, per length");
+  s.add("wall_power_right", t.wall_energy[1] / (T * Ly), "m v0^3 / a^2",
+        "wall power right, per length");
   s.add("wall_pressure_left", t.wall_momentum[0] / (T * Ly), "m v0^2 / a^2", "wall pressure left");
-  s.add("wall_pressure_right", t.wall_momentum[1] / (T * Ly), "m v0^2 / a^2", "wall pressure right");
-  s.add("collisional_loss_rate", t.collision_loss / (T * Ly), "m v0^3 / a^2", "collisional loss per length");
+  s.add("wall_pressure_right", t.wall_momentum[1] / (T * Ly), "m v0^2 / a^2",
+        "wall pressure right");
+  s.add("collisional_loss_rate", t.collision_loss / (T * Ly), "m v0^3 / a^2",
+        "collisional loss per length");
   s.add("pressure", pressure, "m v0^2 / a^2", "pressure (virial)");
   s.add("energy_bookkeeping_residual", residual, "1", "energy bookkeeping (relative)");
   s.add("tc", engine_->config().tc, "a / v0", "TC model duration");
-  s.add("tc_elastic_collisions", t.elastic_tc_collisions, "", "collisions made elastic by the TC model");
+  s.add("tc_elastic_collisions", t.elastic_tc_collisions, "",
+        "collisions made elastic by the TC model");
   s.add("seed", static_cast<long>(engine_->config().seed), "", "seed");
   if (!mc_) return r;
   Control& mc = *mc_;
@@ -70,8 +79,9 @@ SimulationResult SimulationRun::result() {
   if (mc.measuring && mc.m->blocks().blocks() > 0)
     r.profiles = analyse_measurement(*mc.m, {symmetric_driving(scene_), true});
   else
-    r.warnings.push_back(fmt::format("the run ended before the measurement began (warm-up {}); no /observables written",
-                                     mc.measuring ? "done, no complete block" : "not finished"));
+    r.warnings.push_back(fmt::format(
+        "the run ended before the measurement began (warm-up {}); no /observables written",
+        mc.measuring ? "done, no complete block" : "not finished"));
   const MeasureSpec& spec = scene_.measure;
   if (spec.target != MeasureTarget::None) {
     if (r.profiles) mc.target = target_estimate(*mc.m, to_string(spec.target));
@@ -109,7 +119,8 @@ void SimulationRun::write(const std::string& path, const SimulationResult& r) co
   if (!checkpoint_path_.empty() && r.resumable) std::filesystem::remove(checkpoint_path_, ec);
 }
 
-RunData measure_in_memory(const Scene& s, double warmup, double sample, int blocks, long min_collisions) {
+RunData measure_in_memory(const Scene& s, double warmup, double sample, int blocks,
+                          long min_collisions) {
   SimulationRun run(s);
   run.plan_in_mean_free_times(warmup, sample, blocks, min_collisions);
   run.run();

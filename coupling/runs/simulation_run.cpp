@@ -1,6 +1,7 @@
 // SimulationRun (see simulation_run.hpp). Pressure: in a periodic box the isotropic virial pressure
-// P A = N T + sum r.J / (2 t); between walls the normal component over the region the centres reach,
-// p_xx A' = <sum m v_x^2> + sum x_ij J_x / t, which equals the wall pressure in a steady state.
+// P A = N T + sum r.J / (2 t); between walls the normal component over the region the centres
+// reach, p_xx A' = <sum m v_x^2> + sum x_ij J_x / t, which equals the wall pressure in a steady
+// state.
 #include "coupling/runs/simulation_run.hpp"
 
 #include <fmt/format.h>
@@ -13,10 +14,10 @@
 
 #include "core/error.hpp"
 #include "core/file_header.hpp"
-#include "coupling/runs/run_setup.hpp"
 #include "coupling/runs/observables_file.hpp"
 #include "coupling/runs/run_control.hpp"
 #include "coupling/runs/run_paths.hpp"
+#include "coupling/runs/run_setup.hpp"
 #include "coupling/runs/simulation_file.hpp"
 #include "particles/engine.hpp"
 #include "particles/measurement.hpp"
@@ -37,40 +38,50 @@ double wall_seconds() {
 namespace {
 // Ranges that make no sense for a run, refused before anything runs.
 void validate(const Scene& s) {
-  if (s.N < 2) throw InputError(fmt::format("scene: key 'system.N' = {} is too small for a simulation (allowed: >= 2)", s.N));
+  if (s.N < 2)
+    throw InputError(fmt::format(
+        "scene: key 'system.N' = {} is too small for a simulation (allowed: >= 2)", s.N));
   if (s.Lx * s.Ly > 1e8)
-    throw InputError(fmt::format("scene: keys 'system.Lx' x 'system.Ly' = {:.3g} is too large an area for the event "
-                                 "engine's cell grid (allowed: at most 1e8 square diameters)",
-                                 s.Lx * s.Ly));
+    throw InputError(fmt::format(
+        "scene: keys 'system.Lx' x 'system.Ly' = {:.3g} is too large an area for the event "
+        "engine's cell grid (allowed: at most 1e8 square diameters)",
+        s.Lx * s.Ly));
   const SimulationSpec& sim = s.simulation;
   if (sim.time > 0 && sim.sample_interval > sim.time)
-    throw InputError(fmt::format("scene: key 'simulation.sample_interval' = {} exceeds simulation.time = {} (allowed: "
-                                 "at most the run's duration, or 0 = automatic)",
-                                 sim.sample_interval, sim.time));
+    throw InputError(fmt::format(
+        "scene: key 'simulation.sample_interval' = {} exceeds simulation.time = {} (allowed: "
+        "at most the run's duration, or 0 = automatic)",
+        sim.sample_interval, sim.time));
 }
 }  // namespace
 
 SimulationRun::SimulationRun(const Scene& scene, bool check)
-    : scene_((validate(scene), scene)), engine_(std::make_unique<Engine>(engine_config(scene, check))) {
+    : scene_((validate(scene), scene)),
+      engine_(std::make_unique<Engine>(engine_config(scene, check))) {
   const double tau = engine_->mean_free_time(), dt = scene_.simulation.sample_interval;
-  // A collision budget lasts about 2 collisions / N mean free times: a sample interval far beyond it,
-  // or one the clock cannot resolve, would never reach a sample boundary.
-  const double budget_time = 2.0 * static_cast<double>(scene_.simulation.collisions) / scene_.N * tau;
+  // A collision budget lasts about 2 collisions / N mean free times: a sample interval far beyond
+  // it, or one the clock cannot resolve, would never reach a sample boundary.
+  const double budget_time =
+      2.0 * static_cast<double>(scene_.simulation.collisions) / scene_.N * tau;
   if (dt > 0 && scene_.simulation.time <= 0 && dt > 1000.0 * budget_time)
-    throw InputError(fmt::format("scene: key 'simulation.sample_interval' = {} exceeds the run: {} collisions last "
-                                 "about {:.3g} time units (allowed: at most 1000 times that, or 0 = automatic)",
-                                 dt, scene_.simulation.collisions, budget_time));
+    throw InputError(fmt::format(
+        "scene: key 'simulation.sample_interval' = {} exceeds the run: {} collisions last "
+        "about {:.3g} time units (allowed: at most 1000 times that, or 0 = automatic)",
+        dt, scene_.simulation.collisions, budget_time));
   if (dt > 0 && dt < 1e-6 * tau)
-    throw InputError(fmt::format("scene: key 'simulation.sample_interval' = {} is too short (allowed: at least 1e-6 "
-                                 "mean free times = {:.3g}, or 0 = automatic)",
-                                 dt, 1e-6 * tau));
+    throw InputError(fmt::format(
+        "scene: key 'simulation.sample_interval' = {} is too short (allowed: at least 1e-6 "
+        "mean free times = {:.3g}, or 0 = automatic)",
+        dt, 1e-6 * tau));
   if (scene_.measure.enabled) {
     mc_ = std::make_unique<Control>();
     mc_->m = std::make_unique<Measurement>(measurement_config(scene_));
-    // Drift-test windows of at least 500 mean free times (the scene fixes them, so a resume agrees).
+    // Drift-test windows of at least 500 mean free times (the scene fixes them, so a resume
+    // agrees).
     const double sample = scene_.simulation.sample_interval > 0 ? scene_.simulation.sample_interval
                                                                 : 20.0 * engine_->mean_free_time();
-    mc_->drift = DriftTest(std::max(10, static_cast<int>(std::ceil(500.0 * engine_->mean_free_time() / sample))));
+    mc_->drift = DriftTest(
+        std::max(10, static_cast<int>(std::ceil(500.0 * engine_->mean_free_time() / sample))));
     mc_->last_time = engine_->time();
   }
   observers_ = make_run_observers(scene_, *engine_);
@@ -85,15 +96,17 @@ void SimulationRun::resume(const std::string& path) {
   const H5File in(path, H5File::Mode::Read);
   const std::string differs = dynamics_difference(read_scene(in, path), scene_);
   if (!differs.empty())
-    throw InputError(fmt::format("--resume {}: the checkpoint's scene differs in '{}' (only the budget, "
-                                 "simulation.collisions and simulation.time, may change on a resume)",
-                                 path, differs));
+    throw InputError(
+        fmt::format("--resume {}: the checkpoint's scene differs in '{}' (only the budget, "
+                    "simulation.collisions and simulation.time, may change on a resume)",
+                    path, differs));
   const Checkpoint c = read_checkpoint(in, path);
   engine_->restore(c.engine_state);
   for (auto& o : observers_) o->restore(in, path);
   if (mc_) {
     if (!c.has_measure)
-      throw InputError(fmt::format("--resume {}: the run measured nothing, but the scene has [measure]", path));
+      throw InputError(
+          fmt::format("--resume {}: the run measured nothing, but the scene has [measure]", path));
     const MeasureCheckpoint& m = c.measure;
     mc_->measuring = m.measuring, mc_->warmup_end = m.warmup_end;
     mc_->last_kinetic_integral = m.last_kinetic_integral, mc_->last_time = m.last_time;
@@ -104,11 +117,13 @@ void SimulationRun::resume(const std::string& path) {
       engine_->set_observer(mc_->m.get());
     }
   } else if (c.has_measure) {
-    throw InputError(fmt::format("--resume {}: the run measured profiles, but the scene has no [measure]", path));
+    throw InputError(fmt::format(
+        "--resume {}: the run measured profiles, but the scene has no [measure]", path));
   }
 }
 
-void SimulationRun::plan_in_mean_free_times(double warmup, double sample, int blocks, long min_collisions) {
+void SimulationRun::plan_in_mean_free_times(double warmup, double sample, int blocks,
+                                            long min_collisions) {
   if (!mc_) throw InputError("plan_in_mean_free_times: the scene has no [measure] table");
   const double tau = engine_->mean_free_time();
   scene_.measure.warmup_auto = false;
@@ -131,7 +146,8 @@ RunProgress SimulationRun::progress() const {
   p.collisions = engine_->totals().collisions;
   p.collision_budget = scene_.simulation.collisions;
   p.time = engine_->time();
-  p.time_end = scene_.simulation.time > 0 ? scene_.simulation.time : std::numeric_limits<double>::infinity();
+  p.time_end =
+      scene_.simulation.time > 0 ? scene_.simulation.time : std::numeric_limits<double>::infinity();
   const double el = started_ ? wall_seconds() - wall0_ : 0.0;
   p.collisions_per_second = (p.collisions - coll0_) / std::max(el, 1e-9);
   return p;
@@ -148,11 +164,14 @@ bool SimulationRun::ended() const {
 
 bool SimulationRun::step() {
   if (ended()) return false;
-  if (!started_) started_ = true, c0_ = std::clock(), coll0_ = engine_->totals().collisions, wall0_ = wall_seconds();
+  if (!started_)
+    started_ = true, c0_ = std::clock(), coll0_ = engine_->totals().collisions,
+    wall0_ = wall_seconds();
   ++chunk_;
   const RunProgress p = progress();
   double t_next = std::min(p.time_end, engine_->time() + sample_interval());
-  if (mc_ && !mc_->measuring && !scene_.measure.warmup_auto && engine_->time() < scene_.measure.warmup)
+  if (mc_ && !mc_->measuring && !scene_.measure.warmup_auto &&
+      engine_->time() < scene_.measure.warmup)
     t_next = std::min(t_next, scene_.measure.warmup);
   const double t_before = engine_->time();
   try {
@@ -166,17 +185,20 @@ bool SimulationRun::step() {
     return false;
   }
   if (!(engine_->time() > t_before))
-    throw ComputeError(fmt::format("the run makes no progress at t = {:.6g} (simulation.sample_interval = {:.3g} "
-                                   "is below the clock's resolution there)",
-                                   t_before, sample_interval()));
+    throw ComputeError(
+        fmt::format("the run makes no progress at t = {:.6g} (simulation.sample_interval = {:.3g} "
+                    "is below the clock's resolution there)",
+                    t_before, sample_interval()));
   for (auto& o : observers_) o->sample(*engine_);
   if (mc_ && !step_measurement()) stop_reason_ = StopReason::TargetReached;
   if (!checkpoint_path_.empty() && chunk_ % scene_.simulation.checkpoint_every == 0)
-    write_checkpoint_file(checkpoint_path_, scene_, [this](H5File& f) { write_checkpoint_group(f); });
+    write_checkpoint_file(checkpoint_path_, scene_,
+                          [this](H5File& f) { write_checkpoint_group(f); });
   return !ended();
 }
 
-void SimulationRun::run(const std::atomic<int>* stop, const std::function<void(const RunProgress&)>& progress_fn) {
+void SimulationRun::run(const std::atomic<int>* stop,
+                        const std::function<void(const RunProgress&)>& progress_fn) {
   stop_ = stop;
   engine_->set_stop_flag(stop, kStopGrace);
   while (step()) {
@@ -190,14 +212,15 @@ void SimulationRun::run(const std::atomic<int>* stop, const std::function<void(c
   stop_ = nullptr;
 }
 
-// One sample interval of the measurement: warm-up test or a new block, and the accuracy target. Returns
-// false when the target accuracy has been reached.
+// One sample interval of the measurement: warm-up test or a new block, and the accuracy target.
+// Returns false when the target accuracy has been reached.
 bool SimulationRun::step_measurement() {
   Control& mc = *mc_;
   const MeasureSpec& spec = scene_.measure;
   Engine& engine = *engine_;
   if (!mc.measuring) {
-    const double integral = engine.totals().kinetic_time_integral, dt = engine.time() - mc.last_time;
+    const double integral = engine.totals().kinetic_time_integral,
+                 dt = engine.time() - mc.last_time;
     const double mean = dt > 0 ? (integral - mc.last_kinetic_integral) / (dt * engine.size()) : 0.0;
     mc.last_kinetic_integral = integral, mc.last_time = engine.time();
     bool begin = false;
@@ -207,12 +230,14 @@ bool SimulationRun::step_measurement() {
     } else if (mc.drift.add(mean)) {
       begin = true;
       mc.info.method = WarmupMethod::DriftTest;
-    } else if (2 * engine.totals().collisions >= scene_.simulation.collisions || 2 * engine.time() >= progress().time_end) {
+    } else if (2 * engine.totals().collisions >= scene_.simulation.collisions ||
+               2 * engine.time() >= progress().time_end) {
       begin = true;
       mc.info.method = WarmupMethod::Forced;
-      mc.warnings.push_back(fmt::format("no stationary state detected by the drift test in half the budget; "
-                                        "measuring from t = {:.6g} anyway",
-                                        engine.time()));
+      mc.warnings.push_back(
+          fmt::format("no stationary state detected by the drift test in half the budget; "
+                      "measuring from t = {:.6g} anyway",
+                      engine.time()));
     }
     if (begin) {
       mc.measuring = true;
@@ -241,8 +266,13 @@ Checkpoint SimulationRun::checkpoint() const {
   c.collisions = engine_->totals().collisions;
   c.has_measure = mc_ != nullptr;
   if (mc_) {
-    c.measure = {mc_->measuring, mc_->warmup_end, mc_->last_kinetic_integral, mc_->last_time, mc_->info.method,
-                 mc_->drift.history(), mc_->measuring ? mc_->m->state() : std::vector<double>{}};
+    c.measure = {mc_->measuring,
+                 mc_->warmup_end,
+                 mc_->last_kinetic_integral,
+                 mc_->last_time,
+                 mc_->info.method,
+                 mc_->drift.history(),
+                 mc_->measuring ? mc_->m->state() : std::vector<double>{}};
   }
   return c;
 }

@@ -1,8 +1,8 @@
 // One simulation of a scene as a library object: it owns the engine, the observers the scene's
-// [measure] table asks for, the warm-up and measurement control, the run observers (the time series,
-// run_observer.hpp) and the checkpoints.
-// It runs in sample intervals; a stop request is taken at a sample boundary, so that a resumed run
-// follows the same intervals as an uninterrupted one and continues bit for bit.
+// [measure] table asks for, the warm-up and measurement control, the run observers (the time
+// series, run_observer.hpp) and the checkpoints. It runs in sample intervals; a stop request is
+// taken at a sample boundary, so that a resumed run follows the same intervals as an uninterrupted
+// one and continues bit for bit.
 #pragma once
 #include <atomic>
 #include <ctime>
@@ -16,8 +16,8 @@
 #include "core/result_record.hpp"
 #include "coupling/runs/checkpoint.hpp"
 #include "coupling/runs/run_data.hpp"
-#include "particles/profiles.hpp"
 #include "coupling/runs/run_observer.hpp"
+#include "particles/profiles.hpp"
 
 namespace granflux {
 
@@ -26,9 +26,11 @@ class Measurement;
 
 struct RunProgress {
   long collisions = 0, collision_budget = 0;
-  double time = 0, time_end = 0;       // time_end: infinity without a time limit
-  double collisions_per_second = 0;   // wall clock, since this process started the run
-  double fraction() const { return collision_budget > 0 ? static_cast<double>(collisions) / collision_budget : 0; }
+  double time = 0, time_end = 0;     // time_end: infinity without a time limit
+  double collisions_per_second = 0;  // wall clock, since this process started the run
+  double fraction() const {
+    return collision_budget > 0 ? static_cast<double>(collisions) / collision_budget : 0;
+  }
 };
 
 // Why a run ended; its text (`simulate --json` "stopped") adds " within a sample interval" to a
@@ -48,10 +50,10 @@ struct ChoiceNames<StopReason> {
 
 struct SimulationResult {
   StopReason stop = StopReason::Finished;
-  std::string stopped;   // its text
-  std::string failure;   // the cause when the dynamics could not go on (exit 1), else empty
+  std::string stopped;    // its text
+  std::string failure;    // the cause when the dynamics could not go on (exit 1), else empty
   bool resumable = true;  // the file's /checkpoint continues the run bit for bit
-  ResultRecord summary;  // the numbers of `simulate --json`
+  ResultRecord summary;   // the numbers of `simulate --json`
   std::optional<MeasuredProfiles> profiles;  // when a measurement with at least one block was made
   WarmupInfo warmup;
   std::vector<std::string> warnings;  // one line each
@@ -69,18 +71,19 @@ class SimulationRun {
   void resume(const std::string& path);
   // Writes a checkpoint file there every simulation.checkpoint_every samples; removed by write().
   void set_checkpoint_path(std::string path) { checkpoint_path_ = std::move(path); }
-  // Measures after `warmup` mean free times in sample intervals of `sample` mean free times and ends
-  // after `blocks` blocks and at least `min_collisions` collisions (tests, benchmarks).
+  // Measures after `warmup` mean free times in sample intervals of `sample` mean free times and
+  // ends after `blocks` blocks and at least `min_collisions` collisions (tests, benchmarks).
   void plan_in_mean_free_times(double warmup, double sample, int blocks, long min_collisions = 0);
 
   // One sample interval; false once the run has ended (budget, time limit, target accuracy).
   bool step();
-  // Steps until the end or until *stop is non-zero (a signal number: SIGINT, SIGTERM), checked at every
-  // sample boundary; progress is called after every sample. A stop request that the current sample
-  // interval does not answer within kStopGrace seconds ends the run inside the interval (then the
-  // result has no /checkpoint, and the periodic checkpoint file is kept for a resume).
+  // Steps until the end or until *stop is non-zero (a signal number: SIGINT, SIGTERM), checked at
+  // every sample boundary; progress is called after every sample. A stop request that the current
+  // sample interval does not answer within kStopGrace seconds ends the run inside the interval
+  // (then the result has no /checkpoint, and the periodic checkpoint file is kept for a resume).
   static constexpr double kStopGrace = 3.0;
-  void run(const std::atomic<int>* stop = nullptr, const std::function<void(const RunProgress&)>& progress = {});
+  void run(const std::atomic<int>* stop = nullptr,
+           const std::function<void(const RunProgress&)>& progress = {});
   bool ended() const;
   RunProgress progress() const;
 
@@ -117,6 +120,7 @@ class SimulationRun {
 };
 
 // A run made in memory and read like a run file (tests, benchmarks): see plan_in_mean_free_times.
-RunData measure_in_memory(const Scene& s, double warmup, double sample, int blocks, long min_collisions = 0);
+RunData measure_in_memory(const Scene& s, double warmup, double sample, int blocks,
+                          long min_collisions = 0);
 
 }  // namespace granflux

@@ -5,8 +5,9 @@
 
 namespace granflux {
 
-// The snapshots of a run file (or of its simulation.snapshot_file): their times, the number of disks and
-// the box, checked against the H5MD layout (InputError naming the path when it does not hold).
+// The snapshots of a run file (or of its simulation.snapshot_file): their times, the number of
+// disks and the box, checked against the H5MD layout (InputError naming the path when it does not
+// hold).
 struct SnapshotSeries {
   std::string path;
   std::vector<double> time;

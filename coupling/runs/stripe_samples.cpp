@@ -13,10 +13,10 @@
 namespace granflux {
 
 namespace {
-// Groups at least as long as the blocks where T's and n's errors plateau (their median over the stripes,
-// so that one stripe's noisy blocking curve does not decide), at most 32. q_x is left out: its curve
-// falls to its plateau (the energy stored in a stripe telescopes over the run), so its plateau blocks
-// say nothing about a correlation time (docs/design.md §7).
+// Groups at least as long as the blocks where T's and n's errors plateau (their median over the
+// stripes, so that one stripe's noisy blocking curve does not decide), at most 32. q_x is left out:
+// its curve falls to its plateau (the energy stored in a stripe telescopes over the run), so its
+// plateau blocks say nothing about a correlation time (docs/design.md §7).
 constexpr size_t kDefaultGroups = 32;
 int default_groups(const RunData& run) {
   std::vector<int> plateau;
@@ -35,11 +35,13 @@ int default_groups(const RunData& run) {
 
 StripeSamples jackknife_samples(const RunData& run, int groups) {
   const int blocks = static_cast<int>(run.measurement->blocks().blocks());
-  if (groups == 0 && blocks < 8) return {};  // too short for a covariance: the diagonal errors are all there is
+  if (groups == 0 && blocks < 8)
+    return {};  // too short for a covariance: the diagonal errors are all there is
   if (groups == 0) groups = std::min(default_groups(run), blocks);
   if (groups < 8 || groups > blocks)
-    throw InputError(fmt::format("--groups {}: allowed 8 to the run's {} stored blocks ({})", groups, blocks,
-                                 blocks < 8 ? "too few: the run is too short for a covariance" : run.path));
+    throw InputError(
+        fmt::format("--groups {}: allowed 8 to the run's {} stored blocks ({})", groups, blocks,
+                    blocks < 8 ? "too few: the run is too short for a covariance" : run.path));
   StripeSamples s;
   s.groups = groups;
   const Observed full = observed_from(run.profiles);

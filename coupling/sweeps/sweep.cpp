@@ -2,15 +2,14 @@
 #include "coupling/sweeps/sweep.hpp"
 
 #include <fmt/format.h>
+#include <toml++/toml.h>
 
 #include <cmath>
-
 #include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <sstream>
 #include <thread>
-#include <toml++/toml.h>
 
 #include "core/error.hpp"
 #include "core/scene.hpp"
@@ -22,7 +21,8 @@ namespace fs = std::filesystem;
 
 std::string SweepPoint::label() const {
   std::string s;
-  for (const SceneEdit& e : edits) s += (s.empty() ? "" : " ") + e.key + "=" + toml_literal(e.value);
+  for (const SceneEdit& e : edits)
+    s += (s.empty() ? "" : " ") + e.key + "=" + toml_literal(e.value);
   return s;
 }
 
@@ -43,27 +43,36 @@ SweepSpec load_sweep(const std::string& path) {
   try {
     root = toml::parse_file(path);
   } catch (const toml::parse_error& e) {
-    throw InputError(fmt::format("sweep {}: TOML error at line {}: {}", path, e.source().begin.line, e.description()));
+    throw InputError(fmt::format("sweep {}: TOML error at line {}: {}", path, e.source().begin.line,
+                                 e.description()));
   }
   TableReader top(&root, "", "sweep");
   const toml::table* sw = top.table("sweep");
   const toml::node* grid_node = top.raw("grid");
   const toml::node* points_node = top.raw("points");
   top.reject_unknown();
-  if (!sw) throw InputError(fmt::format("sweep {}: a [sweep] table is required (scene, run)", path));
+  if (!sw)
+    throw InputError(fmt::format("sweep {}: a [sweep] table is required (scene, run)", path));
   TableReader r(sw, "sweep", "sweep");
-  if (!r.has("scene")) throw InputError("sweep: key 'sweep.scene' is required (the base scene file)");
+  if (!r.has("scene"))
+    throw InputError("sweep: key 'sweep.scene' is required (the base scene file)");
   const fs::path dir = fs::path(path).parent_path();
   s.scene_path = (dir / r.string("scene", "")).string();
   for (const auto& v : r.strings("run")) {
-    if (v == "simulate") s.simulate = true;
-    else if (v == "solve") s.solve = true;
-    else throw InputError(fmt::format("sweep: key 'sweep.run' entry \"{}\" is not allowed (allowed: simulate, solve)", v));
+    if (v == "simulate")
+      s.simulate = true;
+    else if (v == "solve")
+      s.solve = true;
+    else
+      throw InputError(fmt::format(
+          "sweep: key 'sweep.run' entry \"{}\" is not allowed (allowed: simulate, solve)", v));
   }
-  if (!s.simulate && !s.solve) throw InputError("sweep: key 'sweep.run' must list \"simulate\" and/or \"solve\"");
+  if (!s.simulate && !s.solve)
+    throw InputError("sweep: key 'sweep.run' must list \"simulate\" and/or \"solve\"");
   const long threads = r.integer("threads", 0);
   if (threads < 0 || threads > 1024)
-    throw InputError(fmt::format("sweep: key 'sweep.threads' = {} is out of range (allowed: 0 to 1024)", threads));
+    throw InputError(fmt::format(
+        "sweep: key 'sweep.threads' = {} is out of range (allowed: 0 to 1024)", threads));
   s.threads = static_cast<int>(threads);
   const std::string stem = fs::path(path).stem().string();
   // Relative paths are relative to the sweep file, like the scene.
@@ -81,14 +90,16 @@ SweepSpec load_sweep(const std::string& path) {
     std::vector<std::vector<SceneEdit>> values;
     for (const auto& [k, v] : *grid) {
       const toml::array* a = v.as_array();
-      if (!a || a->empty()) throw InputError(fmt::format("sweep: 'grid.\"{}\"' must be a non-empty list", k.str()));
+      if (!a || a->empty())
+        throw InputError(fmt::format("sweep: 'grid.\"{}\"' must be a non-empty list", k.str()));
       s.keys.emplace_back(k.str());
       values.emplace_back();
       for (const auto& x : *a) values.back().push_back(edit_of(std::string(k.str()), x));
     }
     size_t total = 1;
     for (const auto& v : values) total *= v.size();
-    if (total > 1000000) throw InputError(fmt::format("sweep: the grid has {} points (at most 1e6)", total));
+    if (total > 1000000)
+      throw InputError(fmt::format("sweep: the grid has {} points (at most 1e6)", total));
     for (size_t p = 0; p < total; ++p) {
       SweepPoint pt;
       pt.index = static_cast<int>(p);
@@ -107,7 +118,8 @@ SweepSpec load_sweep(const std::string& path) {
       pt.index = static_cast<int>(s.points.size());
       for (const auto& [k, v] : *t) {
         pt.edits.push_back(edit_of(std::string(k.str()), v));
-        if (std::find(s.keys.begin(), s.keys.end(), std::string(k.str())) == s.keys.end()) s.keys.emplace_back(k.str());
+        if (std::find(s.keys.begin(), s.keys.end(), std::string(k.str())) == s.keys.end())
+          s.keys.emplace_back(k.str());
       }
       s.points.push_back(pt);
     }
@@ -131,7 +143,9 @@ void check_points(SweepSpec& spec) {
   }
 }
 
-std::string point_dir(const SweepSpec& s, int index) { return (fs::path(s.workdir) / fmt::format("point_{:05d}", index)).string(); }
+std::string point_dir(const SweepSpec& s, int index) {
+  return (fs::path(s.workdir) / fmt::format("point_{:05d}", index)).string();
+}
 
 bool point_done(const SweepSpec& s, int index) {
   std::ifstream in(fs::path(point_dir(s, index)) / "done");
@@ -154,7 +168,8 @@ void run_point(const SweepSpec& s, const SweepPoint& p, const PointRunner& run) 
     if (!p.fingerprint.empty()) out << "# fingerprint " << p.fingerprint << "\n";
     out.precision(17);
     for (const auto& [k, v] : sum)
-      if (std::isfinite(v)) out << k << " " << v << "\n";  // a number a point did not report stays absent
+      if (std::isfinite(v))
+        out << k << " " << v << "\n";  // a number a point did not report stays absent
   }
   fs::rename(tmp, fs::path(dir) / "done");
 }
@@ -169,18 +184,20 @@ PointSummary read_done(const SweepSpec& s, int index) {
     std::istringstream ls(line);
     std::string k, rest;
     double v = 0;
-    // Every line is "key value" with a finite value: a damaged summary would drop or poison a column.
+    // Every line is "key value" with a finite value: a damaged summary would drop or poison a
+    // column.
     if (!(ls >> k >> v) || !std::isfinite(v) || (ls >> rest))
-      throw InputError(fmt::format("{}: line {} is not \"key finite-number\" ({:.60}); the point's summary is "
-                                   "damaged (delete the file to run the point again)",
-                                   file.string(), number, line));
+      throw InputError(
+          fmt::format("{}: line {} is not \"key finite-number\" ({:.60}); the point's summary is "
+                      "damaged (delete the file to run the point again)",
+                      file.string(), number, line));
     sum[k] = v;
   }
   return sum;
 }
 
-int run_on_pool(const SweepSpec& s, const PointRunner& run, int threads, const std::atomic<int>* stop,
-                const std::function<void(int, int)>& progress) {
+int run_on_pool(const SweepSpec& s, const PointRunner& run, int threads,
+                const std::atomic<int>* stop, const std::function<void(int, int)>& progress) {
   std::vector<int> todo;
   for (const auto& p : s.points)
     if (!point_done(s, p.index)) todo.push_back(p.index);
@@ -198,7 +215,9 @@ int run_on_pool(const SweepSpec& s, const PointRunner& run, int threads, const s
         run_point(s, s.points[todo[k]], run);
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> g(err_mutex);
-        if (first_error.empty()) first_error = fmt::format("point {} ({}): {}", todo[k], s.points[todo[k]].label(), e.what());
+        if (first_error.empty())
+          first_error =
+              fmt::format("point {} ({}): {}", todo[k], s.points[todo[k]].label(), e.what());
         return;
       }
       const int d = ++done;
@@ -209,7 +228,8 @@ int run_on_pool(const SweepSpec& s, const PointRunner& run, int threads, const s
     }
   };
   std::vector<std::thread> pool;
-  for (int t = 0; t < std::min<int>(threads, static_cast<int>(todo.size())); ++t) pool.emplace_back(worker);
+  for (int t = 0; t < std::min<int>(threads, static_cast<int>(todo.size())); ++t)
+    pool.emplace_back(worker);
   for (auto& t : pool) t.join();
   if (!first_error.empty()) throw ComputeError("sweep: " + first_error);
   return done;

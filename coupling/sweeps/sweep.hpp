@@ -1,8 +1,8 @@
-// Parameter sweeps (docs/design.md §7): a grid (the product of value lists) or an explicit list of points,
-// each a set of typed edits of one base scene, run as simulation and/or theory. Bookkeeping is one
-// directory per point whose `done` file is written last (atomically), so a finished point is never
-// recomputed and an interrupted sweep continues where it stopped. Points run on a thread pool here, or
-// on MPI ranks (sweep_ranks.hpp); each point is deterministic, so both give the same bits.
+// Parameter sweeps (docs/design.md §7): a grid (the product of value lists) or an explicit list of
+// points, each a set of typed edits of one base scene, run as simulation and/or theory. Bookkeeping
+// is one directory per point whose `done` file is written last (atomically), so a finished point is
+// never recomputed and an interrupted sweep continues where it stopped. Points run on a thread pool
+// here, or on MPI ranks (sweep_ranks.hpp); each point is deterministic, so both give the same bits.
 #pragma once
 #include <atomic>
 #include <functional>
@@ -35,8 +35,9 @@ struct SweepSpec {
 
 // Throws InputError naming the key for a malformed sweep file.
 SweepSpec load_sweep(const std::string& path);
-// Reads every point's scene (InputError naming the point when one is not valid) and fingerprints it:
-// a finished point whose scene has changed since (an edited base scene or grid) counts as not done.
+// Reads every point's scene (InputError naming the point when one is not valid) and fingerprints
+// it: a finished point whose scene has changed since (an edited base scene or grid) counts as not
+// done.
 void check_points(SweepSpec& spec);
 
 // Per point: its numbers (summary) for the gathered table.
@@ -51,7 +52,8 @@ PointSummary read_done(const SweepSpec& s, int index);
 
 // Runs the points not yet done on `threads` workers (points are handed out one by one); stops early
 // when *stop becomes true. Returns the number of points run now.
-int run_on_pool(const SweepSpec& s, const PointRunner& run, int threads, const std::atomic<int>* stop,
+int run_on_pool(const SweepSpec& s, const PointRunner& run, int threads,
+                const std::atomic<int>* stop,
                 const std::function<void(int done, int total)>& progress);
 
 // One point of a sweep: its scene solved into dir/solve.h5 and/or simulated into dir/run.h5 (with a

@@ -18,8 +18,9 @@ namespace {
 // The numbers of a summary record (booleans as 0/1), under a prefix.
 void numbers(const ResultRecord& r, const std::string& prefix, PointSummary& out) {
   for (const auto& i : r.items())
-    if (i.in_json && (std::holds_alternative<double>(i.value) || std::holds_alternative<long>(i.value) ||
-                      std::holds_alternative<bool>(i.value)))
+    if (i.in_json &&
+        (std::holds_alternative<double>(i.value) || std::holds_alternative<long>(i.value) ||
+         std::holds_alternative<bool>(i.value)))
       out[prefix + i.name] = r.number(i.name);
 }
 }  // namespace
@@ -29,14 +30,15 @@ PointSummary run_sweep_point(const SweepSpec& spec, const SweepPoint& p, const s
   const Scene scene = load_scene_with(spec.scene_path, p.edits);
   PointSummary sum;
   if (spec.solve) {
-    const SteadySolution sol = solve_to_file(scene, (fs::path(dir) / "solve.h5").string(), {spec.scene_path});
+    const SteadySolution sol =
+        solve_to_file(scene, (fs::path(dir) / "solve.h5").string(), {spec.scene_path});
     numbers(sol.summary(), "theory.", sum);
   }
   if (spec.simulate) {
     const std::string out = (fs::path(dir) / "run.h5").string();
     try {
-      const SimulationResult r =
-          simulate_to_file(scene, {out, {spec.scene_path}, "", false}, [stop](SimulationRun& run) { run.run(stop); });
+      const SimulationResult r = simulate_to_file(scene, {out, {spec.scene_path}, "", false},
+                                                  [stop](SimulationRun& run) { run.run(stop); });
       if (stop && *stop) throw SweepInterrupted();
       if (!r.failure.empty()) throw ComputeError(r.failure);
       numbers(r.summary, "sim.", sum);
@@ -62,7 +64,8 @@ SweepTable gather_sweep(const SweepSpec& spec) {
   out.attr("/sweep", "keys", fmt::format("{}", fmt::join(spec.keys, " ")));
   out.attr("/sweep", "points", static_cast<long>(spec.points.size()));
   for (const auto& p : spec.points) {
-    const std::string g = fmt::format("/points/point_{:05d}", p.index), dir = point_dir(spec, p.index);
+    const std::string g = fmt::format("/points/point_{:05d}", p.index),
+                      dir = point_dir(spec, p.index);
     out.group(g);
     out.attr(g, "overrides", p.label());
     if (fs::exists(fs::path(dir) / "solve.h5")) {
@@ -80,14 +83,18 @@ SweepTable gather_sweep(const SweepSpec& spec) {
     std::vector<double> col;
     bool numeric = true;
     for (const auto& p : spec.points) {
-      const auto it = std::find_if(p.edits.begin(), p.edits.end(), [&](const SceneEdit& e) { return e.key == spec.keys[k]; });
+      const auto it = std::find_if(p.edits.begin(), p.edits.end(),
+                                   [&](const SceneEdit& e) { return e.key == spec.keys[k]; });
       // A [[points]] entry may leave a key out: then the column is not numeric.
-      if (it != p.edits.end() && std::holds_alternative<double>(it->value)) col.push_back(std::get<double>(it->value));
+      if (it != p.edits.end() && std::holds_alternative<double>(it->value))
+        col.push_back(std::get<double>(it->value));
       else if (it != p.edits.end() && std::holds_alternative<long>(it->value))
         col.push_back(static_cast<double>(std::get<long>(it->value)));
-      else numeric = false;
+      else
+        numeric = false;
     }
-    if (numeric && col.size() == spec.points.size()) out.write("/summary/" + spec.keys[k], col, "", "swept value");
+    if (numeric && col.size() == spec.points.size())
+      out.write("/summary/" + spec.keys[k], col, "", "swept value");
   }
   for (const auto& c : t.columns) {
     std::vector<double> col;

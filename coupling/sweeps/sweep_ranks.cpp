@@ -47,7 +47,8 @@ int SweepRanks::run(const SweepSpec& spec, const PointRunner& runner) {
   MPI_Bcast(todo.data(), n, MPI_INT, 0, MPI_COMM_WORLD);
   int* counter = nullptr;
   MPI_Win win;
-  MPI_Win_allocate(rank_ == 0 ? sizeof(int) : 0, sizeof(int), MPI_INFO_NULL, MPI_COMM_WORLD, &counter, &win);
+  MPI_Win_allocate(rank_ == 0 ? sizeof(int) : 0, sizeof(int), MPI_INFO_NULL, MPI_COMM_WORLD,
+                   &counter, &win);
   if (rank_ == 0) *counter = 0;
   MPI_Barrier(MPI_COMM_WORLD);
   int mine = 0, failed = 0;

@@ -1,6 +1,7 @@
-// MPI side of `granflux sweep`: when the program was started by mpirun (and built with GRANFLUX_MPI),
-// every rank takes the next unfinished point from a shared counter on rank 0 (MPI one-sided
-// fetch-and-add, so points are handed out dynamically and rank 0 computes too); rank 0 gathers.
+// MPI side of `granflux sweep`: when the program was started by mpirun (and built with
+// GRANFLUX_MPI), every rank takes the next unfinished point from a shared counter on rank 0 (MPI
+// one-sided fetch-and-add, so points are handed out dynamically and rank 0 computes too); rank 0
+// gathers.
 #pragma once
 #include "coupling/sweeps/sweep.hpp"
 

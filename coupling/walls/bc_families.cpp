@@ -22,7 +22,8 @@ BcFit exact_flux_on_bulk(const Scene& scene, const Observed& obs, double bulk) {
   r.fitted.bc.family = BoundaryFamily::ExactFlux;
   const double chi2 = bulk_residuals(r, obs, bulk_fit_stripes(obs, scene.Lx, bulk));
   r.points = static_cast<int>(3 * r.x.size());
-  if (r.points == 0) throw InputError(fmt::format("optimise-bc: no stripes in the bulk (--bulk {})", bulk));
+  if (r.points == 0)
+    throw InputError(fmt::format("optimise-bc: no stripes in the bulk (--bulk {})", bulk));
   r.chi2_dof = chi2 / r.points;
   r.solves = 1;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -31,8 +32,8 @@ BcFit exact_flux_on_bulk(const Scene& scene, const Observed& obs, double bulk) {
 
 }  // namespace
 
-FamilyComparison compare_families(const Scene& scene, const Observed& obs, double bulk, bool per_wall,
-                                  double wall_layer) {
+FamilyComparison compare_families(const Scene& scene, const Observed& obs, double bulk,
+                                  bool per_wall, double wall_layer) {
   FamilyComparison out;
   out.bulk = bulk, out.wall_layer = wall_layer;
   std::vector<BoundaryFamily> families = {BoundaryFamily::ExactFlux};
@@ -42,8 +43,9 @@ FamilyComparison compare_families(const Scene& scene, const Observed& obs, doubl
     FamilyFit ff;
     ff.fit.family = family;
     try {
-      ff.fit = family == BoundaryFamily::ExactFlux ? exact_flux_on_bulk(scene, obs, bulk)
-                                                   : optimise_bc(scene, obs, family, bulk, per_wall);
+      ff.fit = family == BoundaryFamily::ExactFlux
+                   ? exact_flux_on_bulk(scene, obs, bulk)
+                   : optimise_bc(scene, obs, family, bulk, per_wall);
       const Comparison c = compare_run(ff.fit.fitted, obs, wall_layer, 1000, false);
       ff.chi2_dof_all = c.chi2_dof_all, ff.wall_layer_share = c.wall_layer_share;
       const double k = static_cast<double>(ff.fit.values.size());
@@ -56,14 +58,17 @@ FamilyComparison compare_families(const Scene& scene, const Observed& obs, doubl
     }
     out.families.push_back(std::move(ff));
   }
-  if (out.best.empty()) throw ComputeError("optimise-bc --family all: no family could be fitted: " + out.families[0].error);
+  if (out.best.empty())
+    throw ComputeError("optimise-bc --family all: no family could be fitted: " +
+                       out.families[0].error);
   return out;
 }
 
 ResultRecord FamilyComparison::record() const {
   ResultRecord r;
   // The HDF5 file holds these in its per-family groups (save), so the record is JSON and text only.
-  auto add = [&r](const std::string& name, ResultValue v, const std::string& units, const std::string& what) {
+  auto add = [&r](const std::string& name, ResultValue v, const std::string& units,
+                  const std::string& what) {
     r.add(name, std::move(v), units, what).in_h5 = false;
   };
   add("best", best, "", "best family (lowest chi^2 + 2k)");
@@ -77,7 +82,8 @@ ResultRecord FamilyComparison::record() const {
       continue;
     }
     for (size_t i = 0; i < f.fit.names.size(); ++i) {
-      add(p + "parameters." + f.fit.names[i] + ".value", f.fit.values[i], "", name + " " + f.fit.names[i]);
+      add(p + "parameters." + f.fit.names[i] + ".value", f.fit.values[i], "",
+          name + " " + f.fit.names[i]);
       add(p + "parameters." + f.fit.names[i] + ".error", f.fit.errors[i], "", "  error");
     }
     add(p + "chi2_dof_bulk", f.fit.chi2_dof, "1", name + " chi2/dof bulk");

@@ -11,8 +11,8 @@
 
 #include "core/error.hpp"
 #include "core/file_header.hpp"
-#include "coupling/runs/run_setup.hpp"
 #include "coupling/compare/theory_stripes.hpp"
+#include "coupling/runs/run_setup.hpp"
 
 namespace granflux {
 
@@ -37,19 +37,23 @@ struct Problem {
     Scene s = base;
     s.bc.family = family;
     auto val = [&](int i) { return std::exp(gsl_vector_get(u, i)); };
-    const bool two = family == BoundaryFamily::TemperatureJump || family == BoundaryFamily::KnudsenLayer;
+    const bool two =
+        family == BoundaryFamily::TemperatureJump || family == BoundaryFamily::KnudsenLayer;
     const int per = two ? 2 : 1;
     for (int side = 0; side < 2; ++side) {
       const int o = shared ? 0 : side * per;
-      if (family == BoundaryFamily::FluxEfficiency) (side ? s.bc.eta_right : s.bc.eta_left) = val(o);
+      if (family == BoundaryFamily::FluxEfficiency)
+        (side ? s.bc.eta_right : s.bc.eta_left) = val(o);
       if (family == BoundaryFamily::Temperature) (side ? s.bc.T_right : s.bc.T_left) = val(o);
       if (family == BoundaryFamily::TemperatureJump) {
         (side ? s.bc.T_right : s.bc.T_left) = val(o);
-        (side ? s.bc.jump_right : s.bc.jump_left) = gsl_vector_get(u, o + 1);  // linear: may reach 0
+        (side ? s.bc.jump_right : s.bc.jump_left) =
+            gsl_vector_get(u, o + 1);  // linear: may reach 0
       }
       if (family == BoundaryFamily::KnudsenLayer) {
         (side ? s.bc.eta_right : s.bc.eta_left) = val(o);
-        (side ? s.bc.layer_right : s.bc.layer_left) = gsl_vector_get(u, o + 1);  // linear: either sign
+        (side ? s.bc.layer_right : s.bc.layer_left) =
+            gsl_vector_get(u, o + 1);  // linear: either sign
       }
     }
     return s;
@@ -97,13 +101,14 @@ std::vector<std::string> fitted_family_names() {
 std::vector<int> bulk_fit_stripes(const Observed& obs, double Lx, double bulk) {
   std::vector<int> out;
   for (int k = 0; k < obs.grid.size(); ++k)
-    if (obs.f[k] >= 1 && std::abs(obs.grid.centre(k)) <= bulk * Lx / 2 && obs.T_err[k] > 0 && obs.n_err[k] > 0 &&
-        obs.q_err[k] > 0)
+    if (obs.f[k] >= 1 && std::abs(obs.grid.centre(k)) <= bulk * Lx / 2 && obs.T_err[k] > 0 &&
+        obs.n_err[k] > 0 && obs.q_err[k] > 0)
       out.push_back(k);
   return out;
 }
 
-double bulk_residuals(BcFit& r, const Observed& obs, const std::vector<int>& stripes, const Guess* warm) {
+double bulk_residuals(BcFit& r, const Observed& obs, const std::vector<int>& stripes,
+                      const Guess* warm) {
   const TheoryStripes t = theory_on_stripes(r.fitted, obs.grid, warm);
   double chi2 = 0;
   for (int k : stripes) {
@@ -111,28 +116,33 @@ double bulk_residuals(BcFit& r, const Observed& obs, const std::vector<int>& str
     r.residual_T.push_back((obs.T[k] - t.T[k]) / obs.T_err[k]);
     r.residual_n.push_back((obs.n[k] - t.n[k]) / obs.n_err[k]);
     r.residual_q.push_back((obs.q[k] - t.q[k]) / obs.q_err[k]);
-    chi2 += std::pow(r.residual_T.back(), 2) + std::pow(r.residual_n.back(), 2) + std::pow(r.residual_q.back(), 2);
+    chi2 += std::pow(r.residual_T.back(), 2) + std::pow(r.residual_n.back(), 2) +
+            std::pow(r.residual_q.back(), 2);
   }
   return chi2;
 }
 
-BcFit optimise_bc(const Scene& scene, const Observed& obs, BoundaryFamily family, double bulk, bool per_wall) {
+BcFit optimise_bc(const Scene& scene, const Observed& obs, BoundaryFamily family, double bulk,
+                  bool per_wall) {
   if (family == BoundaryFamily::ExactFlux || family == BoundaryFamily::Measured)
     throw InputError(
         fmt::format("--family {}: not a fitted family, it has no parameters (allowed: {})",
                     to_string(family), fmt::join(fitted_family_names(), ", ")));
   if (!(bulk > 0 && bulk <= 1)) throw InputError(fmt::format("--bulk {}: must be in (0, 1]", bulk));
   if (obs.T.empty() || obs.n.empty() || obs.q.empty())
-    throw InputError("optimise-bc: the run must have measured T, n and q_x (observers T, q_kin, q_int)");
+    throw InputError(
+        "optimise-bc: the run must have measured T, n and q_x (observers T, q_kin, q_int)");
   const auto t0 = std::chrono::steady_clock::now();
   Problem p;
   p.base = scene;
   p.obs = &obs;
   p.family = family;
   p.shared = symmetric_driving(scene) && !per_wall;
-  p.base.solver.tol = std::min(p.base.solver.tol, 1e-10);  // finite-difference Jacobians need a quiet residual
+  p.base.solver.tol =
+      std::min(p.base.solver.tol, 1e-10);  // finite-difference Jacobians need a quiet residual
   p.stripes = bulk_fit_stripes(obs, scene.Lx, bulk);
-  // Initial parameters: eta = 1, wall temperature from the outermost reachable stripes, jump length 0.5.
+  // Initial parameters: eta = 1, wall temperature from the outermost reachable stripes, jump length
+  // 0.5.
   auto wall_T = [&](int side) {
     for (int i = 0; i < obs.grid.size(); ++i) {
       const int k = side ? obs.grid.size() - 1 - i : i;
@@ -158,9 +168,10 @@ BcFit optimise_bc(const Scene& scene, const Observed& obs, BoundaryFamily family
   }
   const size_t np = u0.size(), nr = p.residuals();
   if (nr <= np)
-    throw InputError(fmt::format("optimise-bc: {} data points in the bulk (--bulk {}) for {} parameters of '{}'; the "
-                                 "family cannot be identified (widen --bulk or use narrower stripes)",
-                                 nr, bulk, np, to_string(family)));
+    throw InputError(fmt::format(
+        "optimise-bc: {} data points in the bulk (--bulk {}) for {} parameters of '{}'; the "
+        "family cannot be identified (widen --bulk or use narrower stripes)",
+        nr, bulk, np, to_string(family)));
   gsl_multifit_nlinear_fdf fdf;
   fdf.f = residual_fn;
   fdf.df = nullptr;  // forward differences
@@ -170,12 +181,14 @@ BcFit optimise_bc(const Scene& scene, const Observed& obs, BoundaryFamily family
   fdf.params = &p;
   gsl_multifit_nlinear_parameters params = gsl_multifit_nlinear_default_parameters();
   params.h_df = 1e-5;
-  gsl_multifit_nlinear_workspace* work = gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &params, nr, np);
+  gsl_multifit_nlinear_workspace* work =
+      gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &params, nr, np);
   gsl_vector* u = gsl_vector_alloc(np);
   for (size_t i = 0; i < np; ++i) gsl_vector_set(u, i, u0[i]);
   gsl_multifit_nlinear_init(u, &fdf, work);
   int info = 0;
-  const int status = gsl_multifit_nlinear_driver(100, 1e-8, 1e-8, 1e-10, nullptr, nullptr, &info, work);
+  const int status =
+      gsl_multifit_nlinear_driver(100, 1e-8, 1e-8, 1e-10, nullptr, nullptr, &info, work);
   BcFit r;
   r.family = family;
   r.names = p.names;
@@ -197,7 +210,8 @@ BcFit optimise_bc(const Scene& scene, const Observed& obs, BoundaryFamily family
   gsl_multifit_nlinear_covar(J, 1e-12, cov);
   auto linear = [&](size_t i) { return fitted_linearly(p.kinds[i]); };
   for (size_t i = 0; i < np; ++i) {
-    const double u = gsl_vector_get(best, i), su = std::sqrt(std::max(gsl_matrix_get(cov, i, i), 0.0));
+    const double u = gsl_vector_get(best, i),
+                 su = std::sqrt(std::max(gsl_matrix_get(cov, i, i), 0.0));
     r.values.push_back(linear(i) ? u : std::exp(u));
     r.errors.push_back(linear(i) ? su : std::exp(u) * su);
   }
@@ -207,18 +221,23 @@ BcFit optimise_bc(const Scene& scene, const Observed& obs, BoundaryFamily family
   const bool failed_solve = chi2 >= 1e6 * static_cast<double>(nr) * 0.999;
   gsl_multifit_nlinear_free(work);
   if (status != GSL_SUCCESS && status != GSL_EMAXITER && status != GSL_ENOPROG)
-    throw ComputeError(fmt::format("optimise-bc: the least-squares driver stopped: {}", gsl_strerror(status)));
+    throw ComputeError(
+        fmt::format("optimise-bc: the least-squares driver stopped: {}", gsl_strerror(status)));
   if (failed_solve)
-    throw ComputeError(fmt::format("optimise-bc: no steady state anywhere along the fit ({})", p.last_error));
+    throw ComputeError(
+        fmt::format("optimise-bc: no steady state anywhere along the fit ({})", p.last_error));
   if (!unidentified.empty())
-    throw InputError(fmt::format("optimise-bc: family '{}' cannot be identified from the data: parameter {} does not "
-                                 "change the bulk profiles",
-                                 to_string(family), unidentified));
+    throw InputError(fmt::format(
+        "optimise-bc: family '{}' cannot be identified from the data: parameter {} does not "
+        "change the bulk profiles",
+        to_string(family), unidentified));
   for (size_t j = 0; j < np; ++j)
-    if (!std::isfinite(r.errors[j]) || r.errors[j] > 10.0 * std::max(std::abs(r.values[j]), linear(j) ? 0.1 : 0.0))
-      throw InputError(fmt::format("optimise-bc: family '{}' cannot be identified from the data: {} is undetermined "
-                                   "({:.4g} ± {:.3g})",
-                                   to_string(family), p.names[j], r.values[j], r.errors[j]));
+    if (!std::isfinite(r.errors[j]) ||
+        r.errors[j] > 10.0 * std::max(std::abs(r.values[j]), linear(j) ? 0.1 : 0.0))
+      throw InputError(fmt::format(
+          "optimise-bc: family '{}' cannot be identified from the data: {} is undetermined "
+          "({:.4g} ± {:.3g})",
+          to_string(family), p.names[j], r.values[j], r.errors[j]));
   r.points = static_cast<int>(nr);
   r.chi2_dof = chi2 / static_cast<double>(nr - np);
   r.solves = p.solves;

@@ -1,6 +1,7 @@
-// The inverse problem (docs/design.md §5): the driving velocity v_drive (the same on both sawtooth walls)
-// for which the continuum solution has a target mean temperature T0 or pressure P. Secant iteration on
-// log Q(log v), started from the scaling Q ~ v^2 that the exact-flux problem obeys, warm-started solves.
+// The inverse problem (docs/design.md §5): the driving velocity v_drive (the same on both sawtooth
+// walls) for which the continuum solution has a target mean temperature T0 or pressure P. Secant
+// iteration on log Q(log v), started from the scaling Q ~ v^2 that the exact-flux problem obeys,
+// warm-started solves.
 #pragma once
 #include <string>
 
@@ -14,7 +15,7 @@ struct DriveDesign {
   double target = 0, achieved = 0, v_drive = 0;
   int solves = 0;
   double seconds = 0;
-  Scene scene;  // with the designed drive
+  Scene scene;                  // with the designed drive
   ResultRecord record() const;  // `design --json`
 };
 

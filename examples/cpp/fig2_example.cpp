@@ -23,8 +23,8 @@ int main(int argc, char** argv) {
       return 1;
     }
     const LocalFields centre = theory.at(0.0), wall = theory.at(scene.x_left());
-    std::printf("theory     P = %.6g  T(0) = %.6g  T(wall) = %.6g  n(0) = %.6g  T0 = %.6g\n", theory.pressure(),
-                centre.T, wall.T, centre.n, theory.mean_temperature());
+    std::printf("theory     P = %.6g  T(0) = %.6g  T(wall) = %.6g  n(0) = %.6g  T0 = %.6g\n",
+                theory.pressure(), centre.T, wall.T, centre.n, theory.mean_temperature());
 
     SimulationRun run(scene);
     run.run();

@@ -1,5 +1,6 @@
 // Gauss rules (Golub-Welsch) and the Enskog binary-collision integral
-//   I[F] = int dc1 dc2 dsigma Theta(s.g) (s.g) pi^{-d} exp(-c1^2 - c2^2) F(c1, c2, s),  g = c1 - c2,
+//   I[F] = int dc1 dc2 dsigma Theta(s.g) (s.g) pi^{-d} exp(-c1^2 - c2^2) F(c1, c2, s),  g = c1 -
+//   c2,
 // for polynomial F in d dimensions, in centre-of-mass G = (c1 + c2)/2 and relative g variables.
 #pragma once
 #include <Eigen/Eigenvalues>
@@ -16,8 +17,8 @@ struct Rule {
   std::vector<double> x, w;
 };
 
-// Nodes are the eigenvalues of the Jacobi matrix (diagonal a, off-diagonal b), weights mu0 times the
-// squared first components of its eigenvectors.
+// Nodes are the eigenvalues of the Jacobi matrix (diagonal a, off-diagonal b), weights mu0 times
+// the squared first components of its eigenvectors.
 inline Rule golub_welsch(const std::vector<double>& a, const std::vector<double>& b, double mu0) {
   const int n = static_cast<int>(a.size());
   Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n, n);
@@ -60,7 +61,9 @@ inline Rule legendre(int n, double lo, double hi) {
   return r;
 }
 
-inline double sphere_area(int m) { return 2.0 * std::pow(kPi, m / 2.0) / std::tgamma(m / 2.0); }  // |S^{m-1}|
+inline double sphere_area(int m) {
+  return 2.0 * std::pow(kPi, m / 2.0) / std::tgamma(m / 2.0);
+}  // |S^{m-1}|
 
 template <int D>
 using Vec = std::array<double, D>;
@@ -107,15 +110,17 @@ std::array<double, K> one_particle(F f, int nh = 8) {
   return sum;
 }
 
-// I[F] for K polynomial integrands at once. Rotational invariance puts g along e1 (factor |S^{D-1}|)
-// and s in the (e1, e2) plane at angle theta (factor |S^{D-2}| sin^{D-2} theta, the rest of its sphere
-// absorbed by rotating G). exp(-2G^2) is Hermite in each component of G. In |g|, with weight
-// g^{D-1} exp(-g^2/2), the even and odd parts of the (polynomial) integrand in g go to generalised
-// Laguerre rules in t = g^2/2; theta on (0, pi/2) is Gauss-Legendre (an entire integrand).
+// I[F] for K polynomial integrands at once. Rotational invariance puts g along e1 (factor
+// |S^{D-1}|) and s in the (e1, e2) plane at angle theta (factor |S^{D-2}| sin^{D-2} theta, the rest
+// of its sphere absorbed by rotating G). exp(-2G^2) is Hermite in each component of G. In |g|, with
+// weight g^{D-1} exp(-g^2/2), the even and odd parts of the (polynomial) integrand in g go to
+// generalised Laguerre rules in t = g^2/2; theta on (0, pi/2) is Gauss-Legendre (an entire
+// integrand).
 template <int D, int K, class F>
 std::array<double, K> collision(F f, int nh = 8, int nl = 7, int nt = 24) {
   static_assert(D >= 2);
-  const Rule h = hermite(nh, 2.0), even = laguerre(nl, (D - 2) / 2.0), odd = laguerre(nl, (D - 1) / 2.0);
+  const Rule h = hermite(nh, 2.0), even = laguerre(nl, (D - 2) / 2.0),
+             odd = laguerre(nl, (D - 1) / 2.0);
   const Rule th = legendre(nt, 0.0, kPi / 2.0);
   std::array<double, K> sum{};
   auto at = [&](const Vec<D>& G, double g, const Vec<D>& s, double ct) {

@@ -16,11 +16,13 @@ Scene fig2(const std::vector<std::string>& o = {}) {
   return parse_scene("[system]\nN = 256\nLx = 20.0\nLy = 25.0\nalpha = 0.9\n", "fig2", o);
 }
 
-// kappa, mu, zeta and p of the named built-in closure, as array functions; `calls` counts the batches.
+// kappa, mu, zeta and p of the named built-in closure, as array functions; `calls` counts the
+// batches.
 ArrayClosureFunctions wrap(const ClosureParams& p, int* calls) {
   std::shared_ptr<const Closure> c = make_closure(p);
   auto field = [c, calls](int which) {
-    return [c, calls, which](const std::vector<double>& n, const std::vector<double>& T, std::vector<double>& out) {
+    return [c, calls, which](const std::vector<double>& n, const std::vector<double>& T,
+                             std::vector<double>& out) {
       ++*calls;
       for (size_t i = 0; i < n.size(); ++i) {
         const auto t = c->transport(n[i], T[i]);
@@ -56,11 +58,12 @@ TEST(ArrayClosure, ReproducesTheBuiltInSolve) {
   Registered reg;
   for (const char* alpha : {"0.9", "0.7"}) {
     const SteadySolution a = SteadySolution::solve(fig2({fmt::format("system.alpha={}", alpha)}));
-    const SteadySolution b =
-        SteadySolution::solve(fig2({fmt::format("system.alpha={}", alpha), "closure.name=array-jr"}));
+    const SteadySolution b = SteadySolution::solve(
+        fig2({fmt::format("system.alpha={}", alpha), "closure.name=array-jr"}));
     ASSERT_TRUE(a.converged()) << a.cause();
     ASSERT_TRUE(b.converged()) << b.cause();
-    // Both are solved to tol = 1e-8; the density inversion and the differenced Jacobian change only the path.
+    // Both are solved to tol = 1e-8; the density inversion and the differenced Jacobian change only
+    // the path.
     EXPECT_NEAR(b.pressure() / a.pressure(), 1.0, 1e-7) << alpha;
     for (double x : {-9.0, -4.0, 0.0, 3.0, 9.0}) {
       const LocalFields fa = a.at(x), fb = b.at(x);
@@ -83,8 +86,10 @@ TEST(ArrayClosure, BrokenFunctionsSayWhy) {
   f.kappa = [](const std::vector<double>& n, const std::vector<double>&, std::vector<double>& out) {
     out.assign(n.size(), -1.0);  // kappa < 0: kappa_eff < 0 everywhere
   };
-  register_closure({"negative", "test", ""}, [f](const ClosureParams& q) { return std::make_unique<ArrayClosure>(q, f); });
-  const SteadySolution s = SteadySolution::solve(fig2({"closure.name=negative", "solver.continuation=false"}));
+  register_closure({"negative", "test", ""},
+                   [f](const ClosureParams& q) { return std::make_unique<ArrayClosure>(q, f); });
+  const SteadySolution s =
+      SteadySolution::solve(fig2({"closure.name=negative", "solver.continuation=false"}));
   EXPECT_FALSE(s.converged());
   EXPECT_NE(s.cause().find("kappa_eff"), std::string::npos) << s.cause();
   unregister_closure("negative");

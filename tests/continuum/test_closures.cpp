@@ -1,4 +1,5 @@
-// Closures against hand-computed values, the reductions of docs/design.md §6, and AD against finite differences.
+// Closures against hand-computed values, the reductions of docs/design.md §6, and AD against finite
+// differences.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +10,8 @@
 using namespace granflux;
 
 namespace {
-std::unique_ptr<Closure> closure(const std::string& name, double alpha, ChiKind chi = ChiKind::Henderson) {
+std::unique_ptr<Closure> closure(const std::string& name, double alpha,
+                                 ChiKind chi = ChiKind::Henderson) {
   ClosureParams p;
   p.alpha = alpha;
   p.chi = chi;
@@ -23,10 +25,13 @@ double n_of(double phi) { return number_density(phi); }
 
 // Values of the paper's Eq. (8) and zeta computed by hand (Python, outside this code base).
 TEST(JenkinsRichman, PaperEquation8AtTabulatedPoints) {
-  struct Row { double phi, alpha, T, chi, kappa, zeta; };
-  const Row rows[] = {{0.4, 0.9, 1.0, 2.2916666666666665, 2.2328029132604974, -0.200179778795519},
-                      {0.1, 0.6, 0.01, 1.1805555555555556, 0.05715403553673991, -2.171008765246459e-05},
-                      {0.6, 0.99, 0.0025, 4.609374999999999, 0.42411311645816246, -1.1860494754902657e-05}};
+  struct Row {
+    double phi, alpha, T, chi, kappa, zeta;
+  };
+  const Row rows[] = {
+      {0.4, 0.9, 1.0, 2.2916666666666665, 2.2328029132604974, -0.200179778795519},
+      {0.1, 0.6, 0.01, 1.1805555555555556, 0.05715403553673991, -2.171008765246459e-05},
+      {0.6, 0.99, 0.0025, 4.609374999999999, 0.42411311645816246, -1.1860494754902657e-05}};
   for (const Row& r : rows) {
     EXPECT_NEAR(henderson_chi(r.phi), r.chi, 1e-14 * r.chi);
     auto c = closure("jenkins-richman", r.alpha);
@@ -44,7 +49,8 @@ TEST(GarzoDufty, ReducesToJenkinsRichmanKappaWithoutA2AndZeta) {
       auto jr = closure("jenkins-richman", alpha)->transport(n_of(phi), 1.7);
       auto red = enskog_sonine<double>(2, phi, ChiKind::Henderson, alpha, 0.0, false);
       EXPECT_NEAR(kappa0(1.7) * red.kappa, jr.kappa(), 1e-13 * jr.kappa()) << alpha << " " << phi;
-      EXPECT_NEAR(kappa0(1.7) * red.kappa_k, jr.kappa_kinetic, 1e-13 * jr.kappa()) << alpha << " " << phi;
+      EXPECT_NEAR(kappa0(1.7) * red.kappa_k, jr.kappa_kinetic, 1e-13 * jr.kappa())
+          << alpha << " " << phi;
     }
 }
 
@@ -60,7 +66,8 @@ TEST(GarzoDufty, ZetaWithA2ZeroIsThePapersZeta) {
 TEST(GarzoDufty, ElasticLimitIsEnskogKappa) {
   for (double phi : {0.01, 0.3, 0.6}) {
     const double c = henderson_chi(phi), T = 0.8;
-    const double expect = kappa0(T) * (1.0 / c + 3.0 * phi + (9.0 / 4.0 + 4.0 / kPi) * phi * phi * c);
+    const double expect =
+        kappa0(T) * (1.0 / c + 3.0 * phi + (9.0 / 4.0 + 4.0 / kPi) * phi * phi * c);
     auto gd = closure("garzo-dufty", 1.0)->transport(n_of(phi), T);
     auto ee = closure("elastic-enskog", 0.9)->transport(n_of(phi), T);
     EXPECT_NEAR(gd.kappa(), expect, 1e-13 * expect);
@@ -75,7 +82,8 @@ TEST(GarzoDufty, DiluteLimitIsBreyDuftyKimSantos) {
   for (double alpha : {0.5, 0.7, 0.9, 0.99}) {
     const double a2 = sonine_a2(alpha, 2), eps = 1 - alpha * alpha;
     const double zs = 0.5 * eps * (1 + 3 * a2 / 16);
-    const double nu = 0.5 * (1 + alpha) * (0.5 + 15.0 / 8 * (1 - alpha) + (7 - 3 * alpha) * a2 / 256);
+    const double nu =
+        0.5 * (1 + alpha) * (0.5 + 15.0 / 8 * (1 - alpha) + (7 - 3 * alpha) * a2 / 256);
     const double ks = 0.5 * (1 + 2 * a2) / (nu - 2 * zs);
     const double ms = (2 * zs * ks + a2) / (2 * nu - 3 * zs);
     const double phi = 1e-9;
@@ -85,9 +93,11 @@ TEST(GarzoDufty, DiluteLimitIsBreyDuftyKimSantos) {
   }
 }
 
-// The closure's mu is the derived 2D form (test_enskog_derivation), written out here with its constants:
-// mu_k* = B_mu/(nu* - 3 zeta*/2), B_mu = (1 + phi dlnchi) zeta* kappa_k* + (a2/2) d(phi p*)/d phi
-//   - (3/8) phi chi (1 + phi dlnchi/2)(1 + alpha)[alpha(1 - alpha) + (1/3 + alpha(1 - alpha)/2) a2].
+// The closure's mu is the derived 2D form (test_enskog_derivation), written out here with its
+// constants: mu_k* = B_mu/(nu* - 3 zeta*/2), B_mu = (1 + phi dlnchi) zeta* kappa_k* + (a2/2) d(phi
+// p*)/d phi
+//   - (3/8) phi chi (1 + phi dlnchi/2)(1 + alpha)[alpha(1 - alpha) + (1/3 + alpha(1 - alpha)/2)
+//   a2].
 TEST(GarzoDufty, MuIsTheDerivedTwoDimensionalForm) {
   for (double alpha : {0.6, 0.9})
     for (double phi : {0.1, 0.4, 0.6}) {
@@ -96,9 +106,11 @@ TEST(GarzoDufty, MuIsTheDerivedTwoDimensionalForm) {
       const double zs = 0.5 * c * (1 - a * a) * (1 + 3 * a2 / 16);
       const double nu = 0.5 * c * (1 + a) * (0.5 + 15.0 / 8 * (1 - a) + (7 - 3 * a) * a2 / 256);
       const double kk =
-          0.5 * (1 + 2 * a2 + 3.0 / 8 * pc * (1 + a) * (1 + a) * (2 * a - 1 + a2 * (1 + a))) / (nu - 2 * zs);
-      const double bmu = (1 + pdl) * zs * kk + 0.5 * a2 * (1 + (1 + a) * pc * (2 + pdl)) -
-                         3.0 / 8 * pc * (1 + pdl / 2) * (1 + a) * (a * (1 - a) + (1.0 / 3 + a * (1 - a) / 2) * a2);
+          0.5 * (1 + 2 * a2 + 3.0 / 8 * pc * (1 + a) * (1 + a) * (2 * a - 1 + a2 * (1 + a))) /
+          (nu - 2 * zs);
+      const double bmu =
+          (1 + pdl) * zs * kk + 0.5 * a2 * (1 + (1 + a) * pc * (2 + pdl)) -
+          3.0 / 8 * pc * (1 + pdl / 2) * (1 + a) * (a * (1 - a) + (1.0 / 3 + a * (1 - a) / 2) * a2);
       const double mu = T * kappa0(T) / n * bmu / (nu - 1.5 * zs) * (1 + 0.75 * pc * (1 + a));
       const auto t = closure("garzo-dufty", alpha)->transport(n, T);
       EXPECT_NEAR(t.mu, mu, 1e-13 * std::abs(mu)) << alpha << " " << phi;
@@ -125,9 +137,12 @@ TEST(Closures, AutomaticDerivativesMatchFiniteDifferences) {
           const double hn = 1e-6 * n, hT = 1e-6 * T;
           const double dn = (val(n + hn, T, w) - val(n - hn, T, w)) / (2 * hn);
           const double dT = (val(n, T + hT, w) - val(n, T - hT, w)) / (2 * hT);
-          const double scale_n = std::abs(val(n, T, w)) / n + 1e-300, scale_T = std::abs(val(n, T, w)) / T + 1e-300;
-          EXPECT_NEAR(parts[w]->derivatives()[0], dn, 1e-6 * scale_n) << name << " phi=" << phi << " w=" << w;
-          EXPECT_NEAR(parts[w]->derivatives()[1], dT, 1e-6 * scale_T) << name << " phi=" << phi << " w=" << w;
+          const double scale_n = std::abs(val(n, T, w)) / n + 1e-300,
+                       scale_T = std::abs(val(n, T, w)) / T + 1e-300;
+          EXPECT_NEAR(parts[w]->derivatives()[0], dn, 1e-6 * scale_n)
+              << name << " phi=" << phi << " w=" << w;
+          EXPECT_NEAR(parts[w]->derivatives()[1], dT, 1e-6 * scale_T)
+              << name << " phi=" << phi << " w=" << w;
         }
       }
 }
@@ -186,7 +201,8 @@ TEST(Closures, TermSwitchesTakeTheClosureApart) {
   EXPECT_EQ(t.zeta, full.zeta);
 }
 
-// The divergent chi joins Henderson with continuous value and slope, and diverges like 1/(phi_c - phi).
+// The divergent chi joins Henderson with continuous value and slope, and diverges like 1/(phi_c -
+// phi).
 TEST(PairCorrelation, DivergentBranchIsC1AtFreezingAndDivergesAtJamming) {
   const double pf = kDivergentFreezing, h = 1e-6;
   EXPECT_NEAR(chi(ChiKind::Divergent, pf + 1e-12), henderson_chi(pf), 1e-9 * henderson_chi(pf));

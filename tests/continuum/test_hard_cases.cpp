@@ -1,8 +1,7 @@
 // The solver's hard-case grid: alpha 0.5..0.9999, phi0 0.001..0.6, Lx 5..1e4, asymmetric
 // walls. Every point converges or fails with a named cause; no NaN or Inf in any converged profile.
-#include <gtest/gtest.h>
-
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
 
@@ -21,7 +20,8 @@ std::string name(const Case& c) {
 }
 std::vector<Case> grid() {
   std::vector<Case> g;
-  for (double a : {0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 0.99, 0.999, 0.9999}) g.push_back({a, 0.4, 20, 1});
+  for (double a : {0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 0.99, 0.999, 0.9999})
+    g.push_back({a, 0.4, 20, 1});
   for (double phi : {0.001, 0.01, 0.1, 0.3, 0.5, 0.6})
     for (double a : {0.6, 0.9, 0.99}) g.push_back({a, phi, 20, 1});
   for (double L : {5.0, 50.0, 500.0, 10000.0})
@@ -43,17 +43,19 @@ TEST_P(HardCases, ConvergesOrNamesTheCause) {
   const Case c = GetParam();
   const double Ly = 25.0;
   const long N = std::max(1L, std::lround(c.phi0 * 4.0 * c.Lx * Ly / kPi));
-  std::vector<std::string> o = {fmt::format("system.N={}", N), fmt::format("system.Lx={:.17g}", c.Lx),
-                                fmt::format("system.alpha={:.17g}", c.alpha),
-                                fmt::format("walls.right.v_drive={:.17g}", c.v_right_factor * (1 - c.alpha * c.alpha)),
-                                fmt::format("closure.chi=\"{}\"", c.chi)};
+  std::vector<std::string> o = {
+      fmt::format("system.N={}", N), fmt::format("system.Lx={:.17g}", c.Lx),
+      fmt::format("system.alpha={:.17g}", c.alpha),
+      fmt::format("walls.right.v_drive={:.17g}", c.v_right_factor * (1 - c.alpha * c.alpha)),
+      fmt::format("closure.chi=\"{}\"", c.chi)};
   Scene s = parse_scene("[system]\nLy = 25.0\n", "grid", o);
   {
     s.solver.tol = 1e-6;
     const SolveReport r = solve_steady(s);
     if (r.converged) {
       EXPECT_LE(r.error_estimate.max(), 1e-6);
-      for (const auto* v : {&r.profiles.T, &r.profiles.n, &r.profiles.q, &r.profiles.zeta, &r.profiles.kappa_eff})
+      for (const auto* v :
+           {&r.profiles.T, &r.profiles.n, &r.profiles.q, &r.profiles.zeta, &r.profiles.kappa_eff})
         for (double x : *v) ASSERT_TRUE(std::isfinite(x));
       EXPECT_TRUE(std::isfinite(r.pressure) && r.pressure > 0);
     } else {
@@ -70,10 +72,9 @@ TEST_P(HardCases, ConvergesOrNamesTheCause) {
     }
   }
 }
-INSTANTIATE_TEST_SUITE_P(Grid, HardCases, ::testing::ValuesIn(grid()),
-                         [](const auto& info) {
-                           std::string n = name(info.param);
-                           for (char& ch : n)
-                             if (ch == '.' || ch == '-') ch = 'p';
-                           return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(Grid, HardCases, ::testing::ValuesIn(grid()), [](const auto& info) {
+  std::string n = name(info.param);
+  for (char& ch : n)
+    if (ch == '.' || ch == '-') ch = 'p';
+  return n;
+});

@@ -4,10 +4,9 @@
 
 #include <cmath>
 
-#include "core/error.hpp"
-
 #include "continuum/pair_correlation.hpp"
 #include "continuum/steady_solution.hpp"
+#include "core/error.hpp"
 
 using namespace granflux;
 
@@ -44,17 +43,18 @@ TEST_P(MethodsAgree, GlobalAndShootingWithin1e7) {
   EXPECT_LT(rel(dm.n_center, dg.n_center), 1e-7);
   EXPECT_LT(rel(dm.T0_mean, dg.T0_mean), 1e-7);
 }
-INSTANTIATE_TEST_SUITE_P(PaperScenes, MethodsAgree,
-                         ::testing::Values(std::vector<std::string>{},
-                                           std::vector<std::string>{"system.alpha=0.99"},
-                                           std::vector<std::string>{"system.alpha=0.8"},
-                                           std::vector<std::string>{"closure.name=\"garzo-dufty\""},
-                                           std::vector<std::string>{"system.Lx=80.4", "system.alpha=0.99"}));
+INSTANTIATE_TEST_SUITE_P(
+    PaperScenes, MethodsAgree,
+    ::testing::Values(std::vector<std::string>{}, std::vector<std::string>{"system.alpha=0.99"},
+                      std::vector<std::string>{"system.alpha=0.8"},
+                      std::vector<std::string>{"closure.name=\"garzo-dufty\""},
+                      std::vector<std::string>{"system.Lx=80.4", "system.alpha=0.99"}));
 
 // Constant kappa, no mu, no loss, fixed wall temperatures: T is linear and q = -kappa dT/dx.
 TEST(Solver, LinearProfileOfPureConduction) {
-  Scene s = fig2({"closure.name=\"constant\"", "closure.kappa=0.7", "closure.mu_value=0.0", "closure.zeta=false",
-                  "boundary.family=\"temperature\"", "boundary.T_left=0.02", "boundary.T_right=0.005"});
+  Scene s = fig2({"closure.name=\"constant\"", "closure.kappa=0.7", "closure.mu_value=0.0",
+                  "closure.zeta=false", "boundary.family=\"temperature\"", "boundary.T_left=0.02",
+                  "boundary.T_right=0.005"});
   for (const char* method : {"global", "shooting"}) {
     const SolveReport r = solve(s, method, 1e-10).report();
     ASSERT_TRUE(r.converged) << r.error;
@@ -67,12 +67,13 @@ TEST(Solver, LinearProfileOfPureConduction) {
   }
 }
 
-// The reported error estimate must bound the true error (measured against a solve 1000x tighter than
-// the tightest checked, whose own error, below 1e-10, is the additive slack).
+// The reported error estimate must bound the true error (measured against a solve 1000x tighter
+// than the tightest checked, whose own error, below 1e-10, is the additive slack).
 TEST(Solver, ErrorEstimateIsHonest) {
   for (const char* method : {"global", "shooting"})
-    for (const auto& o : {std::vector<std::string>{}, std::vector<std::string>{"system.alpha=0.7"},
-                          std::vector<std::string>{"system.alpha=0.6", "closure.chi=\"divergent\""}}) {
+    for (const auto& o :
+         {std::vector<std::string>{}, std::vector<std::string>{"system.alpha=0.7"},
+          std::vector<std::string>{"system.alpha=0.6", "closure.chi=\"divergent\""}}) {
       Scene s = fig2(o);
       const SteadySolution ref = solve(s, "global", 1e-10);
       ASSERT_TRUE(ref.converged()) << ref.cause();
@@ -99,7 +100,8 @@ TEST(Solver, GlobalEnergyBalanceAndSymmetry) {
   const Diagnostics& d = sol.diagnostics();
   // Both sides carry the solution's error (estimate e, relative): the bound is a few e.
   const double e = r.error_estimate.max();
-  EXPECT_NEAR(0.5 * (s.v_left() + s.v_right()) * r.pressure, -d.integral_zeta, 4 * e * std::abs(d.integral_zeta));
+  EXPECT_NEAR(0.5 * (s.v_left() + s.v_right()) * r.pressure, -d.integral_zeta,
+              4 * e * std::abs(d.integral_zeta));
   EXPECT_LT(std::abs(d.conservation_residual), 4 * e);
   // Symmetric driving: T(x) = T(-x) and q(x) = -q(-x) within the solution's error, compared on the
   // solution's own interpolant at mirrored points (the adapted mesh need not be symmetric).
@@ -113,16 +115,20 @@ TEST(Solver, GlobalEnergyBalanceAndSymmetry) {
 }
 
 TEST(Solver, ImpossibleScenesSayWhy) {
-  SolveReport r = solve(fig2({"system.alpha=1.0", "walls.left.v_drive=0.1"}), "global", 1e-8).report();
+  SolveReport r =
+      solve(fig2({"system.alpha=1.0", "walls.left.v_drive=0.1"}), "global", 1e-8).report();
   EXPECT_FALSE(r.converged);
   EXPECT_NE(r.error.find("no steady state"), std::string::npos) << r.error;
-  r = solve(fig2({"walls.left.kind=\"elastic\"", "walls.right.kind=\"elastic\""}), "global", 1e-8).report();
+  r = solve(fig2({"walls.left.kind=\"elastic\"", "walls.right.kind=\"elastic\""}), "global", 1e-8)
+          .report();
   EXPECT_FALSE(r.converged);
   EXPECT_NE(r.error.find("cools to T = 0"), std::string::npos) << r.error;
   r = solve(fig2({"system.alpha=0.6"}), "global", 1e-8).report();
   EXPECT_FALSE(r.converged);
   EXPECT_NE(r.error.find("close packing"), std::string::npos) << r.error;
-  r = solve(fig2({"closure.kappa_kinetic=false", "closure.kappa_collisional=false"}), "global", 1e-8).report();
+  r = solve(fig2({"closure.kappa_kinetic=false", "closure.kappa_collisional=false"}), "global",
+            1e-8)
+          .report();
   EXPECT_FALSE(r.converged);
   EXPECT_NE(r.error.find("kappa_eff"), std::string::npos) << r.error;
 }
@@ -134,9 +140,9 @@ TEST(Solver, AsymmetricDrivingPutsTheHotSideLeft) {
   EXPECT_NEAR(r.profiles.q.back(), -0.5 * 0.05 * r.pressure, 1e-8 * r.pressure);
 }
 
-// The solution read anywhere: at the mesh nodes the interpolant gives the nodal profiles, the number of
-// disks per length integrates to lambda = N/Ly (the m(x_R) = lambda condition), and an unsolved scene
-// refuses to be read with its cause.
+// The solution read anywhere: at the mesh nodes the interpolant gives the nodal profiles, the
+// number of disks per length integrates to lambda = N/Ly (the m(x_R) = lambda condition), and an
+// unsolved scene refuses to be read with its cause.
 TEST(SteadySolution, EvaluatesAndIntegratesTheSolvedProfile) {
   const Scene s = fig2();
   const SteadySolution sol = solve(s, "global", 1e-10);
@@ -165,12 +171,14 @@ TEST(SteadySolution, EvaluatesAndIntegratesTheSolvedProfile) {
 }
 
 // knudsen-layer: each wall layer holds c/(2 sqrt2 chi(phi_wall)) disks per unit length outside the
-// continuum profile. Second method: exact-flux with those disks taken out of N must give the same profile
-// (the wall densities read from the first solve), and the profile must integrate to what remains.
+// continuum profile. Second method: exact-flux with those disks taken out of N must give the same
+// profile (the wall densities read from the first solve), and the profile must integrate to what
+// remains.
 TEST(Solver, KnudsenLayerHoldsItsDisksOutsideTheProfile) {
   const double c = 0.8;
-  const Scene s = fig2({"boundary.family=\"knudsen-layer\"", "boundary.layer_left=0.8", "boundary.layer_right=0.8",
-                        "boundary.eta_left=1.01", "boundary.eta_right=1.01"});
+  const Scene s =
+      fig2({"boundary.family=\"knudsen-layer\"", "boundary.layer_left=0.8",
+            "boundary.layer_right=0.8", "boundary.eta_left=1.01", "boundary.eta_right=1.01"});
   const SteadySolution k = solve(s, "global", 1e-10);
   ASSERT_TRUE(k.converged()) << k.cause();
   auto held = [&](double x) {  // disks per unit length in the layer at the wall next to x
@@ -181,8 +189,10 @@ TEST(Solver, KnudsenLayerHoldsItsDisksOutsideTheProfile) {
   const double e = 4 * k.report().error_estimate.max();
   const FieldIntegrals all = k.integrate(s.x_left(), s.x_right());
   EXPECT_NEAR(all.n, s.line_density() - left - right, e * s.line_density());
-  Scene fewer = fig2({"boundary.family=\"flux-efficiency\"", "boundary.eta_left=1.01", "boundary.eta_right=1.01"});
-  fewer.N = 1;  // N is an integer; the continuum problem only sees N/Ly, so set the line density through Ly
+  Scene fewer = fig2(
+      {"boundary.family=\"flux-efficiency\"", "boundary.eta_left=1.01", "boundary.eta_right=1.01"});
+  fewer.N = 1;  // N is an integer; the continuum problem only sees N/Ly, so set the line density
+                // through Ly
   fewer.Ly = 1.0 / (s.line_density() - left - right);
   const SteadySolution f = solve(fewer, "global", 1e-10);
   ASSERT_TRUE(f.converged()) << f.cause();

@@ -103,6 +103,7 @@ TEST(BlockAverageExact, UnequalDurationsWeightTheMeanByTime) {
     bs.push(&s, d);
     total += s, time += d;
   }
-  const auto e = bs.analyse([](const double* r, double d, double* out) { out[0] = r[0] / d; }, 1)[0];
+  const auto e =
+      bs.analyse([](const double* r, double d, double* out) { out[0] = r[0] / d; }, 1)[0];
   EXPECT_NEAR(e.value, total / time, 1e-15);
 }

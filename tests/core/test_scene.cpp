@@ -28,7 +28,8 @@ void expect_error(const std::string& text, const std::vector<std::string>& must_
   const std::string msg = error_of(text, o);
   ASSERT_FALSE(msg.empty()) << "accepted: " << text;
   EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
-  for (const auto& s : must_contain) EXPECT_NE(msg.find(s), std::string::npos) << msg << " lacks " << s;
+  for (const auto& s : must_contain)
+    EXPECT_NE(msg.find(s), std::string::npos) << msg << " lacks " << s;
 }
 }  // namespace
 
@@ -76,7 +77,8 @@ TEST(Scene, MissingFileIsAClearError) {
 }
 
 TEST(Scene, OverridesApplyAndAreEchoed) {
-  Scene s = parse_scene(kBase, "t", {"system.alpha=0.8", "walls.left.v_drive=0.5", "closure.mu=false"});
+  Scene s =
+      parse_scene(kBase, "t", {"system.alpha=0.8", "walls.left.v_drive=0.5", "closure.mu=false"});
   EXPECT_DOUBLE_EQ(s.alpha, 0.8);
   EXPECT_DOUBLE_EQ(s.left.v_drive, 0.5);
   EXPECT_TRUE(s.left.v_drive_given);
@@ -95,13 +97,15 @@ TEST(Scene, Phi0SetsTheBoxLength) {
 }
 
 TEST(Scene, MeasureTableIsValidated) {
-  const Scene s = parse_scene(std::string(kBase) + "[measure]\nobservers = \"paper\"\nwarmup = 100.0\n", "t");
+  const Scene s =
+      parse_scene(std::string(kBase) + "[measure]\nobservers = \"paper\"\nwarmup = 100.0\n", "t");
   EXPECT_TRUE(s.measure.enabled);
   EXPECT_TRUE(s.measure.wants(StripeObserver::CollisionalFlux));
   EXPECT_FALSE(s.measure.wants(StripeObserver::NormalPressure));
   EXPECT_FALSE(s.measure.warmup_auto);
   EXPECT_DOUBLE_EQ(s.measure.warmup, 100.0);
-  expect_error(std::string(kBase) + "[measure]\nobservers = [\"n\", \"kappa\"]\n", {"measure.observers", "kappa"});
+  expect_error(std::string(kBase) + "[measure]\nobservers = [\"n\", \"kappa\"]\n",
+               {"measure.observers", "kappa"});
   expect_error(std::string(kBase) + "[measure]\n", {"measure.observers", "required"});
   expect_error(std::string(kBase) + "[measure]\nobservers = \"all\"\nstripe_width = 30.0\n",
                {"measure.stripe_width", "30"});

@@ -1,6 +1,6 @@
 // Typed scene edits against the parser: an edit gives the scene a --set of the same value gives, is
-// refused with the parser's one-line message, and to_toml (written from the fields) reads back to the
-// same scene.
+// refused with the parser's one-line message, and to_toml (written from the fields) reads back to
+// the same scene.
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
@@ -28,8 +28,10 @@ Scene base() { return parse_scene(kScene, "edit.toml"); }
 }  // namespace
 
 TEST(SceneEdit, EditsGiveTheScenesOfTheSameSet) {
-  const Scene typed = edited(base(), {{"system.alpha", 0.7, ""}, {"boundary.T_left", 0.0123456789012345, ""},
-                                      {"closure.name", std::string("garzo-dufty"), ""}, {"solver.max_newton", 40L, ""}});
+  const Scene typed = edited(base(), {{"system.alpha", 0.7, ""},
+                                      {"boundary.T_left", 0.0123456789012345, ""},
+                                      {"closure.name", std::string("garzo-dufty"), ""},
+                                      {"solver.max_newton", 40L, ""}});
   const Scene set = parse_scene(kScene, "edit.toml",
                                 {"system.alpha=0.7", "boundary.T_left=0.0123456789012345",
                                  "closure.name=\"garzo-dufty\"", "solver.max_newton=40"});
@@ -38,7 +40,8 @@ TEST(SceneEdit, EditsGiveTheScenesOfTheSameSet) {
   EXPECT_EQ(typed.bc.T_left, 0.0123456789012345);
   EXPECT_EQ(typed.closure.name, "garzo-dufty");
   EXPECT_EQ(typed.solver.max_newton, 40);
-  // Defaults that follow other keys follow the edit: the left drive is eps, the right one was given.
+  // Defaults that follow other keys follow the edit: the left drive is eps, the right one was
+  // given.
   EXPECT_DOUBLE_EQ(typed.left.v_drive, 1 - 0.49);
   EXPECT_EQ(typed.right.v_drive, 0.05);
   EXPECT_EQ(typed.Lx, base().Lx);  // phi0 still sets Lx, to the bit
@@ -65,13 +68,15 @@ TEST(SceneEdit, RefusedWithTheParsersMessage) {
     } catch (const InputError& e) {
       const std::string msg = e.what();
       EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
-      for (const auto& w : words) EXPECT_NE(msg.find(w), std::string::npos) << msg << " lacks " << w;
+      for (const auto& w : words)
+        EXPECT_NE(msg.find(w), std::string::npos) << msg << " lacks " << w;
     }
   }
 }
 
 TEST(SceneEdit, TomlFromTheFieldsReadsBackToTheSameScene) {
-  for (const Scene& s : {base(), edited(base(), "measure.stripe_width", 2.0), edited(base(), "system.Lx", 12.5)}) {
+  for (const Scene& s :
+       {base(), edited(base(), "measure.stripe_width", 2.0), edited(base(), "system.Lx", 12.5)}) {
     const Scene back = parse_scene(to_toml(s), "back.toml");
     EXPECT_EQ(to_toml(back), to_toml(s));
     EXPECT_EQ(dynamics_difference(back, s), "");
@@ -91,7 +96,8 @@ TEST(SceneEdit, AssignmentsAreTyped) {
   EXPECT_EQ(std::get<double>(one("system.alpha=0.8").value), 0.8);
   EXPECT_EQ(std::get<long>(one("system.N=100").value), 100);
   EXPECT_EQ(std::get<bool>(one("closure.mu=false").value), false);
-  EXPECT_EQ(std::get<std::string>(one("closure.name=garzo-dufty").value), "garzo-dufty");  // bare string
+  EXPECT_EQ(std::get<std::string>(one("closure.name=garzo-dufty").value),
+            "garzo-dufty");  // bare string
   EXPECT_EQ(std::get<std::vector<std::string>>(one("measure.observers=[\"n\", \"T\"]").value),
             (std::vector<std::string>{"n", "T"}));
   const auto table = parse_assignment("walls.left={kind=\"thermal\", T=0.5}");
@@ -104,9 +110,11 @@ TEST(SceneEdit, AssignmentsAreTyped) {
   EXPECT_EQ(toml_literal(0.1), "0.1");
   EXPECT_EQ(toml_literal(1e-300), "1e-300");
   EXPECT_EQ(toml_literal(std::vector<long>{1, 2}), "[1, 2]");
-  for (const KeyValue& v : std::vector<KeyValue>{true, 7L, 0.1, 1.0 / 3.0, -2.5e-17, std::string("x\ty\\"),
-                                                 std::vector<std::string>{"n", "q_kin"}, std::vector<long>{0, 5}})
-    EXPECT_EQ(one("k=" + toml_literal(v)).value, v) << toml_literal(v);  // every literal reads back exactly
+  for (const KeyValue& v :
+       std::vector<KeyValue>{true, 7L, 0.1, 1.0 / 3.0, -2.5e-17, std::string("x\ty\\"),
+                             std::vector<std::string>{"n", "q_kin"}, std::vector<long>{0, 5}})
+    EXPECT_EQ(one("k=" + toml_literal(v)).value, v)
+        << toml_literal(v);  // every literal reads back exactly
   EXPECT_THROW(parse_assignment("=3"), InputError);
   EXPECT_THROW(parse_assignment("system..alpha=3"), InputError);
   EXPECT_THROW(parse_assignment("system.alpha=[1.0, 2.0]"), InputError);

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "coupling/runs/run_data.hpp"
 #include "coupling/compare/theory_stripes.hpp"
+#include "coupling/runs/run_data.hpp"
 
 namespace granflux::synthetic_runs {
 

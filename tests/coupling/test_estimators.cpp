@@ -1,5 +1,6 @@
-// The statistics and file layers on fixed inputs: the jackknife of a linear estimator equals s/sqrt(n)
-// exactly, and the stripes' jackknife pseudo-values of a density are its group means; the measured family's edge temperature and its error from known weights
+// The statistics and file layers on fixed inputs: the jackknife of a linear estimator equals
+// s/sqrt(n) exactly, and the stripes' jackknife pseudo-values of a density are its group means; the
+// measured family's edge temperature and its error from known weights
 // (-1, 7, 7, -1)/12; and the run file's per-wall datasets of an asymmetric box (a driven left wall,
 // an elastic right one: no energy can enter on the right) written and read back on the right side.
 #include <gtest/gtest.h>
@@ -10,22 +11,23 @@
 
 #include "core/h5file.hpp"
 #include "coupling/compare/measured_boundary.hpp"
+#include "coupling/compare/transport_fit.hpp"
 #include "coupling/runs/run_data.hpp"
+#include "coupling/runs/run_paths.hpp"
 #include "coupling/runs/run_setup.hpp"
+#include "coupling/runs/simulation_file.hpp"
+#include "coupling/runs/simulation_run.hpp"
 #include "coupling/runs/stripe_samples.hpp"
 #include "particles/measurement.hpp"
 #include "particles/profiles.hpp"
-#include "coupling/runs/simulation_run.hpp"
-#include "coupling/compare/transport_fit.hpp"
 #include "tests/coupling/synthetic_runs.hpp"
-#include "coupling/runs/run_paths.hpp"
-#include "coupling/runs/simulation_file.hpp"
 
 using namespace granflux;
 
 TEST(Estimators, JackknifeOfTheMeanIsTheStandardError) {
   const std::vector<double> x = {0.3, 1.7, -0.4, 2.2, 0.9, 1.1, -1.3, 0.6, 0.05, 1.45};
-  const double n = static_cast<double>(x.size()), sum = std::accumulate(x.begin(), x.end(), 0.0), mean = sum / n;
+  const double n = static_cast<double>(x.size()), sum = std::accumulate(x.begin(), x.end(), 0.0),
+               mean = sum / n;
   double ss = 0;
   for (double v : x) ss += (v - mean) * (v - mean);
   std::vector<double> loo;
@@ -34,8 +36,8 @@ TEST(Estimators, JackknifeOfTheMeanIsTheStandardError) {
 }
 
 TEST(Estimators, MeasuredFamilyEdgeTemperatureFromKnownWeights) {
-  // Constant n and errors: T at the edge is sum w_i T_i with w = (-1, 7, 7, -1)/12 of the four nearest
-  // stripes, and its error sigma sqrt(sum w^2) = sigma 10/12.
+  // Constant n and errors: T at the edge is sum w_i T_i with w = (-1, 7, 7, -1)/12 of the four
+  // nearest stripes, and its error sigma sqrt(sum w^2) = sigma 10/12.
   const Scene s = synthetic_runs::fig2_scene(0.9);
   Observed o;
   o.grid = StripeGrid(s.Lx, 20, false);
@@ -165,6 +167,7 @@ warmup = 2.0
     double ym = 0, mm = 0;
     for (int g = 0; g < G; ++g) ym += s.field[1][g][k] / G, mm += m[g][k] / G;
     for (int g = 0; g < G; ++g)
-      EXPECT_NEAR(s.field[1][g][k] - ym, m[g][k] - mm, 1e-9 * std::abs(mm)) << "stripe " << k << " group " << g;
+      EXPECT_NEAR(s.field[1][g][k] - ym, m[g][k] - mm, 1e-9 * std::abs(mm))
+          << "stripe " << k << " group " << g;
   }
 }

@@ -1,14 +1,14 @@
-// Honest error bars on real data: independent short simulations (alpha = 0.9, phi0 = 0.4, the paper's
-// Fig. 2 system) fitted for kappa and mu must scatter as their reported jackknife errors say: the
-// spread's chi^2 with (seeds - 1) dof lies within its 99.9 % bounds.
+// Honest error bars on real data: independent short simulations (alpha = 0.9, phi0 = 0.4, the
+// paper's Fig. 2 system) fitted for kappa and mu must scatter as their reported jackknife errors
+// say: the spread's chi^2 with (seeds - 1) dof lies within its 99.9 % bounds.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <limits>
 
-#include "coupling/runs/simulation_run.hpp"
 #include "coupling/compare/transport_fit.hpp"
+#include "coupling/runs/simulation_run.hpp"
 
 using namespace granflux;
 
@@ -40,9 +40,10 @@ TEST(FitHonesty, SeedsScatterAsTheJackknifeErrorsSay) {
   for (int s = 1; s <= seeds; ++s) {
     const RunData r = short_run(s);
     const TransportFit f = fit_transport(r, "whole", 16);
-    std::printf("seed %d: kappa %.5f ± %.5f (normal eq. %.5f), mu %.6f ± %.6f\n", s, f.kappa, f.kappa_jk_err,
-                f.kappa_err, f.mu, f.mu_jk_err);
-    k.push_back(f.kappa), ke.push_back(f.kappa_jk_err), m.push_back(f.mu), me.push_back(f.mu_jk_err);
+    std::printf("seed %d: kappa %.5f ± %.5f (normal eq. %.5f), mu %.6f ± %.6f\n", s, f.kappa,
+                f.kappa_jk_err, f.kappa_err, f.mu, f.mu_jk_err);
+    k.push_back(f.kappa), ke.push_back(f.kappa_jk_err), m.push_back(f.mu),
+        me.push_back(f.mu_jk_err);
   }
   auto chi2 = [&](const std::vector<double>& v, const std::vector<double>& e) {
     double wsum = 0, mean = 0, c = 0;
@@ -54,8 +55,8 @@ TEST(FitHonesty, SeedsScatterAsTheJackknifeErrorsSay) {
   double lo, hi;
   bounds(seeds - 1, lo, hi);
   const double ck = chi2(k, ke), cm = chi2(m, me);
-  std::printf("chi2 of the spread: kappa %.2f, mu %.2f (%d dof, 99.9 %% bounds %.2f to %.2f)\n", ck, cm, seeds - 1, lo,
-              hi);
+  std::printf("chi2 of the spread: kappa %.2f, mu %.2f (%d dof, 99.9 %% bounds %.2f to %.2f)\n", ck,
+              cm, seeds - 1, lo, hi);
   EXPECT_GT(ck, lo);
   EXPECT_LT(ck, hi);
   EXPECT_GT(cm, lo);

@@ -1,10 +1,10 @@
-// What the transport fit can identify, on a closure's own solution averaged over stripes plus Gaussian
-// noise of known sigma: the reported bias is the estimator's mean offset over noise replicas, the amplitude
-// fit q = -A kappa_cl T' - B mu_cl n' recovers the known A, B with pulls of mean 0 and variance 1, and
-// kappa_eff = -q/T' on noise-free data is kappa_cl + mu_cl n'/T' up to a discretisation error ~ h^2.
-#include <gtest/gtest.h>
-
+// What the transport fit can identify, on a closure's own solution averaged over stripes plus
+// Gaussian noise of known sigma: the reported bias is the estimator's mean offset over noise
+// replicas, the amplitude fit q = -A kappa_cl T' - B mu_cl n' recovers the known A, B with pulls of
+// mean 0 and variance 1, and kappa_eff = -q/T' on noise-free data is kappa_cl + mu_cl n'/T' up to a
+// discretisation error ~ h^2.
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
@@ -17,13 +17,16 @@
 using namespace granflux;
 
 namespace {
-Scene fig2_scene(double alpha, const std::string& extra = "") { return synthetic_runs::fig2_scene(alpha, extra); }
+Scene fig2_scene(double alpha, const std::string& extra = "") {
+  return synthetic_runs::fig2_scene(alpha, extra);
+}
 // Relative noise: sigma_T = rel T, sigma_n = rel n, sigma_q = rel_q max|q|, independent per stripe.
 struct Noise {
   double rel = 0.003, rel_q = 0.01;
 };
 // Stripe averages of the theory with the error bars of `noise`; values noisy when rng is given.
-Observed synthetic(const TheoryStripes& t, const StripeGrid& g, const Scene& s, Noise noise, std::mt19937_64* rng) {
+Observed synthetic(const TheoryStripes& t, const StripeGrid& g, const Scene& s, Noise noise,
+                   std::mt19937_64* rng) {
   return synthetic_runs::noisy_stripes(t, g, s, noise.rel, noise.rel_q, rng);
 }
 struct Stats {
@@ -41,9 +44,9 @@ ClosurePoints closure_values(const Scene& s, const Observed& o, const GradientDa
 }
 }  // namespace
 
-// (a) The bias reported from the noise-free profile is the mean over 200 noise replicas of the fitted value
-// minus the closure's mean over the region (evaluated here, independently of the library's average), within
-// 3.5 standard errors of the replicas' mean (6 comparisons).
+// (a) The bias reported from the noise-free profile is the mean over 200 noise replicas of the
+// fitted value minus the closure's mean over the region (evaluated here, independently of the
+// library's average), within 3.5 standard errors of the replicas' mean (6 comparisons).
 TEST(FitIdentifiability, BiasIsTheMeanOffsetOverNoiseReplicas) {
   const Scene s = fig2_scene(0.9);
   const StripeGrid g(s.Lx, 20, false);
@@ -71,7 +74,8 @@ TEST(FitIdentifiability, BiasIsTheMeanOffsetOverNoiseReplicas) {
     EXPECT_NEAR(c.kappa_closure, kc, 1e-12 * kc);
     std::vector<double> kf, mf;
     for (int r = 0; r < replicas; ++r) {
-      const TransportFit f = fit_transport(gradients(synthetic(t, g, s, Noise{}, &rng)), c.region, s.Lx, false);
+      const TransportFit f =
+          fit_transport(gradients(synthetic(t, g, s, Noise{}, &rng)), c.region, s.Lx, false);
       kf.push_back(f.kappa), mf.push_back(f.mu);
     }
     const Stats sk = stats(kf), sm = stats(mf);
@@ -83,8 +87,9 @@ TEST(FitIdentifiability, BiasIsTheMeanOffsetOverNoiseReplicas) {
   }
 }
 
-// (b) A = B = 1 on the closure's own noisy profile, and A = 1.2, B = 1 when the data come with kappa scaled
-// by 1.2, each within the reported discretisation bias (scaled with the truth) + 3 standard errors.
+// (b) A = B = 1 on the closure's own noisy profile, and A = 1.2, B = 1 when the data come with
+// kappa scaled by 1.2, each within the reported discretisation bias (scaled with the truth) + 3
+// standard errors.
 TEST(FitIdentifiability, AmplitudesRecoverTheClosureAndAScaledKappa) {
   const Scene s = fig2_scene(0.9);
   const StripeGrid g(s.Lx, 20, false);
@@ -95,25 +100,28 @@ TEST(FitIdentifiability, AmplitudesRecoverTheClosureAndAScaledKappa) {
     const Observed o = synthetic(t, g, s, Noise{}, &rng);
     std::string warning;
     // The bias of the amplitude fit on the data's own closure: A/scale - 1 and B - 1 there.
-    const std::vector<ClosureCheck> own = closure_checks(data, synthetic(t, g, s, Noise{}, nullptr), warning);
+    const std::vector<ClosureCheck> own =
+        closure_checks(data, synthetic(t, g, s, Noise{}, nullptr), warning);
     ASSERT_TRUE(warning.empty()) << warning;
     const GradientData gd = gradients(o);
     const ClosurePoints cp = closure_values(s, o, gd);
     for (const ClosureCheck& c : own) {
       const AmplitudeFit a = fit_amplitudes(gd, cp, c.region, s.Lx);
       ASSERT_TRUE(a.B_defined && c.amplitude_closure.B_defined);
-      const double bias_A = scale * std::abs(c.amplitude_closure.A - 1), bias_B = std::abs(c.amplitude_closure.B - 1);
+      const double bias_A = scale * std::abs(c.amplitude_closure.A - 1),
+                   bias_B = std::abs(c.amplitude_closure.B - 1);
       EXPECT_NEAR(a.A, scale, bias_A + 3 * a.A_err) << c.region << " scale " << scale;
       EXPECT_NEAR(a.B, 1.0, bias_B + 3 * a.B_err) << c.region << " scale " << scale;
     }
   }
 }
 
-// (c) Pulls (A - A_true)/A_error and (B - B_true)/B_error over 400 replicas, A_true, B_true the fit on the
-// noise-free profile. At sigma_T/T = sigma_n/n = 0.2 %, sigma_q = 1 % of max|q|: mean 0 within 3/sqrt(400)
-// = 0.15 and variance 1 within 3 sqrt(2/399) = 0.21 (their standard errors for Gaussian pulls, x3). With
-// the regressors' noise dominant as in the runs (0.4 %, q 0.2 %) the variance stays 1 but the mean is
-// shifted by the fit's second-order noise bias (measured -0.1 to -0.25 here): only |mean| < 0.4 there.
+// (c) Pulls (A - A_true)/A_error and (B - B_true)/B_error over 400 replicas, A_true, B_true the fit
+// on the noise-free profile. At sigma_T/T = sigma_n/n = 0.2 %, sigma_q = 1 % of max|q|: mean 0
+// within 3/sqrt(400) = 0.15 and variance 1 within 3 sqrt(2/399) = 0.21 (their standard errors for
+// Gaussian pulls, x3). With the regressors' noise dominant as in the runs (0.4 %, q 0.2 %) the
+// variance stays 1 but the mean is shifted by the fit's second-order noise bias (measured -0.1 to
+// -0.25 here): only |mean| < 0.4 there.
 TEST(FitIdentifiability, AmplitudePullsHaveUnitVariance) {
   const Scene s = fig2_scene(0.9);
   const StripeGrid g(s.Lx, 20, false);
@@ -135,22 +143,25 @@ TEST(FitIdentifiability, AmplitudePullsHaveUnitVariance) {
         pa.push_back((a.A - truth.A) / a.A_err), pb.push_back((a.B - truth.B) / a.B_err);
       }
       const Stats sa = stats(pa), sb = stats(pb);
-      const double tol_mean = q_dominant ? 3 / std::sqrt(replicas) : 0.4, tol_var = 3 * std::sqrt(2.0 / (replicas - 1));
+      const double tol_mean = q_dominant ? 3 / std::sqrt(replicas) : 0.4,
+                   tol_var = 3 * std::sqrt(2.0 / (replicas - 1));
       const std::string what = fmt::format("{} at noise {}/{}", region, noise.rel, noise.rel_q);
       EXPECT_NEAR(sa.mean, 0, tol_mean) << what;
       EXPECT_NEAR(sa.var, 1, tol_var) << what;
       EXPECT_NEAR(sb.mean, 0, tol_mean) << what;
       EXPECT_NEAR(sb.var, 1, tol_var) << what;
-      RecordProperty(fmt::format("pulls_{}_{}", region, q_dominant ? "q" : "regressors"),
-                     fmt::format("A {:+.3f} {:.3f} B {:+.3f} {:.3f}", sa.mean, sa.var, sb.mean, sb.var));
+      RecordProperty(
+          fmt::format("pulls_{}_{}", region, q_dominant ? "q" : "regressors"),
+          fmt::format("A {:+.3f} {:.3f} B {:+.3f} {:.3f}", sa.mean, sa.var, sb.mean, sb.var));
     }
   }
 }
 
-// (d) On noise-free data kappa_eff = -q/T' equals kappa_cl + mu_cl n'/T' at the same stripes up to the
-// discretisation error: the difference falls as h^2 (by 9 when the stripes are 3 times narrower, between 5
-// and 15 allowed), and at h = 1 stays within twice its Richardson estimate (9/8) |d(h) - d(h/3)|. Both
-// converge to the continuum's own kappa + mu (dn/dT)_P at the stripe centre (error down by more than 5).
+// (d) On noise-free data kappa_eff = -q/T' equals kappa_cl + mu_cl n'/T' at the same stripes up to
+// the discretisation error: the difference falls as h^2 (by 9 when the stripes are 3 times
+// narrower, between 5 and 15 allowed), and at h = 1 stays within twice its Richardson estimate
+// (9/8) |d(h) - d(h/3)|. Both converge to the continuum's own kappa + mu (dn/dT)_P at the stripe
+// centre (error down by more than 5).
 TEST(FitIdentifiability, EffectiveConductivityIsTheClosuresUpToDiscretisation) {
   const Scene s = fig2_scene(0.9);
   const SteadySolution sol = SteadySolution::solve(s);
@@ -183,7 +194,9 @@ TEST(FitIdentifiability, EffectiveConductivityIsTheClosuresUpToDiscretisation) {
       EXPECT_LT(std::abs(d / df), 15.0) << where;
       const double continuum = sol.at(c.x).kappa_eff;
       EXPECT_LT(std::abs(f.value - continuum), std::abs(c.value - continuum) / 5) << where;
-      EXPECT_LT(std::abs(f.closure - continuum), std::abs(c.closure - continuum) / 5 + 1e-6 * continuum) << where;
+      EXPECT_LT(std::abs(f.closure - continuum),
+                std::abs(c.closure - continuum) / 5 + 1e-6 * continuum)
+          << where;
     }
   }
   EXPECT_GE(compared, 14);

@@ -1,8 +1,8 @@
-// The local equation-of-state test on synthetic stripes of known truth: exact on noiseless data (the
-// amplitude of p* - 1, the resolution from the noncentral chi^2), its delta-method errors against
-// finite differences, chi^2 following chi2_dof under the null with known errors and with jackknife
-// pseudo-values, and closure.eos swapping p* alone (Henderson's p* = (1 + phi^2/8)/(1 - phi)^2 at
-// alpha = 1 as the independent value).
+// The local equation-of-state test on synthetic stripes of known truth: exact on noiseless data
+// (the amplitude of p* - 1, the resolution from the noncentral chi^2), its delta-method errors
+// against finite differences, chi^2 following chi2_dof under the null with known errors and with
+// jackknife pseudo-values, and closure.eos swapping p* alone (Henderson's p* = (1 + phi^2/8)/(1 -
+// phi)^2 at alpha = 1 as the independent value).
 #include <gsl/gsl_cdf.h>
 #include <gtest/gtest.h>
 
@@ -12,9 +12,9 @@
 #include <cstdlib>
 #include <random>
 
-#include "core/scene_edit.hpp"
 #include "continuum/closure_registry.hpp"
 #include "core/error.hpp"
+#include "core/scene_edit.hpp"
 #include "core/units.hpp"
 #include "coupling/compare/local_eos.hpp"
 #include "tests/coupling/synthetic_runs.hpp"
@@ -28,9 +28,10 @@ const Scene& scene() {
   return s;
 }
 
-// Stripes of a smooth profile phi(x) from 0.2 to 0.55 at constant pressure, p = n T (1 + amp (p* - 1)).
-// Relative errors rel on T, n and p. groups > 0: jackknife pseudo-values with a correlation rho
-// between each stripe's T, n and p (as in a run: a dense stripe is cool), whose mean is the value.
+// Stripes of a smooth profile phi(x) from 0.2 to 0.55 at constant pressure, p = n T (1 + amp (p* -
+// 1)). Relative errors rel on T, n and p. groups > 0: jackknife pseudo-values with a correlation
+// rho between each stripe's T, n and p (as in a run: a dense stripe is cool), whose mean is the
+// value.
 Observed stripes(double amp, double rel, std::mt19937_64* rng, int groups = 0, double rho = 0.6) {
   const auto closure = make_closure(scene());
   Observed o;
@@ -51,7 +52,8 @@ Observed stripes(double amp, double rel, std::mt19937_64* rng, int groups = 0, d
         const double common = gauss(*rng);
         for (int c = 0; c < 3; ++c) {
           const double z = std::sqrt(rho) * common + std::sqrt(1 - rho) * gauss(*rng);
-          y[g][c] = truth[c] * (1 + rel * std::sqrt(static_cast<double>(groups)) * (c == 0 ? -z : z));
+          y[g][c] =
+              truth[c] * (1 + rel * std::sqrt(static_cast<double>(groups)) * (c == 0 ? -z : z));
           sum[c] += y[g][c] / groups;
         }
       }
@@ -63,7 +65,8 @@ Observed stripes(double amp, double rel, std::mt19937_64* rng, int groups = 0, d
       for (int c = 0; c < 3; ++c) v[c] = truth[c] * (1 + rel * gauss(*rng));
     }
     o.T.push_back(v[0]), o.n.push_back(v[1]), o.p.push_back(v[2]);
-    o.T_err.push_back(rel * truth[0]), o.n_err.push_back(rel * truth[1]), o.p_err.push_back(rel * truth[2]);
+    o.T_err.push_back(rel * truth[0]), o.n_err.push_back(rel * truth[1]),
+        o.p_err.push_back(rel * truth[2]);
   }
   o.samples.groups = groups;
   return o;
@@ -75,10 +78,13 @@ TEST(LocalEos, NoiselessDataGiveTheAmplitudeAndTheNoncentralResolution) {
     const LocalEosTest t = local_eos_test(scene(), stripes(amp, 0.01, nullptr), 2.0);
     ASSERT_EQ(t.x.size(), 16u);  // 20 stripes of width 1, two on each side within the wall layer
     EXPECT_NEAR(t.amplitude, amp, 1e-12);
-    // Known errors: chi^2 is the noncentrality (amp - 1)^2 / sigma_amp^2 of the one direction the data
-    // moved along, and the resolution is where that noncentrality reaches the half-power value.
-    EXPECT_NEAR(t.test.chi2_raw, std::pow((amp - 1) / t.amplitude_err, 2), 1e-9 * (1 + t.test.chi2_raw));
-    EXPECT_NEAR(t.test.resolution, std::sqrt(half_power_noncentrality(t.test.dof)) * t.amplitude_err, 1e-12);
+    // Known errors: chi^2 is the noncentrality (amp - 1)^2 / sigma_amp^2 of the one direction the
+    // data moved along, and the resolution is where that noncentrality reaches the half-power
+    // value.
+    EXPECT_NEAR(t.test.chi2_raw, std::pow((amp - 1) / t.amplitude_err, 2),
+                1e-9 * (1 + t.test.chi2_raw));
+    EXPECT_NEAR(t.test.resolution,
+                std::sqrt(half_power_noncentrality(t.test.dof)) * t.amplitude_err, 1e-12);
     EXPECT_EQ(t.test.dof, 16);
   }
 }
@@ -89,7 +95,9 @@ TEST(LocalEos, DeltaMethodErrorsMatchFiniteDifferences) {
   const auto closure = make_closure(scene());
   for (size_t i = 0; i < t.x.size(); ++i) {
     const int k = o.grid.index(t.x[i]);
-    auto residual = [&](double T, double n, double p) { return p / (n * T) - closure->eos().pstar(area_fraction(n)); };
+    auto residual = [&](double T, double n, double p) {
+      return p / (n * T) - closure->eos().pstar(area_fraction(n));
+    };
     double var = 0;
     const double v[3] = {o.T[k], o.n[k], o.p[k]}, e[3] = {o.T_err[k], o.n_err[k], o.p_err[k]};
     for (int c = 0; c < 3; ++c) {
@@ -104,8 +112,8 @@ TEST(LocalEos, DeltaMethodErrorsMatchFiniteDifferences) {
 }
 
 TEST(LocalEos, ChiSquareFollowsItsNullWithKnownErrors) {
-  // 400 replicas: the mean of chi2/dof has sd sqrt(2/(dof R)); its variance (2/dof) is checked to 4 sd
-  // of a sample variance, sqrt(2/(R-1)) relative to it.
+  // 400 replicas: the mean of chi2/dof has sd sqrt(2/(dof R)); its variance (2/dof) is checked to 4
+  // sd of a sample variance, sqrt(2/(R-1)) relative to it.
   std::mt19937_64 rng(11);
   const int R = 400;
   double sum = 0, sum2 = 0;
@@ -114,9 +122,11 @@ TEST(LocalEos, ChiSquareFollowsItsNullWithKnownErrors) {
   for (int r = 0; r < R; ++r) {
     const LocalEosTest t = local_eos_test(scene(), stripes(1.0, 0.01, &rng), 2.0);
     dof = t.test.dof;
-    sum += t.test.chi2_raw / dof, sum2 += std::pow(t.test.chi2_raw / dof, 2), p.push_back(t.test.p_value);
+    sum += t.test.chi2_raw / dof, sum2 += std::pow(t.test.chi2_raw / dof, 2),
+        p.push_back(t.test.p_value);
   }
-  // Gaussian noise passed through p/(nT): the delta method's bias is O(rel^2) = 1e-4, far below 4 sd.
+  // Gaussian noise passed through p/(nT): the delta method's bias is O(rel^2) = 1e-4, far below 4
+  // sd.
   const double mean = sum / R, var = sum2 / R - mean * mean;
   EXPECT_NEAR(mean, 1.0, 4 * std::sqrt(2.0 / dof / R));
   EXPECT_NEAR(var, 2.0 / dof, 4 * std::sqrt(2.0 / (R - 1)) * 2.0 / dof);
@@ -139,7 +149,8 @@ TEST(LocalEos, CalibratedPValuesAreUniformWithJackknifeSamples) {
       p.push_back(t.test.p_value), mean += t.test.chi2_dof() / R, dof = t.test.dof;
     }
     const double ks = synthetic_runs::ks_uniform_p(p);
-    std::printf("%d groups: mean calibrated chi2/dof %.3f (dof %d), KS p %.3f\n", groups, mean, dof, ks);
+    std::printf("%d groups: mean calibrated chi2/dof %.3f (dof %d), KS p %.3f\n", groups, mean, dof,
+                ks);
     EXPECT_GT(ks, 0.01) << groups << " groups";
     EXPECT_NEAR(mean, 1.0, 4 * std::sqrt(2.0 / dof / R)) << groups << " groups";
   }
@@ -155,7 +166,8 @@ TEST(LocalEos, ClosureEosSwapsTheEquationOfStateAlone) {
     EXPECT_NEAR(a->eos().pstar(phi), henderson, 1e-14 * henderson);
     // garzo-dufty's p* = 1 + (1 + alpha) phi chi at alpha = 0.9
     EXPECT_NEAR(b->eos().pstar(phi) - 1, 0.95 * (henderson - 1), 1e-13);
-    EXPECT_EQ(a->transport(number_density(phi), 1.0).kappa(), b->transport(number_density(phi), 1.0).kappa());
+    EXPECT_EQ(a->transport(number_density(phi), 1.0).kappa(),
+              b->transport(number_density(phi), 1.0).kappa());
   }
   EXPECT_EQ(a->eos_from(), "elastic-enskog");
   EXPECT_EQ(b->eos_from(), "garzo-dufty");
@@ -164,7 +176,8 @@ TEST(LocalEos, ClosureEosSwapsTheEquationOfStateAlone) {
     make_closure(with_overrides(own, {"closure.eos=\"no-such\""}));
     FAIL() << "an unknown closure.eos was accepted";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("closure.eos = \"no-such\""), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("closure.eos = \"no-such\""), std::string::npos)
+        << e.what();
   }
   EXPECT_THROW(make_closure(with_overrides(own, {"closure.eos=\"constant\""})), InputError);
 }

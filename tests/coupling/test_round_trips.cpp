@@ -8,17 +8,17 @@
 #include <string>
 #include <vector>
 
-#include "core/scene_edit.hpp"
 #include "continuum/steady_solution.hpp"
 #include "core/file_header.hpp"
 #include "core/h5file.hpp"
+#include "core/scene_edit.hpp"
 #include "coupling/compare/compare.hpp"
-#include "coupling/runs/run_data.hpp"
-#include "coupling/runs/simulation_run.hpp"
 #include "coupling/compare/run_fit.hpp"
 #include "coupling/runs/checkpoint.hpp"
+#include "coupling/runs/run_data.hpp"
 #include "coupling/runs/run_paths.hpp"
 #include "coupling/runs/simulation_file.hpp"
+#include "coupling/runs/simulation_run.hpp"
 #include "coupling/runs/snapshot_file.hpp"
 #include "particles/engine.hpp"
 #include "particles/measurement.hpp"

@@ -27,7 +27,8 @@ sample_interval = 2.0
                      "snapshots", {"simulation.snapshot_every=" + std::to_string(every)});
 }
 std::vector<double> read_all(const std::string& file, const std::string& path) {
-  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), d = H5Dopen2(f, path.c_str(), H5P_DEFAULT);
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT),
+              d = H5Dopen2(f, path.c_str(), H5P_DEFAULT);
   const hid_t s = H5Dget_space(d);
   std::vector<double> v(static_cast<size_t>(H5Sget_simple_extent_npoints(s)));
   H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
@@ -44,13 +45,15 @@ TEST(Snapshots, HoldTheEngineStateAtTheirTimesBitForBit) {
   auto record = [&](const Engine& e) {  // the rule, written again here
     if (e.time() < next) return;
     times.push_back(e.time());
-    for (long i = 0; i < e.size(); ++i) pos.push_back(e.x(i)), pos.push_back(e.y(i)), vel.push_back(e.vx(i)), vel.push_back(e.vy(i));
+    for (long i = 0; i < e.size(); ++i)
+      pos.push_back(e.x(i)), pos.push_back(e.y(i)), vel.push_back(e.vx(i)), vel.push_back(e.vy(i));
     next = (std::floor(e.time() / every) + 1.0) * every;
   };
   record(run.engine());
   while (run.step()) record(run.engine());
   record(run.engine());
-  const std::string file = (std::filesystem::temp_directory_path() / "granflux_test_snapshots.h5").string();
+  const std::string file =
+      (std::filesystem::temp_directory_path() / "granflux_test_snapshots.h5").string();
   run.write(file, run.result());
   EXPECT_EQ(read_all(file, "/particles/all/position/time"), times);
   EXPECT_EQ(read_all(file, "/particles/all/position/value"), pos);

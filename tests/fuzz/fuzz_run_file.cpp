@@ -1,9 +1,11 @@
 // Fuzzes the readers of run files: a short measured run is written once; each input is a list of
-// damages (an op byte, a target byte, then the op's bytes) applied to a copy of its contents (replace
-// a dataset by a group, truncate or extend it, set an element to any double, delete it, make the scene
-// text anything or not text), written as a new file and read by load_run (compare, fit) and by
-// --resume followed by one sample interval, and its time series by the reader Python uses. Errors must be
-// InputError/ComputeError; anything else, or a non-finite value in what a reader accepted, is a finding.
+// damages (an op byte, a target byte, then the op's bytes) applied to a copy of its contents
+// (replace a dataset by a group, truncate or extend it, set an element to any double, delete it,
+// make the scene text anything or not text), written as a new file and read by load_run (compare,
+// fit) and by
+// --resume followed by one sample interval, and its time series by the reader Python uses. Errors
+// must be InputError/ComputeError; anything else, or a non-finite value in what a reader accepted,
+// is a finding.
 #include <hdf5.h>
 #include <unistd.h>
 
@@ -47,12 +49,14 @@ void collect(hid_t file, const std::string& group, Model& m) {
   H5Gget_info_by_name(file, group.c_str(), &info, H5P_DEFAULT);
   for (hsize_t i = 0; i < info.nlinks; ++i) {
     char name[256];
-    H5Lget_name_by_idx(file, group.c_str(), H5_INDEX_NAME, H5_ITER_INC, i, name, sizeof name, H5P_DEFAULT);
+    H5Lget_name_by_idx(file, group.c_str(), H5_INDEX_NAME, H5_ITER_INC, i, name, sizeof name,
+                       H5P_DEFAULT);
     const std::string path = (group == "/" ? "" : group) + "/" + name;
     const hid_t o = H5Oopen(file, path.c_str(), H5P_DEFAULT);
     const H5I_type_t t = H5Iget_type(o);
     H5Oclose(o);
-    if (t == H5I_GROUP) collect(file, path, m);
+    if (t == H5I_GROUP)
+      collect(file, path, m);
     else if (t == H5I_DATASET) {
       const hid_t d = H5Dopen2(file, path.c_str(), H5P_DEFAULT), s = H5Dget_space(d);
       std::vector<double> v(static_cast<size_t>(H5Sget_simple_extent_npoints(s)));
@@ -83,7 +87,8 @@ const Model& base(std::string& dir) {
 }
 
 // Writes the damaged model with the raw API (H5File refuses non-finite values, as it should).
-void write_raw(const std::string& path, const Model& m, const std::vector<std::string>& groups, bool text_as_number) {
+void write_raw(const std::string& path, const Model& m, const std::vector<std::string>& groups,
+               bool text_as_number) {
   const hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   const hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
   H5Pset_create_intermediate_group(lcpl, 1);
@@ -130,8 +135,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const uint8_t op = byte() % 6;
     const std::string& p = paths[byte() % paths.size()];
     std::vector<double>& v = m.datasets[p];
-    if (op == 0) m.datasets.erase(p), groups.push_back(p);
-    else if (op == 1) v.resize(v.size() * byte() / 256);
+    if (op == 0)
+      m.datasets.erase(p), groups.push_back(p);
+    else if (op == 1)
+      v.resize(v.size() * byte() / 256);
     else if (op == 2 && !v.empty()) {
       const size_t at = (static_cast<size_t>(byte()) << 8 | byte()) % v.size();
       double x = 0;
@@ -139,19 +146,24 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       for (auto& c : b) c = byte();
       std::memcpy(&x, b, 8);
       v[at] = x;
-    } else if (op == 3) m.datasets.erase(p);
-    else if (op == 4) v.resize(v.size() + byte(), static_cast<double>(byte()));
+    } else if (op == 3)
+      m.datasets.erase(p);
+    else if (op == 4)
+      v.resize(v.size() + byte(), static_cast<double>(byte()));
     else if (op == 5) {
       const size_t n = byte();
-      if (n == 0) text_as_number = true;
-      else m.scene_text.assign(reinterpret_cast<const char*>(data + i), std::min(n, size - i)), i += std::min(n, size - i);
+      if (n == 0)
+        text_as_number = true;
+      else
+        m.scene_text.assign(reinterpret_cast<const char*>(data + i), std::min(n, size - i)),
+            i += std::min(n, size - i);
     }
   }
   const std::string path = dir + "/damaged.h5";
   write_raw(path, m, groups, text_as_number);
   try {
-    // A file that load_run accepts must give finite profiles with non-negative errors: a damaged value
-    // let through is a finding like a crash.
+    // A file that load_run accepts must give finite profiles with non-negative errors: a damaged
+    // value let through is a finding like a crash.
     const RunData r = load_run(path);
     const Observed o = observed_from(r.profiles);
     for (size_t f = 0; f < kStripeFields.size(); ++f)

@@ -349,7 +349,8 @@ TEST_P(EquationOfState, VirialPressureMatchesHenderson) {
   const double err = std::sqrt(var / blocks), expect = henderson_Z(phi);
   std::printf("phi = %.2f: Z = %.5f +- %.5f, Henderson %.5f (z = %.2f)\n", phi, mean, err, expect,
               (mean - expect) / err);
-  // Henderson itself is accurate to 0.2 % in Z up to phi = 0.4 and 0.5 % at 0.5 (docs/design.md §6).
+  // Henderson itself is accurate to 0.2 % in Z up to phi = 0.4 and 0.5 % at 0.5 (docs/design.md
+  // §6).
   const double model_error = (phi <= 0.4 ? 0.002 : 0.005) * expect;
   EXPECT_LT(std::abs(mean - expect), 4 * err + model_error);
   EXPECT_LT(std::abs(mean - expect), 0.01 * expect);

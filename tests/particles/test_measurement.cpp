@@ -1,7 +1,7 @@
-// Measurements: the exact stripe splits, block-averaged error bars on a process with a known answer,
-// equilibrium profiles (flat n and T, no flux, zeta = 0, Henderson p_xx, Maxwellian velocities), the sign
-// and continuity of a conducted flux, the balances under sawtooth driving, and observers that never
-// change the dynamics.
+// Measurements: the exact stripe splits, block-averaged error bars on a process with a known
+// answer, equilibrium profiles (flat n and T, no flux, zeta = 0, Henderson p_xx, Maxwellian
+// velocities), the sign and continuity of a conducted flux, the balances under sawtooth driving,
+// and observers that never change the dynamics.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,7 +18,9 @@ using namespace granflux;
 namespace {
 constexpr double kPiHere = 3.14159265358979323846;
 // Henderson's equation of state for elastic disks, written here independently of the code base.
-double henderson_Z(double phi) { return 1.0 + 2.0 * phi * (1.0 - 7.0 * phi / 16.0) / ((1.0 - phi) * (1.0 - phi)); }
+double henderson_Z(double phi) {
+  return 1.0 + 2.0 * phi * (1.0 - 7.0 * phi / 16.0) / ((1.0 - phi) * (1.0 - phi));
+}
 
 EngineConfig box(long N, double Lx, double Ly, double alpha, bool periodic, uint64_t seed = 5) {
   EngineConfig c;
@@ -36,7 +38,8 @@ MeasurementConfig all_observers(const EngineConfig& e, int stripes) {
   return m;
 }
 // Warm-up of `warm` mean free times, then `blocks` blocks of `block` mean free times each.
-MeasuredProfiles measure(Engine& e, Measurement& m, double warm, int blocks, double block, bool symmetric) {
+MeasuredProfiles measure(Engine& e, Measurement& m, double warm, int blocks, double block,
+                         bool symmetric) {
   e.run(warm * e.mean_free_time(), std::numeric_limits<long>::max());
   m.start(e);
   e.set_observer(&m);
@@ -62,12 +65,15 @@ TEST(StripeGrid, FlightAcrossStripesGivesExactFractions) {
   const double expect[10] = {0, 0, 0.5 / 3.5, 1 / 3.5, 1 / 3.5, 1 / 3.5, 0, 0, 0, 0};
   for (int k = 0; k < 10; ++k) EXPECT_NEAR(got[k], expect[k], 1e-15) << k;
   FlightMoments fm(g);
-  fm.flight(-2.5, 0.5, 2.0, 7.0);  // from -2.5 to +1.0 in 7 time units: 1 unit in stripe 2, 2 in each next
+  fm.flight(-2.5, 0.5, 2.0,
+            7.0);  // from -2.5 to +1.0 in 7 time units: 1 unit in stripe 2, 2 in each next
   std::vector<double> out(fm.width());
   fm.flush(out.data());
   EXPECT_NEAR(out[FlightMoments::kMoments * 2 + FlightMoments::kTime], 1.0, 1e-14);
-  for (int k = 3; k <= 5; ++k) EXPECT_NEAR(out[FlightMoments::kMoments * k + FlightMoments::kTime], 2.0, 1e-14);
-  EXPECT_NEAR(out[FlightMoments::kMoments * 4 + FlightMoments::kEnergyFlux], 2.0 * 0.5 * (0.25 + 4.0) * 0.5, 1e-14);
+  for (int k = 3; k <= 5; ++k)
+    EXPECT_NEAR(out[FlightMoments::kMoments * k + FlightMoments::kTime], 2.0, 1e-14);
+  EXPECT_NEAR(out[FlightMoments::kMoments * 4 + FlightMoments::kEnergyFlux],
+              2.0 * 0.5 * (0.25 + 4.0) * 0.5, 1e-14);
 }
 
 TEST(StripeGrid, CollisionSegmentSpreadsFluxAndSplitsDissipation) {
@@ -77,7 +83,8 @@ TEST(StripeGrid, CollisionSegmentSpreadsFluxAndSplitsDissipation) {
   c.xi = 3.75, c.rx = 0.75, c.xj = 3.0;  // segment [3.0, 3.75] inside stripe 7
   c.half_dE_difference = 0.2, c.half_dE_sum = -0.05, c.dpx_i = 0.4;
   ct.collision(c);
-  c.xi = -3.8, c.rx = 0.8, c.xj = -4.6;  // segment [-4.6, -3.8]: 0.6 of it in stripe 7 (wrapped), 0.2 in 0
+  c.xi = -3.8, c.rx = 0.8,
+  c.xj = -4.6;  // segment [-4.6, -3.8]: 0.6 of it in stripe 7 (wrapped), 0.2 in 0
   ct.collision(c);
   std::vector<double> out(ct.width());
   ct.flush(out.data());
@@ -85,11 +92,13 @@ TEST(StripeGrid, CollisionSegmentSpreadsFluxAndSplitsDissipation) {
   EXPECT_NEAR(at(7, CollisionalTransfer::kHeatFlux), 0.2 * 0.75 + 0.2 * 0.8 * 0.75, 1e-15);
   EXPECT_NEAR(at(0, CollisionalTransfer::kHeatFlux), 0.2 * 0.8 * 0.25, 1e-15);
   EXPECT_NEAR(at(0, CollisionalTransfer::kStress), 0.4 * 0.8 * 0.25, 1e-15);
-  EXPECT_NEAR(at(7, CollisionalTransfer::kDissipation), 3 * -0.05, 1e-15);  // 3.75, 3.0 and -4.6 wrapped
-  EXPECT_NEAR(at(0, CollisionalTransfer::kDissipation), -0.05, 1e-15);     // -3.8
+  EXPECT_NEAR(at(7, CollisionalTransfer::kDissipation), 3 * -0.05,
+              1e-15);  // 3.75, 3.0 and -4.6 wrapped
+  EXPECT_NEAR(at(0, CollisionalTransfer::kDissipation), -0.05, 1e-15);  // -3.8
   double total = 0;
   for (int k = 0; k < 8; ++k) total += at(k, CollisionalTransfer::kEdgeDissipation);
-  EXPECT_NEAR(total + out[ct.last_edge()], 4 * -0.05, 1e-15);  // the hat weights conserve the deposit
+  EXPECT_NEAR(total + out[ct.last_edge()], 4 * -0.05,
+              1e-15);  // the hat weights conserve the deposit
 }
 
 // AR(1) process x' = rho x + noise: the error of the mean is known, sqrt(var/n (1+rho)/(1-rho)).
@@ -103,12 +112,13 @@ TEST(BlockAverage, RecoversTheErrorOfACorrelatedSeries) {
       x = rho * x + rng.normal();
       bs.push(&x, 1.0);
     }
-    const auto est = bs.analyse([](const double* r, double d, double* out) { out[0] = r[0] / d; }, 1)[0];
+    const auto est =
+        bs.analyse([](const double* r, double d, double* out) { out[0] = r[0] / d; }, 1)[0];
     const double exact = std::sqrt(1.0 / (1 - rho * rho) / n * (1 + rho) / (1 - rho));
     // The error of an error from B blocks is 1/sqrt(2(B-1)); allow 3 of them.
     const double tol = 3.0 / std::sqrt(2.0 * (est.blocks - 1));
-    std::printf("rho = %.1f: error %.4g, exact %.4g, %d blocks, converged %d\n", rho, est.error, exact, est.blocks,
-                est.converged);
+    std::printf("rho = %.1f: error %.4g, exact %.4g, %d blocks, converged %d\n", rho, est.error,
+                exact, est.blocks, est.converged);
     EXPECT_TRUE(est.converged);
     EXPECT_NEAR(est.error / exact, 1.0, tol);
     EXPECT_LT(std::abs(est.value) / exact, 4.0);
@@ -131,11 +141,13 @@ TEST(Measurement, ElasticPeriodicEquilibrium) {
   for (int k = 0; k < 8; ++k) {
     chi2_n += std::pow(z(p.profile("n")->v[k], n0), 2);
     chi2_T += std::pow(z(p.profile("T")->v[k], T0), 2);
-    for (const char* q : {"q_kin", "q_int", "q_x", "u_x", "u_y"}) EXPECT_LT(std::abs(z(p.profile(q)->v[k], 0)), 4) << q;
+    for (const char* q : {"q_kin", "q_int", "q_x", "u_x", "u_y"})
+      EXPECT_LT(std::abs(z(p.profile(q)->v[k], 0)), 4) << q;
     EXPECT_EQ(p.profile("zeta")->v[k].value, 0.0);  // alpha = 1: no collision dissipates anything
     const double pz = p.profile("p_xx")->v[k].value / (n0 * T0);
     const double err = p.profile("p_xx")->v[k].error / (n0 * T0);
-    // Henderson is accurate to 0.2 % in Z at phi = 0.3 (docs/design.md §6): that allowance plus 4 error bars.
+    // Henderson is accurate to 0.2 % in Z at phi = 0.3 (docs/design.md §6): that allowance plus 4
+    // error bars.
     EXPECT_LT(std::abs(pz - henderson_Z(phi)), 4 * err + 0.002 * henderson_Z(phi)) << k;
   }
   // chi2 with 8 dof (7 for n, whose stripes sum to N): the 99.9 % point is 26.1.
@@ -147,7 +159,8 @@ TEST(Measurement, ElasticPeriodicEquilibrium) {
   double chi2_h = 0;
   for (int b = 0; b < 20; ++b) {
     const double lo = p.histogram_edges[b], hi = p.histogram_edges[b + 1];
-    const double expect = 0.5 * (std::erf(hi / std::sqrt(2 * T0)) - std::erf(lo / std::sqrt(2 * T0))) / (hi - lo);
+    const double expect =
+        0.5 * (std::erf(hi / std::sqrt(2 * T0)) - std::erf(lo / std::sqrt(2 * T0))) / (hi - lo);
     if (h[b].error > 0) chi2_h += std::pow(z(h[b], expect), 2);
   }
   EXPECT_LT(chi2_h, 45.3);  // 99.9 % point of chi2 with 20 dof
@@ -170,9 +183,11 @@ TEST(Measurement, ThermalWallsConductFromHotToCold) {
   Engine e(c);
   Measurement m(all_observers(c, 8));
   const MeasuredProfiles p = measure(e, m, 200, 256, 10, false);
-  for (int k = 0; k < 8; ++k) EXPECT_GT(z(p.profile("q_x")->v[k], 0), 10) << k;  // hot (left) to cold
+  for (int k = 0; k < 8; ++k)
+    EXPECT_GT(z(p.profile("q_x")->v[k], 0), 10) << k;  // hot (left) to cold
   // Elastic disks: zeta = 0, so q_x is the same in every stripe.
-  EXPECT_TRUE(check(p, "energy_balance_stripes").pass) << check(p, "energy_balance_stripes").max_abs_z;
+  EXPECT_TRUE(check(p, "energy_balance_stripes").pass)
+      << check(p, "energy_balance_stripes").max_abs_z;
   EXPECT_TRUE(check(p, "energy_balance").pass);
   // Between the fully reachable stripes 1 to 6 (the outer two are partly beyond the disks' reach,
   // and a profile is an average over the whole stripe).
@@ -192,11 +207,12 @@ TEST(Measurement, SawtoothBalancesHold) {
   Measurement m(all_observers(c, 10));
   const MeasuredProfiles p = measure(e, m, 2000, 256, 20, true);
   for (const auto& ch : p.checks) {
-    std::printf("%-24s max|z| %.2f chi2/dof %.2f relative %.2e\n", ch.name.c_str(), ch.max_abs_z, ch.chi2_per_dof,
-                ch.relative);
+    std::printf("%-24s max|z| %.2f chi2/dof %.2f relative %.2e\n", ch.name.c_str(), ch.max_abs_z,
+                ch.chi2_per_dof, ch.relative);
     EXPECT_TRUE(ch.pass) << ch.name;
   }
-  // The global balance (v_L + v_R)/2 p_xx = -integral of zeta (docs/design.md §2) from independent sums.
+  // The global balance (v_L + v_R)/2 p_xx = -integral of zeta (docs/design.md §2) from independent
+  // sums.
   double integral = 0;
   for (const auto& zk : p.profile("zeta")->v) integral += zk.value * p.grid.width();
   const auto& P = p.global("pressure")->v[0];
@@ -226,7 +242,8 @@ TEST(Measurement, ObserversNeverChangeTheDynamics) {
 
 // A balance check's score on fixed residuals: z = value/error, chi2/dof = sum z^2 / dof.
 TEST(BalanceCheckScore, TextbookChiSquarePerDegreeOfFreedom) {
-  const std::vector<BlockEstimate> r = {{1.0, 1.0, 10, true}, {-2.0, 1.0, 10, true}, {0.5, 0.5, 10, true}};
+  const std::vector<BlockEstimate> r = {
+      {1.0, 1.0, 10, true}, {-2.0, 1.0, 10, true}, {0.5, 0.5, 10, true}};
   BalanceCheck c;
   score_check(c, r, 0);
   EXPECT_EQ(c.dof, 3);

@@ -1,7 +1,8 @@
 // Particle snapshots (simulation.snapshot_every > 0): positions and velocities of every disk at the
 // first sample boundary at or after each multiple of snapshot_every, written in the H5MD 1.1 layout
-// (/h5md, /particles/all/{box, position, velocity} with step, time, value) into the run file or into
-// simulation.snapshot_file. Ref.: de Buyl, Colberg, Höfling, Comput. Phys. Commun. 185, 1546 (2014).
+// (/h5md, /particles/all/{box, position, velocity} with step, time, value) into the run file or
+// into simulation.snapshot_file. Ref.: de Buyl, Colberg, Höfling, Comput. Phys. Commun. 185, 1546
+// (2014).
 #include <fmt/format.h>
 
 #include <cmath>
@@ -9,8 +10,8 @@
 #include "core/error.hpp"
 #include "core/file_header.hpp"
 #include "coupling/runs/run_observer.hpp"
-#include "granflux/version.hpp"
 #include "coupling/runs/run_paths.hpp"
+#include "granflux/version.hpp"
 #include "particles/engine.hpp"
 
 namespace granflux {
@@ -19,7 +20,8 @@ namespace {
 
 class SnapshotObserver final : public RunObserver {
  public:
-  SnapshotObserver(const Scene& s, long N) : scene_(s), every_(s.simulation.snapshot_every), N_(N) {}
+  SnapshotObserver(const Scene& s, long N)
+      : scene_(s), every_(s.simulation.snapshot_every), N_(N) {}
   std::string name() const override { return "snapshots"; }
 
   void sample(const Engine& e) override {
@@ -45,13 +47,15 @@ class SnapshotObserver final : public RunObserver {
   void restore(const H5File& f, const std::string& origin) override {
     const std::string g = run_paths::kCheckpointSnapshots;
     if (!f.exists(g + "/time"))
-      throw InputError(fmt::format("--resume {}: the run took no snapshots, but the scene asks for them", origin));
+      throw InputError(fmt::format(
+          "--resume {}: the run took no snapshots, but the scene asks for them", origin));
     time_ = f.read(g + "/time");
     const std::vector<double> step = f.read(g + "/step");
     position_ = f.read(g + "/position"), velocity_ = f.read(g + "/velocity");
     const size_t frames = time_.size(), values = frames * 2 * static_cast<size_t>(N_);
     if (step.size() != frames || position_.size() != values || velocity_.size() != values)
-      throw InputError(fmt::format("--resume {}: {} does not hold {} whole snapshots of {} disks", origin, g, frames, N_));
+      throw InputError(fmt::format("--resume {}: {} does not hold {} whole snapshots of {} disks",
+                                   origin, g, frames, N_));
     step_.assign(step.begin(), step.end());
     next_ = f.read_attr_double(g, "next");
   }
@@ -84,9 +88,12 @@ class SnapshotObserver final : public RunObserver {
     const bool periodic_x = scene_.left.kind == WallKind::Periodic;
     f.attr(box, "boundary", std::vector<std::string>{periodic_x ? "periodic" : "none", "periodic"});
     f.write(box + "/edges", {scene_.Lx, scene_.Ly}, "a");
-    f.attr(box, "origin", std::string("x in [-Lx/2, Lx/2] (centres between walls: |x| <= (Lx - a)/2), y in [0, Ly)"));
+    f.attr(
+        box, "origin",
+        std::string("x in [-Lx/2, Lx/2] (centres between walls: |x| <= (Lx - a)/2), y in [0, Ly)"));
     const size_t frames = time_.size(), n = static_cast<size_t>(N_);
-    for (const auto& [element, data, units] : {std::tuple{"position", &position_, "a"}, {"velocity", &velocity_, "v0"}}) {
+    for (const auto& [element, data, units] :
+         {std::tuple{"position", &position_, "a"}, {"velocity", &velocity_, "v0"}}) {
       const std::string g = std::string(kParticles) + "/" + element;
       f.write_integers(g + "/step", step_);
       f.attr(g + "/step", "description", std::string("disk-disk collisions so far"));
@@ -105,7 +112,8 @@ class SnapshotObserver final : public RunObserver {
 }  // namespace
 
 std::unique_ptr<RunObserver> make_snapshots_observer(const Scene& scene, const Engine& e) {
-  if (!(scene.simulation.snapshot_every > 0)) return nullptr;  // a scene without snapshots pays nothing
+  if (!(scene.simulation.snapshot_every > 0))
+    return nullptr;  // a scene without snapshots pays nothing
   return std::make_unique<SnapshotObserver>(scene, e.size());
 }
 
