@@ -4,7 +4,7 @@ set -euo pipefail
 pkgs=(g++ cmake ninja-build pkg-config libsundials-dev libeigen3-dev libgsl-dev libhdf5-dev
       libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
       libopenmpi-dev openmpi-bin python3 python3-h5py python3-matplotlib python3-numpy
-      python3-pil ffmpeg clang libclang-rt-14-dev pybind11-dev python3-pytest)
+      python3-pil ffmpeg clang clang-format libclang-rt-14-dev pybind11-dev python3-pytest)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

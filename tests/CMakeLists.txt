@@ -62,3 +62,5 @@ add_test(NAME scene_reference COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/test_
 set_tests_properties(scene_reference PROPERTIES LABELS quick)
 add_test(NAME docs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/test_docs.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs PROPERTIES LABELS quick)
+add_test(NAME format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/test_format.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(format PROPERTIES LABELS quick)
