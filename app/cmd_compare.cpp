@@ -10,6 +10,7 @@
 #include "app/plot_script.hpp"
 #include "core/error.hpp"
 #include "core/output_file.hpp"
+#include "core/scene_edit.hpp"
 #include "coupling/workflows.hpp"
 
 namespace granflux::app {
@@ -91,8 +92,12 @@ int run_compare(const CompareArgs& a) {
   std::unique_ptr<OutputGuard> png_guard;
   if (!a.png.empty())
     png_guard = std::make_unique<OutputGuard>(a.png, std::vector<std::string>{a.run, out}, "--png");
+  // --set applies after --closure: a --set closure.name=... overrides it.
+  std::vector<SceneEdit> edits;
+  for (const auto& o : a.sets)
+    for (const SceneEdit& e : parse_assignment(o)) edits.push_back(e);
   const std::vector<ClosureComparison> done =
-      compare_closures(run, obs, a.closures, {}, {a.wall_layer, a.local});
+      compare_closures(run, obs, a.closures, edits, {a.wall_layer, a.local});
   std::vector<Comparison> all;
   nlohmann::json j = nlohmann::json::array();
   for (const ClosureComparison& c : done) {

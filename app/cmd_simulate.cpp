@@ -8,6 +8,7 @@
 
 #include "app/commands.hpp"
 #include "app/interrupt.hpp"
+#include "core/scene_edit.hpp"
 #include "coupling/runs/observables_file.hpp"
 #include "coupling/workflows.hpp"
 
@@ -52,9 +53,11 @@ class ProgressLine {
 };
 
 int run_simulate(const SimulateArgs& a) {
-  std::vector<std::string> sets = a.sets;
-  if (!a.snapshots.empty()) sets.push_back("simulation.snapshot_file=\"" + a.snapshots + "\"");
-  const Scene scene = load_scene(a.scene, sets);
+  std::vector<SceneEdit> edits;
+  for (const auto& o : a.sets)
+    for (const SceneEdit& e : parse_assignment(o)) edits.push_back(e);
+  if (!a.snapshots.empty()) edits.push_back({"simulation.snapshot_file", a.snapshots, ""});
+  const Scene scene = load_scene_with(a.scene, edits);
   const std::string out = a.output.empty() ? default_output(a.scene, "_run.h5") : a.output;
   const SimulationResult r =
       simulate_to_file(scene, {out, {a.scene}, a.resume, a.check}, [](SimulationRun& run) {

@@ -132,8 +132,12 @@ ParameterScan scan_parameter(const Scene& scene, const std::string& key,
   ParameterScan scan{scene, key, values, {}, 0.0, 0};
   Guess warm;
   for (size_t i = 0; i < values.size(); ++i) {
+    // A whole value is an integer (system.N=100:400:4), which a real key accepts too.
+    const double v = values[i];
+    const KeyValue value =
+        v == std::floor(v) && std::abs(v) < 9e15 ? KeyValue(static_cast<long>(v)) : KeyValue(v);
     scan.points.push_back(
-        SteadySolution::solve(edited(scene, key, values[i]), warm.empty() ? nullptr : &warm));
+        SteadySolution::solve(edited(scene, key, value), warm.empty() ? nullptr : &warm));
     const SteadySolution& s = scan.points.back();
     scan.total_solver_seconds += s.report().solver_seconds;
     if (s.converged())

@@ -10,12 +10,12 @@
 
 #include "continuum/diagnostics.hpp"
 #include "continuum/steady_solver.hpp"
-#include "core/h5file.hpp"
 #include "core/result_record.hpp"
 
 namespace granflux {
 
 class Closure;
+class H5File;
 class EnergyBalance;
 
 // Integrals over [a, b] of n, n T, q and zeta (dx), and the length b - a.

@@ -72,6 +72,10 @@ Wall read_wall(TableReader& walls, const std::string& side, double epsilon) {
 
 void set_table_key(toml::table& root, const std::string& key, const KeyValue& value,
                    const std::string& what) {
+  // Lx and phi0 are one choice: setting either replaces the other (the later wins).
+  if (key == "system.Lx" || key == "system.phi0")
+    if (toml::table* sys = root["system"].as_table())
+      sys->erase(key == "system.Lx" ? "phi0" : "Lx");
   std::vector<std::string> parts;
   std::stringstream ss(key);
   for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);

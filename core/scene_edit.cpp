@@ -202,11 +202,6 @@ std::vector<SceneEdit> parse_assignment(const std::string& assignment) {
 
 Scene edited(const Scene& scene, const std::vector<SceneEdit>& edits) {
   toml::table root = field_table(scene);
-  // Lx and phi0 are one choice: an edit of either replaces the other.
-  for (const SceneEdit& e : edits) {
-    if (e.key == "system.Lx" && root["system"]["phi0"]) root["system"].as_table()->erase("phi0");
-    if (e.key == "system.phi0" && root["system"]["Lx"]) root["system"].as_table()->erase("Lx");
-  }
   Scene s;
   s.path = scene.path, s.text = scene.text, s.overrides = scene.overrides;
   for (const SceneEdit& e : edits) {

@@ -1,7 +1,8 @@
 // Typed scene edits: a scene changed by setting keys to typed values, validated by the parser's own
 // reading of every key (same ranges, same one-line errors). The scene's fields are the truth: an
 // edit writes the fields' TOML (to_toml), sets the edited keys in it and reads it back. `--set
-// KEY=VALUE` and with_overrides are one front end of this API (docs/library.md, "Scenes").
+// KEY=VALUE` and with_overrides are one front end of this API (docs/library.md, C++; docs/design.md
+// §9).
 #pragma once
 #include <string>
 #include <vector>

@@ -10,7 +10,8 @@
 
 namespace granflux {
 
-// Sets KEY (dotted) to `value` in `root`, creating the tables on its path. `what` starts the
+// Sets KEY (dotted) to `value` in `root`, creating the tables on its path; system.Lx and
+// system.phi0 replace each other. `what` starts the
 // message when a part of the path is not a table ("--set 'a.b=1'").
 void set_table_key(toml::table& root, const std::string& key, const KeyValue& value,
                    const std::string& what);

@@ -1,6 +1,6 @@
 // The workflows the command line, the Python module and sweeps share, each defined once: simulate
 // to a file (with its output guards), solve to a file, and compare closures against a run
-// (docs/library.md, "Workflows"). The front ends parse, call one of these and print.
+// (docs/library.md, C++). The front ends parse, call one of these and print.
 #pragma once
 #include <functional>
 #include <optional>

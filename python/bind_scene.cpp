@@ -17,6 +17,12 @@ std::vector<std::string> assignments(const Scene& s) {
   return out;
 }
 
+std::vector<SceneEdit> typed(const std::vector<std::pair<std::string, KeyValue>>& edits) {
+  std::vector<SceneEdit> out;
+  for (const auto& [k, v] : edits) out.push_back({k, v, ""});
+  return out;
+}
+
 py::object key_value(const KeyValue& v) {
   return std::visit([](const auto& x) -> py::object { return py::cast(x); }, v);
 }
@@ -25,19 +31,19 @@ py::object key_value(const KeyValue& v) {
 
 void bind_scene(py::module_& m) {
   py::class_<Scene>(m, "Scene")
-      .def_static("_load",
-                  [](const std::string& path, const std::vector<std::string>& sets) {
-                    return load_scene(path, sets);
-                  })
-      .def_static("_from_toml",
-                  [](const std::string& text, const std::vector<std::string>& sets) {
-                    return parse_scene(text, "<string>", sets);
-                  })
+      .def_static(
+          "_load",
+          [](const std::string& path, const std::vector<std::pair<std::string, KeyValue>>& edits) {
+            return load_scene_with(path, typed(edits));
+          })
+      .def_static(
+          "_from_toml",
+          [](const std::string& text, const std::vector<std::pair<std::string, KeyValue>>& edits) {
+            return parse_scene_with(text, "<string>", typed(edits));
+          })
       .def("_edited",
            [](const Scene& s, const std::vector<std::pair<std::string, KeyValue>>& edits) {
-             std::vector<SceneEdit> e;
-             for (const auto& [k, v] : edits) e.push_back({k, v, ""});
-             return edited(s, e);
+             return edited(s, typed(edits));
            })
       .def(
           "to_toml", [](const Scene& s) { return to_toml(s); },

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "coupling/compare/chi2_result.hpp"
+
 namespace granflux {
 
 struct Chi2Problem {
@@ -23,25 +25,8 @@ struct Chi2Problem {
   Eigen::VectorXd direction;  // p: dr/ds of an alternative (empty: no resolution)
 };
 
-struct Chi2Result {
-  int points = 0, dof = 0, groups = 0, draws = 0;
-  double chi2 =
-      0;  // calibrated: the chi2_dof quantile of p_value (follows chi2_dof under the null)
-  double chi2_raw = 0;  // with the estimated covariance
-  double p_value = 1;
-  double null_mean = 0, null_sd = 0;  // of chi2_raw under the null
-  double shrinkage = 0;               // lambda of the correlations: 0 none, 1 diagonal
-  double resolution = -1;  // |s| rejected at p = 0.01 with probability 1/2 (-1: no direction)
-  double chi2_dof() const { return dof > 0 ? chi2 / dof : 0; }
-  std::string covariance() const;  // how the covariance was obtained, for every result that uses it
-};
-
 // The covariance of the mean of the rows of Y (G x M), shrunk when G < M + 3, and lambda.
 Eigen::MatrixXd shrunk_mean_covariance(const Eigen::MatrixXd& Y, double* lambda = nullptr);
-
-// "rejected (p = ...)" or "consistent within +-x % in <in> (p = ...)": a verdict is never "passes".
-// in: what the resolution's step scales (kappa for the bulk tests).
-std::string verdict(const Chi2Result& t, const std::string& in = "kappa");
 
 // P(chi'^2_dof(lambda) > x) of the noncentral chi^2, as a Poisson(lambda/2) mixture of central
 // ones.
@@ -49,9 +34,6 @@ double noncentral_chi2_Q(double x, int dof, double lambda);
 // The noncentrality at which a chi2_dof test at level `alpha` rejects with probability 1/2: the
 // power of known errors and of tests combined over independent runs.
 double half_power_noncentrality(int dof, double alpha = 0.01);
-// Several independent tests of the same alternative combined: chi2 and dof add, and so do the
-// noncentralities per unit step, lambda*(dof_k) / resolution_k^2.
-Chi2Result combine_tests(const std::vector<Chi2Result>& tests);
 
 // draws: Monte Carlo samples of the null for an estimated covariance (fixed seed: same input, same
 // bits). No residuals give an empty result.

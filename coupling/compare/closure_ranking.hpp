@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "core/choices.hpp"
-#include "coupling/compare/chi2_test.hpp"
+#include "coupling/compare/chi2_result.hpp"
 
 namespace granflux {
 

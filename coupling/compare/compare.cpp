@@ -9,6 +9,7 @@
 
 #include "continuum/closure.hpp"
 #include "core/error.hpp"
+#include "coupling/compare/chi2_test.hpp"
 
 namespace granflux {
 

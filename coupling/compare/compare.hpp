@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "coupling/compare/chi2_test.hpp"
+#include "coupling/compare/chi2_result.hpp"
 #include "coupling/compare/measured_boundary.hpp"
 #include "coupling/compare/theory_stripes.hpp"
 #include "coupling/runs/run_data.hpp"

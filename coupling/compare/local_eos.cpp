@@ -9,6 +9,7 @@
 #include "continuum/closure_registry.hpp"
 #include "core/error.hpp"
 #include "core/units.hpp"
+#include "coupling/compare/chi2_test.hpp"
 #include "coupling/compare/compare.hpp"
 
 namespace granflux {

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "core/result_record.hpp"
-#include "coupling/compare/chi2_test.hpp"
+#include "coupling/compare/chi2_result.hpp"
 #include "coupling/runs/run_data.hpp"
 
 namespace granflux {

@@ -12,11 +12,13 @@
 #include <string>
 #include <vector>
 
-#include "continuum/closure.hpp"
 #include "core/result_record.hpp"
+#include "core/scene.hpp"
 #include "coupling/runs/run_data.hpp"
 
 namespace granflux {
+
+class Closure;
 
 struct GradientData {
   std::vector<double> x, q, q_err, dT, dT_err, dn, dn_err;

@@ -1,5 +1,5 @@
-// /observables of the run file: the measured profiles and globals with their error bars (design
-// notes "Run file"), and their text table.
+// /observables of the run file: the measured profiles and globals with their error bars
+// (docs/design.md §8), and their text table.
 #pragma once
 #include <string>
 #include <vector>

@@ -14,6 +14,7 @@
 
 #include "core/error.hpp"
 #include "core/file_header.hpp"
+#include "core/scene_edit.hpp"
 #include "coupling/runs/observables_file.hpp"
 #include "coupling/runs/run_control.hpp"
 #include "coupling/runs/run_paths.hpp"
@@ -126,11 +127,10 @@ void SimulationRun::plan_in_mean_free_times(double warmup, double sample, int bl
                                             long min_collisions) {
   if (!mc_) throw InputError("plan_in_mean_free_times: the scene has no [measure] table");
   const double tau = engine_->mean_free_time();
-  scene_.measure.warmup_auto = false;
-  scene_.measure.warmup = warmup * tau;
-  scene_.simulation.sample_interval = sample * tau;
-  scene_.simulation.collisions = std::numeric_limits<long>::max();
-  scene_.simulation.time = 0.0;
+  scene_ = edited(scene_, {{"measure.warmup", warmup * tau, ""},
+                           {"simulation.sample_interval", sample * tau, ""},
+                           {"simulation.collisions", std::numeric_limits<long>::max(), ""},
+                           {"simulation.time", 0.0, ""}});
   block_limit_ = std::max(1, blocks);
   min_collisions_ = min_collisions;
 }

@@ -1,4 +1,4 @@
-// Reading the H5MD snapshots of a run back (see run_file.hpp).
+// Reading the H5MD snapshots of a run back (see snapshot_file.hpp).
 #include "coupling/runs/snapshot_file.hpp"
 
 #include <fmt/format.h>

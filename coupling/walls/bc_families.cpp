@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "core/file_header.hpp"
+#include "core/scene_edit.hpp"
 #include "coupling/compare/compare.hpp"
 
 namespace granflux {
@@ -18,8 +19,7 @@ namespace {
 BcFit exact_flux_on_bulk(const Scene& scene, const Observed& obs, double bulk) {
   const auto t0 = std::chrono::steady_clock::now();
   BcFit r;
-  r.fitted = scene;
-  r.fitted.bc.family = BoundaryFamily::ExactFlux;
+  r.fitted = edited(scene, "boundary.family", std::string("exact-flux"));
   const double chi2 = bulk_residuals(r, obs, bulk_fit_stripes(obs, scene.Lx, bulk));
   r.points = static_cast<int>(3 * r.x.size());
   if (r.points == 0)

@@ -11,6 +11,7 @@
 
 #include "core/error.hpp"
 #include "core/file_header.hpp"
+#include "core/scene_edit.hpp"
 #include "coupling/compare/theory_stripes.hpp"
 #include "coupling/runs/run_setup.hpp"
 
@@ -33,39 +34,38 @@ struct Problem {
     kinds.push_back(kind), names.push_back(name), u0.push_back(start);
   }
 
+  // The base scene with this family and the parameters u (positive ones as logarithms), as edits:
+  // parameters outside the scene's ranges are refused like any scene value (InputError).
   Scene scene_for(const gsl_vector* u) const {
-    Scene s = base;
-    s.bc.family = family;
+    std::vector<SceneEdit> e = {{"boundary.family", std::string(to_string(family)), ""}};
     auto val = [&](int i) { return std::exp(gsl_vector_get(u, i)); };
     const bool two =
         family == BoundaryFamily::TemperatureJump || family == BoundaryFamily::KnudsenLayer;
     const int per = two ? 2 : 1;
     for (int side = 0; side < 2; ++side) {
       const int o = shared ? 0 : side * per;
-      if (family == BoundaryFamily::FluxEfficiency)
-        (side ? s.bc.eta_right : s.bc.eta_left) = val(o);
-      if (family == BoundaryFamily::Temperature) (side ? s.bc.T_right : s.bc.T_left) = val(o);
+      const std::string s = side ? "right" : "left";
+      if (family == BoundaryFamily::FluxEfficiency) e.push_back({"boundary.eta_" + s, val(o), ""});
+      if (family == BoundaryFamily::Temperature) e.push_back({"boundary.T_" + s, val(o), ""});
       if (family == BoundaryFamily::TemperatureJump) {
-        (side ? s.bc.T_right : s.bc.T_left) = val(o);
-        (side ? s.bc.jump_right : s.bc.jump_left) =
-            gsl_vector_get(u, o + 1);  // linear: may reach 0
+        e.push_back({"boundary.T_" + s, val(o), ""});
+        e.push_back({"boundary.jump_" + s, gsl_vector_get(u, o + 1), ""});  // linear: may reach 0
       }
       if (family == BoundaryFamily::KnudsenLayer) {
-        (side ? s.bc.eta_right : s.bc.eta_left) = val(o);
-        (side ? s.bc.layer_right : s.bc.layer_left) =
-            gsl_vector_get(u, o + 1);  // linear: either sign
+        e.push_back({"boundary.eta_" + s, val(o), ""});
+        e.push_back({"boundary.layer_" + s, gsl_vector_get(u, o + 1), ""});  // linear: either sign
       }
     }
-    return s;
+    return edited(base, e);
   }
   size_t residuals() const { return 3 * stripes.size(); }
 };
 
 int residual_fn(const gsl_vector* u, void* data, gsl_vector* f) {
   Problem& p = *static_cast<Problem*>(data);
-  const Scene s = p.scene_for(u);
   ++p.solves;
   try {
+    const Scene s = p.scene_for(u);
     const TheoryStripes t = theory_on_stripes(s, p.obs->grid, p.warm.empty() ? nullptr : &p.warm);
     p.warm = t.guess;
     for (size_t i = 0; i < p.stripes.size(); ++i) {
@@ -74,8 +74,9 @@ int residual_fn(const gsl_vector* u, void* data, gsl_vector* f) {
       gsl_vector_set(f, 3 * i + 1, (t.n[k] - p.obs->n[k]) / p.obs->n_err[k]);
       gsl_vector_set(f, 3 * i + 2, (t.q[k] - p.obs->q[k]) / p.obs->q_err[k]);
     }
-  } catch (const ComputeError& e) {
-    // No steady state for these parameters: a large residual steers the trust region away.
+  } catch (const std::runtime_error& e) {  // ComputeError or InputError
+    // No steady state for these parameters, or parameters outside the scene's ranges (a negative
+    // jump): a large residual steers the trust region away.
     p.last_error = e.what();
     for (size_t i = 0; i < f->size; ++i) gsl_vector_set(f, i, 1e3);
   }

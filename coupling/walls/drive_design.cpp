@@ -8,6 +8,7 @@
 
 #include "continuum/steady_solution.hpp"
 #include "core/error.hpp"
+#include "core/scene_edit.hpp"
 
 namespace granflux {
 
@@ -41,9 +42,7 @@ DriveDesign design_drive(const Scene& scene, const std::string& quantity, double
   d.target = target;
   Guess warm;
   auto evaluate = [&](double v) {
-    Scene s = scene;
-    s.left.v_drive = s.right.v_drive = v;
-    s.left.v_drive_given = s.right.v_drive_given = true;
+    const Scene s = edited(scene, {{"walls.left.v_drive", v, ""}, {"walls.right.v_drive", v, ""}});
     const SteadySolution sol = SteadySolution::solve(s, warm.empty() ? nullptr : &warm);
     ++d.solves;
     if (!sol.converged())

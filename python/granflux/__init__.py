@@ -55,24 +55,6 @@ NoSolution.__doc__ = ("The computation has no trustworthy result; the message is
                       "e.g. close packing at x = ...). A RuntimeError; .solution holds the failed solve.")
 
 
-def _toml_value(key, value):
-    # Python value -> TOML text, so that overrides are validated exactly as --set KEY=VALUE is.
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, (int, _np.integer)):
-        return str(int(value))
-    if isinstance(value, (float, _np.floating)):
-        return repr(float(value))
-    if isinstance(value, str):
-        return _json.dumps(value)
-    if isinstance(value, (list, tuple)) and all(isinstance(v, str) for v in value):
-        return _json.dumps(list(value))
-    if isinstance(value, (list, tuple)) and all(isinstance(v, int) and not isinstance(v, bool) for v in value):
-        return "[" + ", ".join(str(v) for v in value) + "]"
-    raise InputError(f"override '{key}': a value of type {type(value).__name__} is not allowed "
-                     "(bool, int, float, str, or a list of str or int)")
-
-
 def _typed(key, value):
     # Python value -> the typed value of a scene edit (validated by the parser's table in C++).
     if isinstance(value, (bool, _np.bool_)):
@@ -99,14 +81,6 @@ def _edits(overrides):
     return [(k, _typed(k, v)) for k, v in overrides.items()]
 
 
-def _assignments(overrides):
-    if overrides is None:
-        return []
-    if not isinstance(overrides, dict):
-        raise InputError(f"overrides: expected a dict of dotted keys to values, got {type(overrides).__name__}")
-    return [f"{k}={_toml_value(k, v)}" for k, v in overrides.items()]
-
-
 class Scene:
     """A validated scene: the system (N disks in Lx x Ly, restitution alpha), its walls, the closure and
     solver choices, and the simulation and measurement settings -- the TOML format of the command line.
@@ -123,12 +97,12 @@ class Scene:
     def load(path, overrides=None):
         """Reads a scene file. overrides: {"system.alpha": 0.8, ...}, the dotted keys of --set, applied
         in order and validated like the file (an int is accepted for a real key). Raises InputError."""
-        return Scene(_core.Scene._load(_os.fspath(path), _assignments(overrides)))
+        return Scene(_core.Scene._load(_os.fspath(path), _edits(overrides)))
 
     @staticmethod
     def from_toml(text, overrides=None):
         """A scene from TOML text (see load for overrides). Raises InputError."""
-        return Scene(_core.Scene._from_toml(text, _assignments(overrides)))
+        return Scene(_core.Scene._from_toml(text, _edits(overrides)))
 
     @staticmethod
     def reference():

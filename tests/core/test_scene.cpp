@@ -92,7 +92,11 @@ TEST(Scene, Phi0SetsTheBoxLength) {
   const Scene s = parse_scene("[system]\nN = 256\nLy = 25.0\nphi0 = 0.1\nalpha = 0.9\n", "t");
   EXPECT_NEAR(s.Lx, 256 * 3.141592653589793 / (4 * 0.1 * 25.0), 1e-12);
   EXPECT_NEAR(s.phi0(), 0.1, 1e-15);
-  expect_error(kBase, {"system.Lx", "system.phi0", "both"}, {"system.phi0=0.2"});
+  expect_error("[system]\nN = 256\nLx = 20.0\nLy = 25.0\nphi0 = 0.2\nalpha = 0.9\n",
+               {"system.Lx", "system.phi0", "both"});
+  // A --set of one replaces the other: the later choice wins.
+  EXPECT_NEAR(parse_scene(kBase, "t", {"system.phi0=0.2"}).phi0(), 0.2, 1e-15);
+  EXPECT_EQ(parse_scene(kBase, "t", {"system.phi0=0.2", "system.Lx=30.0"}).Lx, 30.0);
   expect_error("[system]\nN = 256\nLy = 25.0\nphi0 = 0.95\nalpha = 0.9\n", {"system.phi0", "0.95"});
 }
 

@@ -3,6 +3,7 @@
 // the same scene.
 #include <gtest/gtest.h>
 
+#include "continuum/steady_solution.hpp"
 #include "core/error.hpp"
 #include "core/scene_edit.hpp"
 
@@ -84,7 +85,15 @@ TEST(SceneEdit, TomlFromTheFieldsReadsBackToTheSameScene) {
     EXPECT_EQ(back.bc.x_left, s.bc.x_left);
     EXPECT_EQ(back.measure.histogram_stripes, s.measure.histogram_stripes);
   }
-  // An edit of Lx replaces phi0 (and the reverse): the two are one choice.
+  // An edit of Lx replaces phi0 (and the reverse): the two are one choice, also when the edit is
+  // re-read from the scene's overrides (a result file's /scene).
+  const Scene given_lx =
+      parse_scene("[system]\nN = 256\nLx = 20.0\nLy = 25.0\nalpha = 0.9\n", "lx.toml");
+  const Scene to_phi0 = edited(given_lx, "system.phi0", 0.3);
+  std::vector<std::string> sets;
+  for (const auto& [k, v] : to_phi0.overrides) sets.push_back(k + "=" + v);
+  EXPECT_EQ(parse_scene(to_phi0.text, to_phi0.path, sets).Lx, to_phi0.Lx);
+  EXPECT_NEAR(to_phi0.phi0(), 0.3, 1e-15);
   EXPECT_EQ(edited(base(), "system.Lx", 12.5).Lx, 12.5);
   EXPECT_NEAR(edited(edited(base(), "system.Lx", 12.5), "system.phi0", 0.2).phi0(), 0.2, 1e-15);
   // A measured-family default (x_left = -Lx/4) follows an edit of Lx.
@@ -118,4 +127,14 @@ TEST(SceneEdit, AssignmentsAreTyped) {
   EXPECT_THROW(parse_assignment("=3"), InputError);
   EXPECT_THROW(parse_assignment("system..alpha=3"), InputError);
   EXPECT_THROW(parse_assignment("system.alpha=[1.0, 2.0]"), InputError);
+}
+
+TEST(SceneEdit, ScansSetIntegerKeysToIntegers) {
+  const Scene s =
+      parse_scene("[system]\nN = 256\nLx = 20.0\nLy = 25.0\nalpha = 0.9\n", "scan.toml");
+  const ParameterScan scan = scan_parameter(s, "system.N", {200, 256});
+  ASSERT_EQ(scan.points.size(), 2u);
+  EXPECT_EQ(scan.points[0].scene().N, 200);
+  EXPECT_EQ(scan.points[1].scene().N, 256);
+  EXPECT_EQ(scan.failures, 0);
 }

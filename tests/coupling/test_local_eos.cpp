@@ -16,6 +16,7 @@
 #include "core/error.hpp"
 #include "core/scene_edit.hpp"
 #include "core/units.hpp"
+#include "coupling/compare/chi2_test.hpp"
 #include "coupling/compare/local_eos.hpp"
 #include "tests/coupling/synthetic_runs.hpp"
 

@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "core/scene.hpp"
 #include "coupling/runs/run_setup.hpp"
+#include "particles/measurement.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string input(reinterpret_cast<const char*>(data), size);

@@ -51,7 +51,8 @@ def test_bad_overrides_raise_the_cli_message(fig2_path, overrides, message):
     assert message in str(e.value)
     if not isinstance(next(iter(overrides.values())), list):
         k, v = next(iter(overrides.items()))
-        rc, _, err = cli("solve", fig2_path, "--set", f"{k}={granflux._toml_value(k, v)}", "-o", "/dev/null/x")
+        text = json.dumps(v) if isinstance(v, str) else repr(v)  # the value as TOML
+        rc, _, err = cli("solve", fig2_path, "--set", f"{k}={text}", "-o", "/dev/null/x")
         assert rc == 2 and str(e.value) in err
 
 
