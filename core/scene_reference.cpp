@@ -137,7 +137,12 @@ const std::map<std::string, Meaning>& meanings() {
        {"width of the measurement stripes, in a (a whole number fits Lx)", nullptr}},
       {"measure.warmup",
        {"time discarded before measuring, or \"auto\" (a drift test)", "\"auto\""}},
-      {"measure.target", {"measure until this quantity reaches target_rel_error", nullptr}},
+      {"measure.target",
+       {"measure until this quantity reaches target_rel_error (q_outer: q_x towards the centre "
+        "over the "
+        "stripes whose centres lie at least 3Lx/8 from the middle, a range that moves with "
+        "stripe_width)",
+        nullptr}},
       {"measure.target_rel_error",
        {"relative error at which measure.target stops the run", nullptr}},
       {"measure.histogram_stripes",

@@ -8,7 +8,7 @@ add_library(granflux_coupling
             runs/simulation_result.cpp runs/snapshot_file.cpp runs/stripe_samples.cpp
             compare/theory_stripes.cpp compare/compare.cpp compare/comparison_record.cpp compare/chi2_test.cpp
             compare/closure_ranking.cpp compare/measured_boundary.cpp compare/local_flux.cpp compare/local_eos.cpp
-            compare/transport_fit.cpp compare/run_fit.cpp
+            compare/transport_fit.cpp compare/run_fit.cpp compare/region_flux.cpp
             walls/bc_optimise.cpp walls/bc_families.cpp walls/drive_design.cpp
             sweeps/sweep.cpp sweeps/sweep_point.cpp sweeps/sweep_ranks.cpp
             workflows.cpp)

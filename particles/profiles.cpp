@@ -81,11 +81,15 @@ class Deriver {
       }
     }
     if (fl && co && walls_) {
-      gadd("q_outer", "m v0^3 / a",
-           "q_x towards the centre, averaged over the outer quarter of each half");
       for (int k = 0; k < n; ++k)
         if (std::abs(g_.centre(k)) >= 3.0 * c.Lx / 8.0) outer_.push_back(k);
       if (outer_.empty()) outer_ = {0, n - 1};
+      // The stripes are chosen by their centres, so the range moves with the stripe width.
+      gadd(
+          "q_outer", "m v0^3 / a",
+          fmt::format("q_x towards the centre, averaged over the stripes whose centres have |x| >= "
+                      "3Lx/8: |x| in [{:.6g}, {:.6g}] at this stripe width",
+                      std::abs(g_.centre(outer_.back())) - g_.width() / 2, c.Lx / 2));
     }
     if (opt.histograms && m.histogram_offset() != Measurement::npos) {
       for (int k : c.histogram_stripes) {
@@ -176,14 +180,14 @@ class Deriver {
   }
 
  private:
-  void add(const std::string& name, int n, const char* units, const char* description,
+  void add(const std::string& name, int n, const char* units, const std::string& description,
            bool per_stripe = true) {
     entries_.push_back({name, units, description, size_, static_cast<size_t>(n), per_stripe});
     for (int q = 0; q < kQuantities; ++q)
       if (name == kNames[q]) o_[q] = size_;
     size_ += n;
   }
-  void gadd(const std::string& name, const char* units, const char* description) {
+  void gadd(const std::string& name, const char* units, const std::string& description) {
     add(name, 1, units, description, false);
   }
   const Measurement& m_;
