@@ -19,6 +19,8 @@
 #include "core/error.hpp"
 #include "core/file_header.hpp"
 #include "coupling/runs/run_data.hpp"
+#include "coupling/runs/run_paths.hpp"
+#include "coupling/runs/simulation_file.hpp"
 #include "coupling/runs/simulation_run.hpp"
 #include "coupling/runs/stripe_samples.hpp"
 
