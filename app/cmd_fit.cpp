@@ -8,8 +8,7 @@
 #include <algorithm>
 
 #include "app/commands.hpp"
-#include "core/output_file.hpp"
-#include "coupling/compare/run_fit.hpp"
+#include "coupling/workflows.hpp"
 
 namespace granflux::app {
 
@@ -96,15 +95,13 @@ void print_fit(const RunFit& r) {
 
 int run_fit(const FitArgs& a) {
   const std::string out = a.output.empty() ? default_output(a.run, "_fit.h5") : a.output;
-  const OutputGuard guard(out, {a.run});
   const RunData run = load_run(a.run);
-  RunFit r = fit_run(run, a.groups, a.closure);
+  RunFit r = fit_to_file(run, out, a.groups, a.closure);
   r.feed_back = fmt::format(
       "granflux compare {} --closure constant --set closure.kappa={:.9g} --set "
       "closure.mu_value={:.9g} --set "
       "closure.base={}",
       run.path, r.feed_back_kappa, r.feed_back_mu, r.feed_back_base);
-  r.save(out);
   if (a.json)
     print_record(r.record(), true);
   else

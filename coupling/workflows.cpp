@@ -40,6 +40,14 @@ SteadySolution solve_to_file(const Scene& scene, const std::string& output,
   return s;
 }
 
+RunFit fit_to_file(const RunData& run, const std::string& output, int groups,
+                   const std::string& closure) {
+  const OutputGuard guard(output, {run.path});
+  RunFit r = fit_run(run, groups, closure);
+  r.save(output);
+  return r;
+}
+
 ResultRecord ClosureComparison::record() const {
   ResultRecord rec = comparison.record();
   if (eos) eos->add_to(rec);

@@ -1,6 +1,6 @@
 // The workflows the command line, the Python module and sweeps share, each defined once: simulate
-// to a file (with its output guards), solve to a file, and compare closures against a run
-// (docs/library.md, C++). The front ends parse, call one of these and print.
+// to a file (with its output guards), solve to a file, fit to a file, and compare closures against
+// a run (docs/library.md, C++). The front ends parse, call one of these and print.
 #pragma once
 #include <functional>
 #include <optional>
@@ -12,6 +12,7 @@
 #include "coupling/compare/compare.hpp"
 #include "coupling/compare/local_eos.hpp"
 #include "coupling/compare/local_flux.hpp"
+#include "coupling/compare/run_fit.hpp"
 #include "coupling/runs/simulation_run.hpp"
 
 namespace granflux {
@@ -32,6 +33,11 @@ SimulationResult simulate_to_file(const Scene& scene, const SimulateToFile& requ
 // Guards `output`, solves the scene and writes /scene, /program and /continuum.
 SteadySolution solve_to_file(const Scene& scene, const std::string& output,
                              const std::vector<std::string>& inputs);
+
+// Guards `output` (which must not be the run's file), fits kappa and mu to the run as fit_run does
+// and writes its /fit file.
+RunFit fit_to_file(const RunData& run, const std::string& output, int groups,
+                   const std::string& closure = "");
 
 // One closure judged against a run: the theory scene (the run's, with the closure and the edits),
 // the comparison of its profiles, and the local tests.

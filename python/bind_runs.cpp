@@ -200,11 +200,12 @@ void bind_runs(py::module_& m) {
 
   m.def(
       "_fit",
-      [](const RunData& run, int groups, const std::string& closure) {
+      [](const RunData& run, int groups, const std::string& closure, const std::string& output) {
         RunFit r;
         {
           py::gil_scoped_release nogil;
-          r = fit_run(run, groups, closure);
+          r = output.empty() ? fit_run(run, groups, closure)
+                             : fit_to_file(run, output, groups, closure);
         }
         const EffectiveConductivity& e = r.kappa_eff;
         const py::dict kappa_eff(py::arg("x") = to_numpy(e.x), py::arg("value") = to_numpy(e.value),
@@ -213,7 +214,7 @@ void bind_runs(py::module_& m) {
         return py::dict(py::arg("summary_json") = r.record().json().dump(),
                         py::arg("kappa_eff") = kappa_eff);
       },
-      py::arg("run"), py::arg("groups"), py::arg("closure") = "");
+      py::arg("run"), py::arg("groups"), py::arg("closure") = "", py::arg("output") = "");
 }
 
 }  // namespace granflux::python

@@ -502,10 +502,12 @@ class Fit:
                 f"A={w.get('amplitude_A')} B={w.get('amplitude_B')} ({self.closure})>")
 
 
-def fit(run, groups=16, closure=None):
+def fit(run, groups=16, closure=None, output=None):
     """Fits kappa and mu to a Run (or a run file), as granflux fit; groups: jackknife groups (4 to 1024);
-    closure: the closure of the bias, amplitude and kappa_eff checks (default: the run scene's)."""
+    closure: the closure of the bias, amplitude and kappa_eff checks (default: the run scene's);
+    output: also write the file of `granflux fit -o` there (None: no file)."""
     if not isinstance(run, Run):
         run = load_run(run)
-    d = _core._fit(run._measured("fit"), int(groups), "" if closure is None else str(closure))
+    d = _core._fit(run._measured("fit"), int(groups), "" if closure is None else str(closure),
+                   "" if output is None else _os.fspath(output))
     return Fit(_json.loads(d["summary_json"]), d["kappa_eff"])

@@ -2,6 +2,7 @@
 import json
 import math
 
+import h5py
 import numpy as np
 import pytest
 
@@ -131,8 +132,10 @@ def test_simulate_compare_fit_equal_the_cli(fig2_path, cli_run, tmp_path):
         assert getattr(cmp, name) == c[name], name
     assert cmp.eos is not None and cmp.eos["ratio"].shape == cmp.eos["pstar"].shape
 
-    fit = granflux.fit(path)
+    fit = granflux.fit(path, output=tmp_path / "py_fit.h5")
     rc, out, err = cli("fit", path, "--json", "-o", str(tmp_path / "f.h5"))
+    with h5py.File(tmp_path / "py_fit.h5") as a, h5py.File(tmp_path / "f.h5") as b:  # one workflow
+        assert a["/fit/whole/kappa"][()].tolist() == b["/fit/whole/kappa"][()].tolist()
     assert rc == 0, err
     cli_fit = json.loads(out)
     assert "granflux compare" in cli_fit.pop("feed_back")  # the command line is the CLI's own
