@@ -93,9 +93,7 @@ int run_compare(const CompareArgs& a) {
   if (!a.png.empty())
     png_guard = std::make_unique<OutputGuard>(a.png, std::vector<std::string>{a.run, out}, "--png");
   // --set applies after --closure: a --set closure.name=... overrides it.
-  std::vector<SceneEdit> edits;
-  for (const auto& o : a.sets)
-    for (const SceneEdit& e : parse_assignment(o)) edits.push_back(e);
+  std::vector<SceneEdit> edits = parse_assignments(a.sets);
   const std::vector<ClosureComparison> done =
       compare_closures(run, obs, a.closures, edits, {a.wall_layer, a.local});
   std::vector<Comparison> all;

@@ -53,9 +53,7 @@ class ProgressLine {
 };
 
 int run_simulate(const SimulateArgs& a) {
-  std::vector<SceneEdit> edits;
-  for (const auto& o : a.sets)
-    for (const SceneEdit& e : parse_assignment(o)) edits.push_back(e);
+  std::vector<SceneEdit> edits = parse_assignments(a.sets);
   if (!a.snapshots.empty()) edits.push_back({"simulation.snapshot_file", a.snapshots, ""});
   const Scene scene = load_scene_with(a.scene, edits);
   const std::string out = a.output.empty() ? default_output(a.scene, "_run.h5") : a.output;

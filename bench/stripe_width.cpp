@@ -43,10 +43,7 @@ int main(int argc, char** argv) {
     for (const RunData& r : runs) {
       const RegionFlux f = region_flux(r, a, b);
       const StripeGrid& g = r.profiles.grid;
-      double from = r.scene.Lx / 2;
-      for (int k = 0; k < g.size(); ++k)
-        if (std::abs(g.centre(k)) >= 3.0 * r.scene.Lx / 8.0)
-          from = std::min(from, std::abs(g.centre(k)) - g.width() / 2);
+      const double from = q_outer_from(g, r.scene.Lx);
       const BlockEstimate& o = r.profiles.global("q_outer")->v[0];
       fmt::print("{:.6g} {:.6g} {:.6g} {} {:.10g} {:.6g} {:.10g} {:.6g} {:.6g}\n", g.width(), f.a,
                  f.b, f.stripes, f.value, f.error, o.value, o.error, from);

@@ -233,13 +233,17 @@ Scene edited(const Scene& scene, const std::string& key, KeyValue value) {
   return edited(scene, {{key, std::move(value), ""}});
 }
 
-Scene with_overrides(const Scene& scene, const std::vector<std::string>& extra) {
+std::vector<SceneEdit> parse_assignments(const std::vector<std::string>& assignments) {
   std::vector<SceneEdit> edits;
-  for (const auto& a : extra) {
+  for (const auto& a : assignments) {
     std::vector<SceneEdit> e = parse_assignment(a);
     edits.insert(edits.end(), e.begin(), e.end());
   }
-  return edited(scene, edits);
+  return edits;
+}
+
+Scene with_overrides(const Scene& scene, const std::vector<std::string>& extra) {
+  return edited(scene, parse_assignments(extra));
 }
 
 std::string to_toml(const Scene& scene) {

@@ -37,6 +37,9 @@ std::string toml_literal(const KeyValue& value);
 // each of its keys). Throws InputError for a malformed assignment.
 std::vector<SceneEdit> parse_assignment(const std::string& assignment);
 
+// Every assignment's edits, in order.
+std::vector<SceneEdit> parse_assignments(const std::vector<std::string>& assignments);
+
 // The scene re-read with more --set assignments after its own (validated like --set).
 Scene with_overrides(const Scene& scene, const std::vector<std::string>& extra);
 

@@ -81,15 +81,13 @@ class Deriver {
       }
     }
     if (fl && co && walls_) {
-      for (int k = 0; k < n; ++k)
-        if (std::abs(g_.centre(k)) >= 3.0 * c.Lx / 8.0) outer_.push_back(k);
-      if (outer_.empty()) outer_ = {0, n - 1};
+      outer_ = q_outer_stripes(g_, c.Lx);
       // The stripes are chosen by their centres, so the range moves with the stripe width.
       gadd(
           "q_outer", "m v0^3 / a",
           fmt::format("q_x towards the centre, averaged over the stripes whose centres have |x| >= "
                       "3Lx/8: |x| in [{:.6g}, {:.6g}] at this stripe width",
-                      std::abs(g_.centre(outer_.back())) - g_.width() / 2, c.Lx / 2));
+                      q_outer_from(g_, c.Lx), c.Lx / 2));
     }
     if (opt.histograms && m.histogram_offset() != Measurement::npos) {
       for (int k : c.histogram_stripes) {
@@ -388,6 +386,20 @@ MeasuredProfiles analyse_measurement(const Measurement& m, const ProfileOptions&
     r.checks.push_back(std::move(ch));
   }
   return r;
+}
+
+std::vector<int> q_outer_stripes(const StripeGrid& g, double Lx) {
+  std::vector<int> out;
+  for (int k = 0; k < g.size(); ++k)
+    if (std::abs(g.centre(k)) >= 3.0 * Lx / 8.0) out.push_back(k);
+  if (out.empty()) out = {0, g.size() - 1};
+  return out;
+}
+
+double q_outer_from(const StripeGrid& g, double Lx) {
+  double from = Lx / 2;
+  for (int k : q_outer_stripes(g, Lx)) from = std::min(from, std::abs(g.centre(k)) - g.width() / 2);
+  return std::max(from, 0.0);
 }
 
 std::vector<std::string> target_quantities() { return {"q_outer", "pressure", "temperature"}; }

@@ -60,6 +60,11 @@ MeasuredProfiles analyse_measurement(const Measurement& m, const ProfileOptions&
 // Quantities a run can be asked to measure to a relative error: q_outer (q_x averaged, with its
 // sign towards the centre, over the outer quarter of each half), pressure, temperature (global T0).
 std::vector<std::string> target_quantities();
+// The stripes q_outer averages: those whose centres have |x| >= 3Lx/8 (both ends when none do), so
+// that its range moves with the stripe width.
+std::vector<int> q_outer_stripes(const StripeGrid& g, double Lx);
+// Where that range starts: the smallest |x| its stripes reach.
+double q_outer_from(const StripeGrid& g, double Lx);
 BlockEstimate target_estimate(const Measurement& m, const std::string& quantity);
 
 }  // namespace granflux

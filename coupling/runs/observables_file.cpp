@@ -10,7 +10,6 @@
 #include "core/error.hpp"
 #include "core/file_header.hpp"
 #include "coupling/runs/run_paths.hpp"
-#include "coupling/runs/run_setup.hpp"
 
 namespace granflux {
 

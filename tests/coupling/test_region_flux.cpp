@@ -29,6 +29,13 @@ TEST(RegionFlux, OneRangeForEveryStripeWidth) {
     EXPECT_NEAR(lo, 6.0, 1e-12) << dx;
     EXPECT_NEAR(hi, 10.0, 1e-12) << dx;
   }
+  // q_outer's range by contrast starts where its stripes do: at 7.5, 7, 8, 6 for those widths.
+  for (const auto& [dx, from] :
+       std::vector<std::pair<double, double>>{{0.5, 7.5}, {1, 7}, {2, 8}, {4, 6}})
+    EXPECT_NEAR(
+        q_outer_from(StripeGrid(20.0, static_cast<int>(std::lround(20.0 / dx)), false), 20.0), from,
+        1e-12)
+        << dx;
   const StripeGrid g(20.0, 10, false);
   EXPECT_THROW(region_stripes(g, 7.5, 10.0), InputError);  // q_outer's range at dx = 0.5
   EXPECT_THROW(region_stripes(g, 6.0, 11.0), InputError);
@@ -55,4 +62,6 @@ TEST(RegionFlux, OneTrajectoryGivesOneNumberAtEveryWidth) {
                q4 = coarse.profiles.global("q_outer")->v[0].value;
   EXPECT_NEAR(q4, c.value, 1e-10 * std::abs(c.value));
   EXPECT_GT(std::abs(q1 - q4), 1e-6 * std::abs(q4));
+  EXPECT_NE(fine.profiles.global("q_outer")->description.find("|x| in [7, 10]"), std::string::npos)
+      << fine.profiles.global("q_outer")->description;
 }
