@@ -9,6 +9,7 @@
 #include "app/commands.hpp"
 #include "app/interrupt.hpp"
 #include "core/scene_edit.hpp"
+#include "coupling/ranks.hpp"
 #include "coupling/runs/observables_file.hpp"
 #include "coupling/workflows.hpp"
 
@@ -19,6 +20,8 @@ namespace {
 struct SimulateArgs {
   std::string scene, output, resume, snapshots;
   std::vector<std::string> sets;
+  long replicas = 0;  // 0: the scene's simulation.replicas
+  int threads = 0;
   bool json = false, check = false;
 };
 
@@ -55,14 +58,17 @@ class ProgressLine {
 int run_simulate(const SimulateArgs& a) {
   std::vector<SceneEdit> edits = parse_assignments(a.sets);
   if (!a.snapshots.empty()) edits.push_back({"simulation.snapshot_file", a.snapshots, ""});
+  if (a.replicas != 0) edits.push_back({"simulation.replicas", a.replicas, ""});
   const Scene scene = load_scene_with(a.scene, edits);
   const std::string out = a.output.empty() ? default_output(a.scene, "_run.h5") : a.output;
-  const SimulationResult r =
-      simulate_to_file(scene, {out, {a.scene}, a.resume, a.check}, [](SimulationRun& run) {
+  const bool root = Ranks::world().is_root();
+  const SimulationResult r = simulate_to_file(
+      scene, {out, {a.scene}, a.resume, a.check, a.threads, true}, [root](const RunFunction& run) {
         install_interrupt_handlers();
         ProgressLine line;
-        run.run(&interrupt_signal(), std::ref(line));
+        run(&interrupt_signal(), root ? ProgressFunction(std::ref(line)) : ProgressFunction());
       });
+  if (!root) return r.failure.empty() ? (interrupt_signal() ? 130 : 0) : 1;
   for (const auto& w : r.warnings) fmt::print(stderr, "granflux simulate: warning: {}\n", w);
   if (!a.json) {
     fmt::print("scene {}: N = {}, Lx = {}, Ly = {}, alpha = {}, phi0 = {:.4f}; {}\n", scene.path,
@@ -87,6 +93,12 @@ std::function<int()> add_simulate(CLI::App& app) {
   cmd->add_option("-o,--output", args->output, "HDF5 result file (default: <scene name>_run.h5)");
   cmd->add_option("--set", args->sets,
                   "Override a scene value, KEY=VALUE with a dotted key (repeatable)");
+  cmd->add_option("--replicas", args->replicas,
+                  "Independent replicas (other seeds) pooled into one run (simulation.replicas)")
+      ->check(CLI::Range(1L, 4096L));
+  cmd->add_option("--threads", args->threads,
+                  "Threads for the replicas (default: one per replica, at most the cores)")
+      ->check(CLI::Range(1, 1024));
   cmd->add_flag("--check", args->check,
                 "Check overlaps after every collision and the energy bookkeeping");
   cmd->add_option("--resume", args->resume,
@@ -98,7 +110,9 @@ std::function<int()> add_simulate(CLI::App& app) {
   cmd->footer(
       "Examples:\n  granflux simulate examples/fig2.toml -o fig2_run.h5\n"
       "  granflux simulate examples/fig2.toml -o fig2_run.h5 --resume fig2_run.h5.checkpoint "
-      "--set simulation.collisions=8000000");
+      "--set simulation.collisions=8000000\n"
+      "  granflux simulate examples/fig2.toml -o fig2_run.h5 --replicas 2 --threads 2\n"
+      "  mpirun -n 2 granflux simulate examples/fig2.toml -o fig2_run.h5 --replicas 4");
   return [cmd, args]() -> int { return cmd->parsed() ? run_simulate(*args) : -1; };
 }
 

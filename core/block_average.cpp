@@ -44,6 +44,36 @@ void BlockSeries::push(const double* raw, double duration) {
   pending_count_ = 0;
 }
 
+BlockSeries BlockSeries::pooled(const std::vector<const BlockSeries*>& parts) {
+  if (parts.empty()) return BlockSeries();
+  size_t factor = 1, capacity = 2;
+  for (const BlockSeries* p : parts) {
+    if (p->width_ != parts[0]->width_)
+      throw ComputeError(
+          fmt::format("pooling block series of {} and {} sums", parts[0]->width_, p->width_));
+    factor = std::max(factor, p->factor_), capacity = std::max(capacity, p->capacity_);
+  }
+  BlockSeries r(parts[0]->width_, capacity);
+  r.factor_ = factor;
+  const size_t w = r.width_;
+  for (const BlockSeries* p : parts) {
+    const size_t m = factor / p->factor_;  // both are powers of two
+    for (size_t b = 0; b + m <= p->count_; b += m) {
+      r.data_.insert(r.data_.end(), p->data_.begin() + b * w, p->data_.begin() + (b + 1) * w);
+      double d = p->durations_[b];
+      for (size_t k = b + 1; k < b + m; ++k) {
+        for (size_t c = 0; c < w; ++c) r.data_[r.count_ * w + c] += p->data_[k * w + c];
+        d += p->durations_[k];
+      }
+      r.durations_.push_back(d);
+      ++r.count_;
+    }
+    for (size_t c = 0; c < w; ++c) r.totals_[c] += p->totals_[c];
+    r.total_duration_ += p->total_duration_;
+  }
+  return r;
+}
+
 BlockSeries BlockSeries::without(size_t b0, size_t b1) const {
   BlockSeries r(width_, capacity_);
   r.factor_ = factor_;

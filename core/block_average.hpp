@@ -36,6 +36,11 @@ class BlockSeries {
     return analyse(kAnalyse, f, dim);
   }
   std::vector<BlockEstimate> analyse(Mode mode, const Estimator& f, size_t dim) const;
+  // Independent series of the same sums one after another (replicas of a run): each part's blocks
+  // are merged in consecutive groups up to the longest part's fine blocks per block, so that all
+  // blocks are alike; a part's last incomplete group, like a partial block, counts in the totals
+  // only. The result is for analysis and is not pushed to.
+  static BlockSeries pooled(const std::vector<const BlockSeries*>& parts);
   // The stored blocks except [b0, b1), with totals from the blocks kept (for jackknife resampling).
   BlockSeries without(size_t b0, size_t b1) const;
 

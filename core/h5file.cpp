@@ -25,14 +25,16 @@ struct Silence {
 const Silence silence_hdf5_stack_printing;
 }  // namespace
 
-namespace {
-std::recursive_mutex& hdf5_mutex() {
+std::recursive_mutex& H5File::hdf5_mutex() {
   static std::recursive_mutex m;
   return m;
 }
-}  // namespace
 
 H5File::H5File(const std::string& path, Mode mode) : lock_(hdf5_mutex()), path_(path) {
+  if (mode == Mode::Memory) {
+    id_ = create_in_memory(path);
+    return;
+  }
   if (mode == Mode::Create) {
     // Written beside the target, renamed into place by commit(): no file ever looks complete that
     // is not.

@@ -14,8 +14,14 @@ namespace granflux {
 
 class H5File {
  public:
-  enum class Mode { Create, Read };
+  enum class Mode {
+    Create,
+    Read,
+    Memory
+  };  // Memory: a new file held in memory only (h5_image.cpp)
   H5File(const std::string& path, Mode mode);
+  // Opens, read-only, the bytes of a file that image() returned (named `name` in messages).
+  H5File(const std::vector<unsigned char>& image, const std::string& name);
   ~H5File();
   H5File(const H5File&) = delete;
   H5File& operator=(const H5File&) = delete;
@@ -43,11 +49,15 @@ class H5File {
   bool exists(const std::string& path) const;
   bool has_attr(const std::string& object, const std::string& name) const;
   const std::string& path() const { return path_; }
+  // The file's bytes, as they would be on disk (for sending a file between MPI ranks).
+  std::vector<unsigned char> image() const;
   // Copies an object (group or dataset, recursively) from another open file.
   void copy_from(const H5File& src, const std::string& from, const std::string& to);
 
  private:
   void check(herr_t rc, const std::string& what) const;
+  static std::recursive_mutex& hdf5_mutex();
+  static hid_t create_in_memory(const std::string& name);
   std::unique_lock<std::recursive_mutex> lock_;
   hid_t id_ = -1;
   std::string path_, tmp_;

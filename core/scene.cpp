@@ -340,6 +340,9 @@ void read_scene_table(const toml::table& root, Scene& s) {
   require(s.simulation.checkpoint_every >= 1, "simulation.checkpoint_every",
           static_cast<double>(s.simulation.checkpoint_every),
           "integer >= 1 (samples between checkpoints)");
+  s.simulation.replicas = sim.integer("replicas", 1);
+  require(s.simulation.replicas >= 1 && s.simulation.replicas <= 4096, "simulation.replicas",
+          static_cast<double>(s.simulation.replicas), "integer in [1, 4096]");
   sim.reject_unknown();
 
   read_measure(top, s);
@@ -410,6 +413,7 @@ std::string dynamics_difference(const Scene& a, const Scene& b) {
       {"simulation.tc", a.simulation.tc == b.simulation.tc},
       {"simulation.sample_interval", a.simulation.sample_interval == b.simulation.sample_interval},
       {"simulation.snapshot_every", a.simulation.snapshot_every == b.simulation.snapshot_every},
+      {"simulation.replicas", a.simulation.replicas == b.simulation.replicas},
       {"measure", a.measure.enabled == b.measure.enabled},
       {"measure.observers", a.measure.observers == b.measure.observers},
       {"measure.stripe_width", a.measure.stripe_width == b.measure.stripe_width},

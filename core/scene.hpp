@@ -72,6 +72,7 @@ struct SimulationSpec {
   double sample_interval = 0.0;  // time between diagnostics samples; 0 = 100 mean free times
   bool check = false;            // invariant checks during the run
   long checkpoint_every = 100;   // samples between checkpoints
+  long replicas = 1;             // independent replicas pooled into one run (other seeds)
   double snapshot_every = 0.0;   // time between particle snapshots (H5MD); 0 = none
   std::string snapshot_file;     // where they go; "" = the run file
 };

@@ -77,6 +77,7 @@ const Field kFields[] = {
     GRANFLUX_FIELD("simulation.snapshot_every", s.simulation.snapshot_every),
     GRANFLUX_FIELD("simulation.snapshot_file", s.simulation.snapshot_file),
     GRANFLUX_FIELD("simulation.checkpoint_every", s.simulation.checkpoint_every),
+    GRANFLUX_FIELD("simulation.replicas", s.simulation.replicas),
     GRANFLUX_FIELD("measure.observers", observer_list(s.measure)),
     GRANFLUX_FIELD("measure.stripe_width", s.measure.stripe_width),
     GRANFLUX_FIELD("measure.warmup", s.measure.warmup_auto ? KeyValue(std::string("auto"))

@@ -130,6 +130,10 @@ const std::map<std::string, Meaning>& meanings() {
       {"simulation.snapshot_file",
        {"file for the snapshots (empty: the run file)", "\"\" (the run file)"}},
       {"simulation.checkpoint_every", {"samples between checkpoints", nullptr}},
+      {"simulation.replicas",
+       {"independent replicas (seeds from simulation.seed and the replica index) pooled into one "
+        "run",
+        nullptr}},
       {"measure.observers",
        {"what to measure: n T u q_kin q_int zeta p_xx histograms, or \"paper\", \"all\"",
         "required in [measure]"}},

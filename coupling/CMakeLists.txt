@@ -6,6 +6,7 @@ add_library(granflux_coupling
             runs/run_setup.cpp runs/run_observer.cpp ${GRANFLUX_RUN_OBSERVER_SOURCES} runs/simulation_file.cpp
             runs/checkpoint.cpp runs/observables_file.cpp runs/run_data.cpp runs/simulation_run.cpp
             runs/simulation_result.cpp runs/snapshot_file.cpp runs/stripe_samples.cpp
+            runs/replica_set.cpp runs/replica_file.cpp runs/replica_scatter.cpp ranks.cpp
             compare/theory_stripes.cpp compare/compare.cpp compare/comparison_record.cpp compare/chi2_test.cpp
             compare/closure_ranking.cpp compare/measured_boundary.cpp compare/local_flux.cpp compare/local_eos.cpp
             compare/transport_fit.cpp compare/run_fit.cpp compare/region_flux.cpp
@@ -14,7 +15,7 @@ add_library(granflux_coupling
             workflows.cpp)
 find_package(GSL REQUIRED)
 target_link_libraries(granflux_coupling PUBLIC granflux_continuum granflux_particles GSL::gsl PRIVATE tomlplusplus::tomlplusplus)
-if(GRANFLUX_MPI)  # sweeps over MPI ranks (sweeps/sweep_ranks.cpp); a plain run never initialises MPI
+if(GRANFLUX_MPI)  # sweeps and replicas over MPI ranks (ranks.cpp); a plain run never initialises MPI
   find_package(MPI REQUIRED COMPONENTS C)
   target_link_libraries(granflux_coupling PRIVATE MPI::MPI_C)
   target_compile_definitions(granflux_coupling PRIVATE GRANFLUX_MPI)

@@ -7,11 +7,47 @@
 
 #include "core/error.hpp"
 #include "core/output_file.hpp"
+#include "coupling/ranks.hpp"
+#include "coupling/runs/replica_set.hpp"
 
 namespace granflux {
 
+namespace {
+SimulationResult simulate_replicas(const Scene& scene, const SimulateToFile& request,
+                                   const std::function<void(const RunFunction&)>& drive,
+                                   const Ranks& ranks) {
+  std::unique_ptr<OutputGuard> guard;  // on the root, which writes; its refusal stops every rank
+  std::string refused;
+  if (ranks.is_root()) try {
+      guard = std::make_unique<OutputGuard>(request.output, request.inputs);
+    } catch (const InputError& e) {
+      refused = e.what();
+    }
+  ranks.broadcast(refused);
+  if (!refused.empty()) throw InputError(refused);
+  ReplicaSet set(scene, {request.threads, request.check, &ranks, request.output + ".checkpoint"});
+  if (!request.resume.empty()) set.resume(request.resume);
+  const RunFunction run = [&set](const std::atomic<int>* stop, const ProgressFunction& progress) {
+    set.run(stop, progress);
+  };
+  if (drive)
+    drive(run);
+  else
+    run(nullptr, {});
+  return set.write(request.output);
+}
+}  // namespace
+
 SimulationResult simulate_to_file(const Scene& scene, const SimulateToFile& request,
-                                  const std::function<void(SimulationRun&)>& drive) {
+                                  const std::function<void(const RunFunction&)>& drive) {
+  const Ranks& ranks = request.ranks ? Ranks::world() : Ranks::alone();
+  if (scene.simulation.replicas > 1) return simulate_replicas(scene, request, drive, ranks);
+  if (!ranks.is_root()) {  // one replica: the root runs it alone
+    SimulationResult idle;
+    idle.warnings.push_back(fmt::format(
+        "rank {} has no replica to run (simulation.replicas = 1; set --replicas)", ranks.rank()));
+    return idle;
+  }
   const OutputGuard guard(request.output, request.inputs);
   std::unique_ptr<OutputGuard> snapshot_guard;
   if (!scene.simulation.snapshot_file.empty()) {
@@ -24,7 +60,9 @@ SimulationResult simulate_to_file(const Scene& scene, const SimulateToFile& requ
   if (!request.resume.empty()) run.resume(request.resume);
   run.set_checkpoint_path(request.output + ".checkpoint");
   if (drive)
-    drive(run);
+    drive([&run](const std::atomic<int>* stop, const ProgressFunction& progress) {
+      run.run(stop, progress);
+    });
   else
     run.run();
   const SimulationResult r = run.result();

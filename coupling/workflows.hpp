@@ -22,13 +22,16 @@ struct SimulateToFile {
   std::vector<std::string> inputs;  // files the outputs must not overwrite (the scene file)
   std::string resume;               // a checkpoint or run file to continue ("" = a new run)
   bool check = false;               // overlap and bookkeeping checks after every event
+  int threads = 0;                  // replicas: threads of this process (0 = one per replica)
+  bool ranks = false;               // replicas: spread over the MPI ranks (under mpirun)
 };
 // Guards the run file and the snapshot file (simulation.snapshot_file) before the run starts, runs
 // it with `drive` (default: to its end), then writes the run file complete with what was measured,
-// also when `drive` stopped it early. Throws InputError before anything runs when an output cannot
-// be used.
+// also when `drive` stopped it early. With simulation.replicas > 1 the replicas run together
+// (coupling/runs/replica_set.hpp) and the root rank writes the pooled file. Throws InputError
+// before anything runs when an output cannot be used.
 SimulationResult simulate_to_file(const Scene& scene, const SimulateToFile& request,
-                                  const std::function<void(SimulationRun&)>& drive = {});
+                                  const std::function<void(const RunFunction&)>& drive = {});
 
 // Guards `output`, solves the scene and writes /scene, /program and /continuum.
 SteadySolution solve_to_file(const Scene& scene, const std::string& output,

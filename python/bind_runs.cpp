@@ -26,7 +26,7 @@ namespace {
 // every 50 ms, lets Python handle signals: a KeyboardInterrupt becomes a stop request at the next
 // sample boundary. Returns true when Python raised (the error stays set for the caller to
 // re-raise).
-bool run_interruptibly(SimulationRun& run, bool progress) {
+bool run_interruptibly(const RunFunction& run, bool progress) {
   std::atomic<int> stop{0};
   std::exception_ptr failure;
   std::mutex mu;
@@ -45,7 +45,7 @@ bool run_interruptibly(SimulationRun& run, bool progress) {
     py::gil_scoped_release nogil;
     std::thread worker([&] {
       try {
-        run.run(&stop, report);
+        run(&stop, report);
       } catch (...) {
         failure = std::current_exception();
       }
@@ -96,15 +96,16 @@ void bind_runs(py::module_& m) {
 
   m.def(
       "_simulate",
-      [](const Scene& scene, const std::string& out, bool progress) {
+      [](const Scene& scene, const std::string& out, bool progress, int threads) {
         bool interrupted = false;
         SimulationResult r;
         {
           py::gil_scoped_release nogil;
-          r = simulate_to_file(scene, {out, {scene.path}, "", false}, [&](SimulationRun& run) {
-            py::gil_scoped_acquire gil;
-            interrupted = run_interruptibly(run, progress);
-          });
+          r = simulate_to_file(scene, {out, {scene.path}, "", false, threads},
+                               [&](const RunFunction& run) {
+                                 py::gil_scoped_acquire gil;
+                                 interrupted = run_interruptibly(run, progress);
+                               });
         }
         if (interrupted)
           throw py::error_already_set();  // the KeyboardInterrupt, after the file is complete
@@ -112,7 +113,7 @@ void bind_runs(py::module_& m) {
         for (const auto& w : r.warnings) warnings.append(w);
         return py::make_tuple(r.summary.json().dump(), warnings, r.failure);
       },
-      py::arg("scene"), py::arg("output"), py::arg("progress"));
+      py::arg("scene"), py::arg("output"), py::arg("progress"), py::arg("threads") = 0);
 
   m.def(
       "_read_run",

@@ -25,6 +25,7 @@ void write_checkpoint(H5File& f, const Checkpoint& c) {
   }
   f.attr(kCheckpoint, "time", c.time);
   f.attr(kCheckpoint, "collisions", c.collisions);
+  f.attr(kCheckpoint, "intervals", c.intervals);
 }
 
 std::vector<double> read_finite(const H5File& f, const std::string& path,
@@ -45,6 +46,14 @@ Checkpoint read_checkpoint(const H5File& f, const std::string& origin) {
   c.engine_state = read_finite(f, kEngineState, origin);
   c.time = f.read_attr_double(kCheckpoint, "time");
   c.collisions = static_cast<long>(f.read_attr_double(kCheckpoint, "collisions"));
+  if (f.has_attr(kCheckpoint, "intervals")) {
+    const double k = f.read_attr_double(kCheckpoint, "intervals");
+    if (!(k >= 0 && k <= 1e15 && k == std::floor(k)))
+      throw InputError(fmt::format(
+          "--resume {}: /checkpoint attribute intervals = {} (allowed: a whole number >= 0)",
+          origin, k));
+    c.intervals = static_cast<long>(k);
+  }
   c.has_measure = f.exists(kMeasureControl);
   if (c.has_measure) {
     MeasureCheckpoint& m = c.measure;

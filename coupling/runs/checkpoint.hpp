@@ -44,6 +44,7 @@ struct Checkpoint {
   MeasureCheckpoint measure;
   double time = 0;
   long collisions = 0;
+  long intervals = 0;  // sample intervals run so far (the schedule of checkpoints and targets)
 };
 
 void write_checkpoint(H5File& f, const Checkpoint& c);

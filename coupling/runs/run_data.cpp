@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "core/file_header.hpp"
+#include "coupling/runs/replica_file.hpp"
 #include "coupling/runs/run_paths.hpp"
 #include "coupling/runs/run_setup.hpp"
 #include "particles/measurement.hpp"
@@ -94,7 +95,8 @@ RunData load_run(const std::string& path, const std::vector<std::string>& extra)
         fmt::format("{}: the run measured no profiles (no /observables); simulate a scene with a "
                     "[measure] table listing T, n, q_kin, q_int",
                     path));
-  if (!f.exists(run_paths::kMeasureState))
+  const bool replicated = f.exists(replica_paths::kReplicas);
+  if (!replicated && !f.exists(run_paths::kMeasureState))
     throw InputError(
         fmt::format("{}: the run holds no measurement blocks (/checkpoint/measure/state)", path));
   for (const auto& o : extra) check_theory_key(o.substr(0, o.find('=')), path);
@@ -102,14 +104,18 @@ RunData load_run(const std::string& path, const std::vector<std::string>& extra)
   if (!r.scene.measure.enabled)
     throw InputError(fmt::format(
         "{}: its scene has no [measure] table, so the stored blocks cannot be read", path));
-  r.measurement = std::make_shared<Measurement>(measurement_config(r.scene));
-  const std::vector<double> state = f.read(run_paths::kMeasureState);
-  for (double v : state)
-    if (!std::isfinite(v))
-      throw InputError(
-          fmt::format("{}: {} holds a non-finite value (the stored blocks are damaged)", path,
-                      run_paths::kMeasureState));
-  r.measurement->restore(state);
+  if (replicated) {
+    r.measurement = read_pooled_measurement(f, r.scene);
+  } else {
+    r.measurement = std::make_shared<Measurement>(measurement_config(r.scene));
+    const std::vector<double> state = f.read(run_paths::kMeasureState);
+    for (double v : state)
+      if (!std::isfinite(v))
+        throw InputError(
+            fmt::format("{}: {} holds a non-finite value (the stored blocks are damaged)", path,
+                        run_paths::kMeasureState));
+    r.measurement->restore(state);
+  }
   if (r.measurement->blocks().blocks() < 2)
     throw InputError(
         fmt::format("{}: only {} measurement block(s); the run is too short for error bars", path,

@@ -4,12 +4,14 @@
 
 #include <cmath>
 #include <filesystem>
+#include <iterator>
 
 #include "core/file_header.hpp"
 #include "coupling/runs/observables_file.hpp"
 #include "coupling/runs/run_control.hpp"
 #include "coupling/runs/run_paths.hpp"
 #include "coupling/runs/run_setup.hpp"
+#include "coupling/runs/run_summary.hpp"
 #include "coupling/runs/simulation_file.hpp"
 #include "coupling/runs/simulation_run.hpp"
 #include "particles/engine.hpp"
@@ -34,7 +36,7 @@ SimulationResult SimulationRun::result() {
                     checkpoint_path_.empty() ? ""
                                              : "; resume from " + checkpoint_path_ +
                                                    " (the last periodic checkpoint) if it exists"));
-  const double cpu = started_ ? static_cast<double>(std::clock() - c0_) / CLOCKS_PER_SEC : 0.0;
+  const double cpu = cpu_;
   const Engine& e = *engine_;
   const auto& t = e.totals();
   const double T = e.time() > 0 ? e.time() : 1.0, Ly = scene_.Ly;
@@ -49,27 +51,26 @@ SimulationResult SimulationRun::result() {
   ResultRecord& s = r.summary;
   s.add("stopped", r.stopped, "", "stopped");
   if (!r.failure.empty()) s.add("error", r.failure, "", "cause");
-  s.add("collisions", t.collisions, "", "collisions");
-  s.add("cpu_seconds", cpu, "s", "CPU time");
-  s.add("collisions_per_second", cpu > 0 ? (t.collisions - coll0_) / cpu : 0.0, "1/s",
-        "collisions per CPU second");
-  s.add("time", e.time(), "a / v0", "time");
-  s.add("kinetic_energy_per_particle", e.kinetic_energy() / scene_.N, "m v0^2", "T now");
-  s.add("mean_kinetic_energy_per_particle", NT / scene_.N, "m v0^2", "T, run mean");
-  s.add("wall_power_left", t.wall_energy[0] / (T * Ly), "m v0^3 / a^2",
-        "wall power left, per length");
-  s.add("wall_power_right", t.wall_energy[1] / (T * Ly), "m v0^3 / a^2",
-        "wall power right, per length");
-  s.add("wall_pressure_left", t.wall_momentum[0] / (T * Ly), "m v0^2 / a^2", "wall pressure left");
-  s.add("wall_pressure_right", t.wall_momentum[1] / (T * Ly), "m v0^2 / a^2",
-        "wall pressure right");
-  s.add("collisional_loss_rate", t.collision_loss / (T * Ly), "m v0^3 / a^2",
-        "collisional loss per length");
-  s.add("pressure", pressure, "m v0^2 / a^2", "pressure (virial)");
-  s.add("energy_bookkeeping_residual", residual, "1", "energy bookkeeping (relative)");
-  s.add("tc", engine_->config().tc, "a / v0", "TC model duration");
-  s.add("tc_elastic_collisions", t.elastic_tc_collisions, "",
-        "collisions made elastic by the TC model");
+  const ResultValue values[] = {
+      t.collisions,
+      cpu,
+      cpu > 0 ? (t.collisions - coll0_) / cpu : 0.0,
+      e.time(),
+      e.kinetic_energy() / scene_.N,
+      NT / scene_.N,
+      t.wall_energy[0] / (T * Ly),
+      t.wall_energy[1] / (T * Ly),
+      t.wall_momentum[0] / (T * Ly),
+      t.wall_momentum[1] / (T * Ly),
+      t.collision_loss / (T * Ly),
+      pressure,
+      residual,
+      engine_->config().tc,
+      t.elastic_tc_collisions,
+  };
+  static_assert(std::size(values) == std::size(kRunSummary));
+  for (size_t i = 0; i < std::size(values); ++i)
+    s.add(kRunSummary[i].name, values[i], kRunSummary[i].units, kRunSummary[i].description);
   s.add("seed", static_cast<long>(engine_->config().seed), "", "seed");
   if (!mc_) return r;
   Control& mc = *mc_;
@@ -103,6 +104,15 @@ SimulationResult SimulationRun::result() {
     }
   }
   return r;
+}
+
+void SimulationRun::write_part(H5File& f, const SimulationResult& r) const {
+  write_simulation(f, r.summary);
+  for (const auto& o : observers_) o->write(f);
+  if (r.resumable)
+    write_checkpoint_group(f);
+  else if (mc_ && mc_->measuring)  // the blocks up to the last sample boundary
+    f.write(run_paths::kMeasureState, mc_->m->state());
 }
 
 void SimulationRun::write(const std::string& path, const SimulationResult& r) const {

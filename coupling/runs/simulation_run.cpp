@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <ctime>
 #include <filesystem>
 #include <limits>
 
@@ -25,14 +26,30 @@
 
 namespace granflux {
 
-namespace {
-StopReason stop_reason(int signal) {
+StopReason stop_reason_of(int signal) {
   return signal == SIGINT    ? StopReason::Interrupted
          : signal == SIGTERM ? StopReason::Terminated
                              : StopReason::Signal;
 }
+
+void check_resume_scene(const Scene& stored, const Scene& scene, const std::string& path) {
+  const std::string differs = dynamics_difference(stored, scene);
+  if (!differs.empty())
+    throw InputError(
+        fmt::format("--resume {}: the checkpoint's scene differs in '{}' (only the budget, "
+                    "simulation.collisions and simulation.time, may change on a resume)",
+                    path, differs));
+}
+
+namespace {
 double wall_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+// This thread's CPU time: replicas share a process, so the process clock would count them all.
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 }  // namespace
 
@@ -95,14 +112,16 @@ const Measurement* SimulationRun::measurement() const { return mc_ ? mc_->m.get(
 
 void SimulationRun::resume(const std::string& path) {
   const H5File in(path, H5File::Mode::Read);
-  const std::string differs = dynamics_difference(read_scene(in, path), scene_);
-  if (!differs.empty())
-    throw InputError(
-        fmt::format("--resume {}: the checkpoint's scene differs in '{}' (only the budget, "
-                    "simulation.collisions and simulation.time, may change on a resume)",
-                    path, differs));
+  check_resume_scene(read_scene(in, path), scene_, path);
+  if (in.exists("/replicas"))
+    throw InputError(fmt::format("--resume {}: the file holds a replicated run", path));
+  restore(in, path);
+}
+
+void SimulationRun::restore(const H5File& in, const std::string& path) {
   const Checkpoint c = read_checkpoint(in, path);
   engine_->restore(c.engine_state);
+  chunk_ = c.intervals;
   for (auto& o : observers_) o->restore(in, path);
   if (mc_) {
     if (!c.has_measure)
@@ -164,9 +183,13 @@ bool SimulationRun::ended() const {
 
 bool SimulationRun::step() {
   if (ended()) return false;
-  if (!started_)
-    started_ = true, c0_ = std::clock(), coll0_ = engine_->totals().collisions,
-    wall0_ = wall_seconds();
+  if (!started_) started_ = true, coll0_ = engine_->totals().collisions, wall0_ = wall_seconds();
+  const double cpu0 = thread_cpu_seconds();
+  struct AddCpu {  // on every way out of this interval
+    double& total;
+    double from;
+    ~AddCpu() { total += thread_cpu_seconds() - from; }
+  } add_cpu{cpu_, cpu0};
   ++chunk_;
   const RunProgress p = progress();
   double t_next = std::min(p.time_end, engine_->time() + sample_interval());
@@ -181,7 +204,7 @@ bool SimulationRun::step() {
     return false;
   }
   if (engine_->interrupted()) {
-    stop_reason_ = stop_reason(stop_ ? stop_->load() : 0), mid_interval_ = true;
+    stop_reason_ = stop_reason_of(stop_ ? stop_->load() : 0), mid_interval_ = true;
     return false;
   }
   if (!(engine_->time() > t_before))
@@ -198,12 +221,12 @@ bool SimulationRun::step() {
 }
 
 void SimulationRun::run(const std::atomic<int>* stop,
-                        const std::function<void(const RunProgress&)>& progress_fn) {
+                        const std::function<void(const RunProgress&)>& progress_fn, long until) {
   stop_ = stop;
   engine_->set_stop_flag(stop, kStopGrace);
-  while (step()) {
+  while (chunk_ < until && step()) {
     if (stop && *stop) {
-      stop_reason_ = stop_reason(*stop);
+      stop_reason_ = stop_reason_of(*stop);
       break;
     }
     if (progress_fn) progress_fn(progress());
@@ -264,6 +287,7 @@ Checkpoint SimulationRun::checkpoint() const {
   c.engine_state = engine_->state();
   c.time = engine_->time();
   c.collisions = engine_->totals().collisions;
+  c.intervals = chunk_;
   c.has_measure = mc_ != nullptr;
   if (mc_) {
     c.measure = {mc_->measuring,

@@ -5,8 +5,8 @@
 // one and continues bit for bit.
 #pragma once
 #include <atomic>
-#include <ctime>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -32,6 +32,10 @@ struct RunProgress {
     return collision_budget > 0 ? static_cast<double>(collisions) / collision_budget : 0;
   }
 };
+
+using ProgressFunction = std::function<void(const RunProgress&)>;
+// Runs a simulation (one run or replicas) until its end or until *stop is non-zero.
+using RunFunction = std::function<void(const std::atomic<int>* stop, const ProgressFunction&)>;
 
 // Why a run ended; its text (`simulate --json` "stopped") adds " within a sample interval" to a
 // signal that the interval did not answer in time, and the cause to a failure.
@@ -59,6 +63,12 @@ struct SimulationResult {
   std::vector<std::string> warnings;  // one line each
 };
 
+// The stop reason a signal number gives (SIGINT, SIGTERM, else Signal).
+StopReason stop_reason_of(int signal);
+// Refuses (InputError naming path) a checkpoint whose scene differs from `scene` in what the
+// dynamics depend on.
+void check_resume_scene(const Scene& stored, const Scene& scene, const std::string& path);
+
 class SimulationRun {
  public:
   // check: overlap and bookkeeping checks after every event (also simulation.check).
@@ -69,6 +79,9 @@ class SimulationRun {
 
   // Continues the run saved in `path` (its /checkpoint). Throws InputError when it does not fit.
   void resume(const std::string& path);
+  // Continues from the /checkpoint group of `in` (whose scene the caller has checked), named
+  // origin in messages.
+  void restore(const H5File& in, const std::string& origin);
   // Writes a checkpoint file there every simulation.checkpoint_every samples; removed by write().
   void set_checkpoint_path(std::string path) { checkpoint_path_ = std::move(path); }
   // Measures after `warmup` mean free times in sample intervals of `sample` mean free times and
@@ -82,15 +95,30 @@ class SimulationRun {
   // sample interval does not answer within kStopGrace seconds ends the run inside the interval
   // (then the result has no /checkpoint, and the periodic checkpoint file is kept for a resume).
   static constexpr double kStopGrace = 3.0;
+  // Ends also once `until` sample intervals have been run (replica_set.hpp runs in such legs).
   void run(const std::atomic<int>* stop = nullptr,
-           const std::function<void(const RunProgress&)>& progress = {});
+           const std::function<void(const RunProgress&)>& progress = {},
+           long until = std::numeric_limits<long>::max());
   bool ended() const;
+  long intervals() const { return chunk_; }  // sample intervals run, counted over resumes
+  // Ends a run that is still running for this reason (replicas: the pooled target, a signal that
+  // reached another rank).
+  void end_with(StopReason reason) {
+    if (stop_reason_ == StopReason::Running) stop_reason_ = reason;
+  }
+  // Stopped inside a sample interval (a failure, a signal not answered in time): no checkpoint.
+  bool mid_interval() const { return mid_interval_; }
   RunProgress progress() const;
 
   // Analyses the measurement and collects the summary.
   SimulationResult result();
   // The run file: header, /simulation, /observables (if measured) and the final /checkpoint.
   void write(const std::string& path, const SimulationResult& r) const;
+  // A replica's part of a run file: /simulation, the run observers' groups, and /checkpoint when
+  // the run can be resumed, else only the measurement's blocks (/checkpoint/measure/state).
+  void write_part(H5File& f, const SimulationResult& r) const;
+  // The present checkpoint alone (for the periodic checkpoint file of replicas).
+  void write_checkpoint_group(H5File& f) const;  // engine, measurement and every observer
 
   const Scene& scene() const { return scene_; }
   const Engine& engine() const { return *engine_; }
@@ -101,7 +129,6 @@ class SimulationRun {
   struct Control;  // the measurement side (run_control.hpp)
   bool step_measurement();
   Checkpoint checkpoint() const;
-  void write_checkpoint_group(H5File& f) const;  // engine, measurement and every observer
   double sample_interval() const;
 
   Scene scene_;
@@ -115,7 +142,7 @@ class SimulationRun {
   long chunk_ = 0, coll0_ = 0, min_collisions_ = 0;
   int block_limit_ = 0;
   bool started_ = false;
-  std::clock_t c0_ = 0;
+  double cpu_ = 0;  // CPU seconds of the threads that ran step()
   double wall0_ = 0;
 };
 

@@ -37,8 +37,9 @@ PointSummary run_sweep_point(const SweepSpec& spec, const SweepPoint& p, const s
   if (spec.simulate) {
     const std::string out = (fs::path(dir) / "run.h5").string();
     try {
-      const SimulationResult r = simulate_to_file(scene, {out, {spec.scene_path}, "", false},
-                                                  [stop](SimulationRun& run) { run.run(stop); });
+      const SimulationResult r =
+          simulate_to_file(scene, {out, {spec.scene_path}, "", false, 1},
+                           [stop](const RunFunction& run) { run(stop, {}); });
       if (stop && *stop) throw SweepInterrupted();
       if (!r.failure.empty()) throw ComputeError(r.failure);
       numbers(r.summary, "sim.", sum);

@@ -1,7 +1,6 @@
 // SweepRanks (see sweep_ranks.hpp); without GRANFLUX_MPI it is a single rank.
 #include "coupling/sweeps/sweep_ranks.hpp"
 
-#include <cstdlib>
 #include <stdexcept>
 
 #include "core/error.hpp"
@@ -13,24 +12,6 @@
 #endif
 
 namespace granflux {
-
-SweepRanks::SweepRanks() {
-#ifdef GRANFLUX_MPI
-  // Only under a launcher: a plain run must not need MPI at all.
-  if (!std::getenv("OMPI_COMM_WORLD_SIZE") && !std::getenv("PMI_SIZE")) return;
-  int flag = 0;
-  MPI_Initialized(&flag);
-  if (!flag) MPI_Init(nullptr, nullptr), initialised_ = true;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
-  MPI_Comm_size(MPI_COMM_WORLD, &size_);
-#endif
-}
-
-SweepRanks::~SweepRanks() {
-#ifdef GRANFLUX_MPI
-  if (initialised_) MPI_Finalize();
-#endif
-}
 
 int SweepRanks::run(const SweepSpec& spec, const PointRunner& runner) {
 #ifdef GRANFLUX_MPI

@@ -388,11 +388,13 @@ class Run:
                 f"{len(self.x)} stripes, observables {sorted(self.profiles)}>")
 
 
-def simulate(scene, collisions=None, time=None, output=None, progress=False):
+def simulate(scene, collisions=None, time=None, output=None, progress=False, replicas=None, threads=0):
     """Runs the event-driven simulation of the scene (granflux simulate).
 
     collisions: stop after this many disk-disk collisions; time: or at this time (a/v0), whichever comes
-    first (None keeps the scene's simulation.collisions / simulation.time). output: the run file to write
+    first (None keeps the scene's simulation.collisions / simulation.time); both hold per replica.
+    replicas: independent replicas (other seeds) pooled into one run, on `threads` threads (0: one per
+    replica, at most the cores); None keeps the scene's simulation.replicas. output: the run file to write
     (the same file as simulate -o; checkpoints go to output + ".checkpoint"); None keeps the run in memory
     only. progress: a line on stderr every 2 s. Returns a Run.
 
@@ -405,16 +407,18 @@ def simulate(scene, collisions=None, time=None, output=None, progress=False):
         o["simulation.collisions"] = collisions
     if time is not None:
         o["simulation.time"] = time
+    if replicas is not None:
+        o["simulation.replicas"] = replicas
     core = _scene_core(scene)
     if o:
         core = core._edited(_edits(o))
     if output is not None:
         path = _os.fspath(output)
-        _core._simulate(core, path, bool(progress))
+        _core._simulate(core, path, bool(progress), int(threads))
         return load_run(path)
     with _tempfile.TemporaryDirectory(prefix="granflux-") as tmp:
         path = _os.path.join(tmp, "run.h5")
-        _core._simulate(core, path, bool(progress))
+        _core._simulate(core, path, bool(progress), int(threads))
         run = load_run(path)
         run.path = None
         return run
