@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "core/file_header.hpp"
 #include "coupling/compare/run_fit.hpp"
+#include "coupling/runs/replica_file.hpp"
 #include "coupling/runs/run_paths.hpp"
 #include "coupling/runs/simulation_file.hpp"
 #include "coupling/workflows.hpp"
@@ -126,7 +127,11 @@ void bind_runs(py::module_& m) {
             throw InputError(fmt::format("{}: not a granflux result file (no /scene)", path));
           d["scene"] = read_scene(f, path);
           d["summary_json"] = f.read_attr_string(run_paths::kSimulation, "summary");
-          const TimeSeries s = read_series(f, run_paths::kTimeseries);
+          // A replicated run's series are its replicas'; replica 0's stands for the run.
+          const TimeSeries s =
+              read_series(f, f.exists(run_paths::kTimeseries)
+                                 ? std::string(run_paths::kTimeseries)
+                                 : replica_paths::group(0) + run_paths::kTimeseries);
           py::dict ts;
           ts["time"] = to_numpy(s.time), ts["kinetic_energy_per_particle"] = to_numpy(s.ke);
           ts["collisions"] = to_numpy(s.collisions), ts["wall_energy_left"] = to_numpy(s.wall_left);

@@ -26,6 +26,14 @@ set_tests_properties(reliability PROPERTIES LABELS quick)
 add_test(NAME snapshots COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/test_snapshots.sh $<TARGET_FILE:granflux>
                                 ${PROJECT_SOURCE_DIR})
 set_tests_properties(snapshots PROPERTIES LABELS quick)
+add_test(NAME replicas COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/test_replicas.sh $<TARGET_FILE:granflux>
+                               ${PROJECT_SOURCE_DIR} quick)
+set_tests_properties(replicas PROPERTIES LABELS quick)
+if(NOT GRANFLUX_SANITIZE)
+  add_test(NAME replicas_mpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/test_replicas.sh $<TARGET_FILE:granflux>
+                                     ${PROJECT_SOURCE_DIR} mpi)
+  set_tests_properties(replicas_mpi PROPERTIES LABELS long TIMEOUT 600)
+endif()
 granflux_test(test_engine quick granflux_particles particles/test_engine.cpp)
 granflux_test(test_calendar quick granflux_particles particles/test_calendar.cpp)
 granflux_test(test_measurement quick granflux_particles particles/test_measurement.cpp)
@@ -37,6 +45,7 @@ granflux_test(test_local_eos quick granflux_coupling coupling/test_local_eos.cpp
 granflux_test(test_estimators quick granflux_coupling coupling/test_estimators.cpp)
 granflux_test(test_round_trips quick granflux_coupling coupling/test_round_trips.cpp)
 granflux_test(test_region_flux quick granflux_coupling coupling/test_region_flux.cpp)
+granflux_test(test_replicas quick granflux_coupling coupling/test_replicas.cpp)
 granflux_test(test_fit_honesty long granflux_coupling coupling/test_fit_honesty.cpp)
 granflux_test(test_measured_family long granflux_coupling coupling/test_measured_family.cpp)
 granflux_test(test_error_pulls long granflux_coupling coupling/test_error_pulls.cpp)

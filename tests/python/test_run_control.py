@@ -53,3 +53,14 @@ def test_sigint_stops_the_run_and_keeps_the_file(fig2_path, tmp_path):
     rc, _, err = cli("simulate", fig2_path, "-o", str(tmp_path / "more.h5"), "--resume", str(out), "--set",
                      f"simulation.collisions={run.summary['collisions'] + 100000}")
     assert rc == 0, err
+
+
+def test_replicas_pool_into_one_run_on_any_thread_count(fig2_path):
+    scene = granflux.Scene.load(fig2_path)
+    a = granflux.simulate(scene, collisions=300_000, replicas=2, threads=2)
+    b = granflux.simulate(scene, collisions=300_000, replicas=2, threads=1)
+    assert a.summary["replicas"] == 2 and a.summary["replicas_pooled"] == 2
+    assert a.summary["collisions"] >= 2 * 300_000
+    for key in ("pressure", "wall_power_left", "time", "measure_blocks"):
+        assert a.summary[key] == b.summary[key], key
+    assert len(a.timeseries["time"]) > 0  # replica 0's series
