@@ -125,7 +125,30 @@ struct Replica {
   std::string failure, warnings;
   bool resumable = false;
   std::vector<double> state;  // the measurement's, when it measured
+  std::vector<unsigned char> image;
 };
+
+// A replica's own values of the pooled run's globals and of n, T, q_x, from its /observables.
+MeasuredProfiles own_values(const Replica& r, const MeasuredProfiles& pooled) {
+  MeasuredProfiles out;
+  const H5File part(r.image, fmt::format("replica {}", r.index));
+  auto read = [&](const std::string& g, const std::string& name, std::vector<MeasuredValue>& to) {
+    if (!part.exists(g + "/value")) return;
+    MeasuredValue v;
+    v.name = name;
+    const std::vector<double> value = part.read(g + "/value"), error = part.read(g + "/error");
+    for (size_t i = 0; i < value.size() && i < error.size(); ++i) {
+      BlockEstimate e;
+      e.value = value[i], e.error = error[i];
+      v.v.push_back(e);
+    }
+    to.push_back(std::move(v));
+  };
+  const std::string o = run_paths::kObservables;
+  for (const auto& g : pooled.globals) read(o + "/global/" + g.name, g.name, out.globals);
+  for (const char* name : {"n", "T", "q_x"}) read(o + "/" + name, name, out.profiles);
+  return out;
+}
 
 // The summary numbers of kRunSummary pooled over the replicas that ran.
 void add_pooled_numbers(ResultRecord& s, const std::vector<const Replica*>& rs) {
@@ -190,13 +213,12 @@ SimulationResult write_replicated_run(const std::string& path, const ReplicatedR
     r.resumable = part.exists(run_paths::kEngineState);
     if (part.exists(run_paths::kMeasureState))
       r.state = read_finite(part, run_paths::kMeasureState, part.path());
+    r.image = p.image;
     replicas.push_back(std::move(r));
   }
   SimulationResult out;
   std::vector<const Replica*> ran, pooled;
-  std::vector<MeasuredProfiles> each;
   std::vector<std::vector<double>> states;
-  const ProfileOptions options{symmetric_driving(scene), false, true};
   for (const Replica& r : replicas) {
     if (!r.failure.empty()) {
       out.warnings.push_back(fmt::format("replica {} failed and is left out of the pooled run: {}",
@@ -212,7 +234,6 @@ SimulationResult write_replicated_run(const std::string& path, const ReplicatedR
     m.restore(r.state);
     if (m.blocks().blocks() == 0) continue;
     pooled.push_back(&r), states.push_back(r.state);
-    if (m.blocks().blocks() >= 2) each.push_back(analyse_measurement(m, options));
   }
   out.stop = run.stop == StopReason::Running ? StopReason::Finished : run.stop;
   if (ran.empty()) {
@@ -239,6 +260,8 @@ SimulationResult write_replicated_run(const std::string& path, const ReplicatedR
     m.emplace(pooled_measurement(scene, states));
     out.warmup = pooled_warmup(pooled);
     out.profiles = analyse_measurement(*m, {symmetric_driving(scene), true});
+    std::vector<MeasuredProfiles> each;
+    for (const Replica* r : pooled) each.push_back(own_values(*r, *out.profiles));
     out.profiles->checks.push_back(replica_scatter(each));
   } else if (scene.measure.enabled) {
     out.warnings.push_back("no replica completed a measurement block; no /observables written");
@@ -270,13 +293,14 @@ SimulationResult write_replicated_run(const std::string& path, const ReplicatedR
   if (out.profiles) write_observables(f, *out.profiles, spec, out.warmup);
   f.group(replica_paths::kReplicas);
   f.attr(replica_paths::kReplicas, "count", scene.simulation.replicas);
-  std::vector<double> pooled_index, seeds;
+  std::vector<double> pooled_index;
   for (const Replica* r : pooled) pooled_index.push_back(static_cast<double>(r->index));
   if (!pooled_index.empty()) f.write(replica_paths::kPooled, pooled_index, "1");
   for (size_t i = 0; i < parts.size(); ++i) {
     const H5File part(parts[i].image, fmt::format("replica {}", parts[i].index));
     const std::string g = replica_paths::group(parts[i].index);
-    for (const char* top : {run_paths::kSimulation, run_paths::kCheckpoint})
+    for (const char* top :
+         {run_paths::kSimulation, run_paths::kObservables, run_paths::kCheckpoint})
       if (part.exists(top)) f.copy_from(part, top, g + top);
     f.attr(g, "seed", static_cast<long>(replica_seed(scene.simulation.seed, parts[i].index)));
     if (!replicas[i].failure.empty()) f.attr(g, "failure", replicas[i].failure);

@@ -1,7 +1,8 @@
 // The run file of replicated runs: /simulation holds the pooled summary, /observables the profiles
 // from the pooled blocks of all replicas (core/block_average.hpp, BlockSeries::pooled) with the
-// replica-to-replica scatter as a check, and /replicas/<k> each replica's summary, time series and
-// checkpoint. A replica's part reaches the root rank as the bytes of an in-memory HDF5 file.
+// replica-to-replica scatter as a check, and /replicas/<k> each replica's summary, time series, own
+// profiles and checkpoint. A replica's part reaches the root rank as the bytes of an in-memory HDF5
+// file.
 #pragma once
 #include <memory>
 #include <string>

@@ -23,6 +23,7 @@
 #include "coupling/ranks.hpp"
 #include "coupling/runs/replica_file.hpp"
 #include "coupling/runs/run_paths.hpp"
+#include "coupling/runs/run_setup.hpp"
 #include "particles/measurement.hpp"
 #include "particles/profiles.hpp"
 
@@ -79,6 +80,21 @@ std::vector<double> bytes_as_doubles(const std::vector<unsigned char>& b) {
   if (!v.empty()) std::memcpy(v.data(), b.data(), v.size() * sizeof(double));
   return v;
 }
+// The pooled target is checked at every 8th sample interval up to 512, then at every 16th up to
+// 1024, every 32nd up to 2048, ...: a check makes every rank wait for the slowest replica, and the
+// run goes on past the check that stops it by at most 1/64 of its length. A function of the round
+// alone, so a resumed run checks where an uninterrupted one does.
+long next_target_check(long round) {
+  auto period = [](long r) {
+    long p = 8;
+    while (r >= 64 * p) p *= 2;
+    return p;
+  };
+  long next = (round / period(round) + 1) * period(round);
+  while (next % period(next) != 0) next = (next / period(next) + 1) * period(next);
+  return next;
+}
+
 double now_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -97,7 +113,9 @@ ReplicaSet::ReplicaSet(const Scene& scene, ReplicaOptions options)
   }
 }
 
-ReplicaSet::~ReplicaSet() = default;
+ReplicaSet::~ReplicaSet() {
+  if (checkpoint_writer_.joinable()) checkpoint_writer_.join();
+}
 
 void ReplicaSet::resume(const std::string& path) {
   const H5File in(path, H5File::Mode::Read);
@@ -138,16 +156,18 @@ RunProgress ReplicaSet::progress() const {
   return p;
 }
 
+size_t ReplicaSet::thread_count() const {
+  return options_.threads > 0 ? static_cast<size_t>(options_.threads)
+                              : std::max(1u, std::thread::hardware_concurrency());
+}
+
 void ReplicaSet::run_leg(const std::atomic<int>* stop,
                          const std::function<void(const RunProgress&)>& progress_fn, long leg_end) {
   std::vector<Replica*> live;
   for (auto& r : local_)
     if (r->live() && r->run->intervals() < leg_end) live.push_back(r.get());
   if (live.empty()) return;
-  int threads = options_.threads > 0
-                    ? options_.threads
-                    : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::min<int>(threads, static_cast<int>(live.size()));
+  const int threads = static_cast<int>(std::min(thread_count(), live.size()));
   std::atomic<size_t> next{0};
   std::mutex mu;
   std::condition_variable cv;
@@ -218,7 +238,7 @@ void ReplicaSet::run(const std::atomic<int>* stop,
     round = rk.min(round);
     if (round == LONG_MAX) break;  // every replica has ended
     long leg_end = LONG_MAX;
-    if (target) leg_end = (round / 8 + 1) * 8;
+    if (target) leg_end = next_target_check(round);
     if (checkpoints)
       leg_end = std::min(leg_end, (round / sim.checkpoint_every + 1) * sim.checkpoint_every);
     // A signal only this rank received reaches the others here, before any of them runs on.
@@ -231,7 +251,7 @@ void ReplicaSet::run(const std::atomic<int>* stop,
         if (r->failed_part.empty()) r->run->end_with(stop_);
       break;
     }
-    if (target && leg_end % 8 == 0 && pooled_target_reached()) {
+    if (target && leg_end == next_target_check(leg_end - 1) && pooled_target_reached()) {
       stop_ = StopReason::TargetReached;
       for (auto& r : local_)
         if (r->failed_part.empty()) r->run->end_with(stop_);
@@ -239,6 +259,7 @@ void ReplicaSet::run(const std::atomic<int>* stop,
     }
     if (checkpoints && leg_end % sim.checkpoint_every == 0) write_checkpoint();
   }
+  finish_checkpoint();
   wall_seconds_ += now_seconds() - wall0_;
 }
 
@@ -249,6 +270,21 @@ bool ReplicaSet::pooled_target_reached() {
     if (r->failed_part.empty() && r->run->measurement())
       blocks += static_cast<long>(r->run->measurement()->blocks().blocks());
   if (rk.sum(blocks) < 32) return false;
+  auto reached_by = [this](const Measurement& pooled) {
+    const BlockEstimate e = target_estimate(pooled, to_string(scene_.measure.target));
+    const double rel = e.error / std::max(std::abs(e.value), 1e-300);
+    return e.converged && rel < scene_.measure.target_rel_error;
+  };
+  if (!rk.active()) {  // in place: the blocks are copied once, into the pooled series
+    std::vector<const BlockSeries*> parts;
+    for (const auto& r : local_) {
+      const Measurement* m = r->failed_part.empty() ? r->run->measurement() : nullptr;
+      if (m && m->blocks().blocks() > 0) parts.push_back(&m->blocks());
+    }
+    Measurement pooled(measurement_config(scene_));  // no histograms: the target needs none
+    pooled.replace_blocks(BlockSeries::pooled(parts));
+    return reached_by(pooled);
+  }
   std::vector<ReplicaPart> mine;
   for (const auto& r : local_) {
     const Measurement* m = r->failed_part.empty() ? r->run->measurement() : nullptr;
@@ -259,10 +295,7 @@ bool ReplicaSet::pooled_target_reached() {
   if (rk.is_root()) {
     std::vector<std::vector<double>> states;
     for (const auto& p : all) states.push_back(bytes_as_doubles(p.image));
-    const Measurement pooled = pooled_measurement(scene_, states);
-    const BlockEstimate e = target_estimate(pooled, to_string(scene_.measure.target));
-    const double rel = e.error / std::max(std::abs(e.value), 1e-300);
-    if (e.converged && rel < scene_.measure.target_rel_error) reached = 1;
+    reached = reached_by(pooled_measurement(scene_, states)) ? 1 : 0;
   }
   return rk.max(reached) > 0;
 }
@@ -287,26 +320,59 @@ std::vector<ReplicaPart> ReplicaSet::checkpoint_parts() {
 }
 
 void ReplicaSet::write_checkpoint() {
-  const std::vector<ReplicaPart> all = unpack_parts(ranks().gather(pack_parts(checkpoint_parts())));
-  if (ranks().is_root()) write_replica_checkpoints(options_.checkpoint_path, scene_, all);
+  std::vector<ReplicaPart> all = unpack_parts(ranks().gather(pack_parts(checkpoint_parts())));
+  if (!ranks().is_root()) return;
+  finish_checkpoint();
+  // The replicas touch no HDF5 file while they run, so the writer holds the library's lock alone.
+  checkpoint_writer_ = std::thread([this, parts = std::move(all)] {
+    try {
+      write_replica_checkpoints(options_.checkpoint_path, scene_, parts);
+    } catch (const std::exception& e) {
+      checkpoint_failure_ = e.what();
+    }
+  });
+}
+
+void ReplicaSet::finish_checkpoint() {
+  if (checkpoint_writer_.joinable()) checkpoint_writer_.join();
+  if (!checkpoint_failure_.empty()) throw ComputeError(checkpoint_failure_);
 }
 
 SimulationResult ReplicaSet::write(const std::string& path) {
   const Ranks& rk = ranks();
-  std::vector<ReplicaPart> mine;
-  for (auto& r : local_) {
-    if (!r->failed_part.empty()) {
-      mine.push_back({r->index, r->failed_part});
-      continue;
+  // Each replica's analysis on the threads; the in-memory files take the HDF5 lock in turn.
+  std::vector<ReplicaPart> mine(local_.size());
+  std::atomic<size_t> next{0};
+  std::exception_ptr failure;
+  std::mutex mu;
+  auto work = [&] {
+    for (size_t i; (i = next++) < local_.size();) {
+      Replica& r = *local_[i];
+      try {
+        if (!r.failed_part.empty()) {
+          mine[i] = {r.index, r.failed_part};
+          continue;
+        }
+        const SimulationResult res = r.run->result();
+        std::string warnings;
+        for (const auto& w : res.warnings) warnings += (warnings.empty() ? "" : "\n") + w;
+        H5File part(fmt::format("replica-{}", r.index), H5File::Mode::Memory);
+        r.run->write_part(part, res);
+        part.attr(run_paths::kSimulation, "warnings", warnings);
+        mine[i] = {r.index, part.image()};
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(mu);
+        if (!failure) failure = std::current_exception();
+      }
     }
-    const SimulationResult res = r->run->result();
-    H5File part(fmt::format("replica-{}", r->index), H5File::Mode::Memory);
-    r->run->write_part(part, res);
-    std::string warnings;
-    for (const auto& w : res.warnings) warnings += (warnings.empty() ? "" : "\n") + w;
-    part.attr(run_paths::kSimulation, "warnings", warnings);
-    mine.push_back({r->index, part.image()});
+  };
+  {
+    std::vector<std::thread> pool;
+    for (size_t t = 1; t < std::min(local_.size(), thread_count()); ++t) pool.emplace_back(work);
+    work();
+    for (auto& t : pool) t.join();
   }
+  if (failure) std::rethrow_exception(failure);
   const std::vector<ReplicaPart> all = unpack_parts(rk.gather(pack_parts(mine)));
   SimulationResult pooled;
   std::string error;

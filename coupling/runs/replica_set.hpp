@@ -9,6 +9,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "coupling/runs/simulation_run.hpp"
@@ -59,9 +60,12 @@ class ReplicaSet {
   void run_leg(const std::atomic<int>* stop,
                const std::function<void(const RunProgress&)>& progress, long leg_end);
   RunProgress progress() const;
+  size_t thread_count() const;
   bool pooled_target_reached();
   std::vector<ReplicaPart> checkpoint_parts();
+  // Takes every replica's checkpoint now and writes the file on the root while the replicas run on.
   void write_checkpoint();
+  void finish_checkpoint();  // waits for the file being written; rethrows its failure
   const Ranks& ranks() const;
 
   Scene scene_;
@@ -69,6 +73,8 @@ class ReplicaSet {
   std::vector<std::unique_ptr<Replica>> local_;  // this rank's replicas, by index
   StopReason stop_ = StopReason::Running;
   double wall_seconds_ = 0, wall0_ = 0;
+  std::thread checkpoint_writer_;
+  std::string checkpoint_failure_;
   long collisions0_ = 0;
 };
 

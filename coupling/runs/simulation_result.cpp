@@ -109,6 +109,7 @@ SimulationResult SimulationRun::result() {
 void SimulationRun::write_part(H5File& f, const SimulationResult& r) const {
   write_simulation(f, r.summary);
   for (const auto& o : observers_) o->write(f);
+  if (r.profiles) write_observables(f, *r.profiles, scene_.measure, r.warmup);
   if (r.resumable)
     write_checkpoint_group(f);
   else if (mc_ && mc_->measuring)  // the blocks up to the last sample boundary

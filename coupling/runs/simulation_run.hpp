@@ -114,8 +114,9 @@ class SimulationRun {
   SimulationResult result();
   // The run file: header, /simulation, /observables (if measured) and the final /checkpoint.
   void write(const std::string& path, const SimulationResult& r) const;
-  // A replica's part of a run file: /simulation, the run observers' groups, and /checkpoint when
-  // the run can be resumed, else only the measurement's blocks (/checkpoint/measure/state).
+  // A replica's part of a run file: /simulation, the run observers' groups, its own /observables,
+  // and /checkpoint when the run can be resumed, else only the measurement's blocks
+  // (/checkpoint/measure/state).
   void write_part(H5File& f, const SimulationResult& r) const;
   // The present checkpoint alone (for the periodic checkpoint file of replicas).
   void write_checkpoint_group(H5File& f) const;  // engine, measurement and every observer
