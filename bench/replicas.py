@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """How far replicas scale (docs/engine.md, "Replicas"): one total budget of collisions on the Fig. 2
 scene split over R = 1, 2, 4, 8, 16 replicas on 2 threads (automatic warm-up, from the command line):
-wall time, the warm-up's share of each replica's time, the pooled relative error of q_outer and the
-wall-clock efficiency 1 / (error^2 wall) relative to R = 2. The speed-up and the merge's cost as ratios
+the longest warm-up's share of a replica's time, the pooled relative error of q_outer (the same at every
+run: same seeds), the wall time (the faster of two passes, R = 1 ... 16 then back) and the wall-clock
+efficiency 1 / (error^2 wall) relative to R = 2. The speed-up and the merge's cost as ratios
 in one process: bench_replicas_ab.
 
 usage: /usr/bin/python3 bench/replicas.py [quick|full]   (needs the release build)"""
@@ -37,15 +38,18 @@ def simulate(name, *args):
 
 print(f"# {TOTAL} collisions split over R replicas on 2 threads")
 print("R  collisions_per_replica  warmup_share  wall_s  q_outer_rel_error  efficiency_vs_R2")
-rows = []
-for R in (1, 2, 4, 8, 16):
+REPLICAS = (1, 2, 4, 8, 16)
+rows, walls = {}, {R: [] for R in REPLICAS}
+for R in REPLICAS + tuple(reversed(REPLICAS)):
     j, wall, out = simulate(f"s{R}", "--replicas", str(R), "--threads", "2", "--set",
                             f"simulation.collisions={TOTAL // R}")
     with h5py.File(out) as f:
         g = f["/observables/global/q_outer"]
         rel = g["error"][0] / abs(g["value"][0])
-    share = j["warmup_duration"] / (j["time"] / R)
-    rows.append((R, TOTAL // R, share, wall, rel))
-eff2 = next(1 / (r[4] ** 2 * r[3]) for r in rows if r[0] == 2)
-for R, c, share, wall, rel in rows:
-    print(f"{R:2d}  {c:22d}  {share:12.3f}  {wall:6.2f}  {rel:17.5f}  {1 / (rel ** 2 * wall) / eff2:16.2f}")
+    rows[R] = (j["warmup_duration"] / (j["time"] / R), rel)
+    walls[R].append(wall)
+eff2 = 1 / (rows[2][1] ** 2 * min(walls[2]))
+for R in REPLICAS:
+    share, rel = rows[R]
+    wall = min(walls[R])
+    print(f"{R:2d}  {TOTAL // R:22d}  {share:12.3f}  {wall:6.2f}  {rel:17.5f}  {1 / (rel ** 2 * wall) / eff2:16.2f}")

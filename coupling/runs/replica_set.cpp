@@ -21,6 +21,7 @@
 #include "core/file_header.hpp"
 #include "core/scene_edit.hpp"
 #include "coupling/ranks.hpp"
+#include "coupling/runs/replica_checkpoints.hpp"
 #include "coupling/runs/replica_file.hpp"
 #include "coupling/runs/run_paths.hpp"
 #include "coupling/runs/run_setup.hpp"
@@ -47,6 +48,7 @@ Scene replica_scene(const Scene& scene, long k) {
 
 struct ReplicaSet::Replica {
   long index = 0;
+  size_t position = 0;  // in local_
   std::unique_ptr<SimulationRun> run;
   std::vector<unsigned char> failed_part;  // a replica that had failed before a resume: its part
   std::atomic<long> collisions{0};
@@ -108,14 +110,13 @@ ReplicaSet::ReplicaSet(const Scene& scene, ReplicaOptions options)
   for (long k = rank; k < scene_.simulation.replicas; k += size) {
     auto r = std::make_unique<Replica>();
     r->index = k;
+    r->position = local_.size();
     r->run = std::make_unique<SimulationRun>(replica_scene(scene_, k), options_.check);
     local_.push_back(std::move(r));
   }
 }
 
-ReplicaSet::~ReplicaSet() {
-  if (checkpoint_writer_.joinable()) checkpoint_writer_.join();
-}
+ReplicaSet::~ReplicaSet() = default;
 
 void ReplicaSet::resume(const std::string& path) {
   const H5File in(path, H5File::Mode::Read);
@@ -173,17 +174,28 @@ void ReplicaSet::run_leg(const std::atomic<int>* stop,
   std::condition_variable cv;
   int running = threads;
   std::exception_ptr failure;
+  const long every = scene_.simulation.checkpoint_every;
   auto work = [&] {
     for (size_t i; (i = next++) < live.size();) {
       Replica& r = *live[i];
       try {
-        r.run->run(
-            stop,
-            [&r](const RunProgress& p) {
-              r.collisions = p.collisions;
-              r.time = p.time;
-            },
-            leg_end);
+        const auto progress = [&r](const RunProgress& p) {
+          r.collisions = p.collisions;
+          r.time = p.time;
+        };
+        if (!checkpoints_ || ranks().active()) {
+          r.run->run(stop, progress, leg_end);
+          continue;
+        }
+        // Checkpoints behind the run: this replica hands in each checkpoint round it reaches.
+        while (!r.run->ended() && r.run->intervals() < leg_end && !(stop && *stop)) {
+          const long until = std::min(leg_end, (r.run->intervals() / every + 1) * every);
+          r.run->run(stop, progress, until);
+          if (r.run->intervals() == until && until % every == 0 && !r.run->mid_interval())
+            checkpoints_->hand_in(r.position, until, checkpoint_image(r));
+        }
+        if (r.run->ended())
+          checkpoints_->hand_in_last(r.position, r.run->intervals(), checkpoint_image(r));
       } catch (...) {
         const std::lock_guard<std::mutex> lock(mu);
         if (!failure) failure = std::current_exception();
@@ -223,7 +235,17 @@ void ReplicaSet::run(const std::atomic<int>* stop,
   const Ranks& rk = ranks();
   const SimulationSpec& sim = scene_.simulation;
   const bool target = scene_.measure.enabled && scene_.measure.target != MeasureTarget::None;
-  const bool checkpoints = !options_.checkpoint_path.empty();
+  // Over ranks the checkpoint is a synchronisation point; on threads it is taken behind the run.
+  const bool checkpoints = !options_.checkpoint_path.empty() && rk.active();
+  if (!options_.checkpoint_path.empty() && !checkpoints_) {
+    std::vector<long> indices;
+    for (const auto& r : local_) indices.push_back(r->index);
+    checkpoints_ =
+        std::make_unique<ReplicaCheckpoints>(options_.checkpoint_path, scene_, std::move(indices));
+    if (!rk.active())
+      for (auto& r : local_)
+        if (!r->failed_part.empty()) checkpoints_->hand_in_last(r->position, -1, r->failed_part);
+  }
   wall0_ = now_seconds();
   collisions0_ = 0;
   for (auto& r : local_) {
@@ -259,7 +281,7 @@ void ReplicaSet::run(const std::atomic<int>* stop,
     }
     if (checkpoints && leg_end % sim.checkpoint_every == 0) write_checkpoint();
   }
-  finish_checkpoint();
+  if (checkpoints_) checkpoints_->finish();
   wall_seconds_ += now_seconds() - wall0_;
 }
 
@@ -300,42 +322,27 @@ bool ReplicaSet::pooled_target_reached() {
   return rk.max(reached) > 0;
 }
 
+std::vector<unsigned char> ReplicaSet::checkpoint_image(Replica& r) {
+  if (!r.failed_part.empty()) return r.failed_part;
+  H5File part(fmt::format("replica-{}", r.index), H5File::Mode::Memory);
+  if (r.run->mid_interval()) {  // failed: its summary, no checkpoint
+    const SimulationResult res = r.run->result();
+    r.run->write_part(part, res);
+  } else {
+    r.run->write_checkpoint_group(part);
+  }
+  return part.image();
+}
+
 std::vector<ReplicaPart> ReplicaSet::checkpoint_parts() {
   std::vector<ReplicaPart> mine;
-  for (auto& r : local_) {
-    if (!r->failed_part.empty()) {
-      mine.push_back({r->index, r->failed_part});
-      continue;
-    }
-    H5File part(fmt::format("replica-{}", r->index), H5File::Mode::Memory);
-    if (r->run->mid_interval()) {  // failed: its summary, no checkpoint
-      const SimulationResult res = r->run->result();
-      r->run->write_part(part, res);
-    } else {
-      r->run->write_checkpoint_group(part);
-    }
-    mine.push_back({r->index, part.image()});
-  }
+  for (auto& r : local_) mine.push_back({r->index, checkpoint_image(*r)});
   return mine;
 }
 
 void ReplicaSet::write_checkpoint() {
   std::vector<ReplicaPart> all = unpack_parts(ranks().gather(pack_parts(checkpoint_parts())));
-  if (!ranks().is_root()) return;
-  finish_checkpoint();
-  // The replicas touch no HDF5 file while they run, so the writer holds the library's lock alone.
-  checkpoint_writer_ = std::thread([this, parts = std::move(all)] {
-    try {
-      write_replica_checkpoints(options_.checkpoint_path, scene_, parts);
-    } catch (const std::exception& e) {
-      checkpoint_failure_ = e.what();
-    }
-  });
-}
-
-void ReplicaSet::finish_checkpoint() {
-  if (checkpoint_writer_.joinable()) checkpoint_writer_.join();
-  if (!checkpoint_failure_.empty()) throw ComputeError(checkpoint_failure_);
+  if (ranks().is_root()) checkpoints_->write(std::move(all));
 }
 
 SimulationResult ReplicaSet::write(const std::string& path) {

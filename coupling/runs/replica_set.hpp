@@ -9,7 +9,6 @@
 #include <functional>
 #include <memory>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "coupling/runs/simulation_run.hpp"
@@ -17,6 +16,7 @@
 namespace granflux {
 
 class Ranks;
+class ReplicaCheckpoints;
 struct ReplicaPart;
 
 // Replica k's seed: k = 0 keeps simulation.seed (one replica is the plain run); k >= 1 takes
@@ -63,9 +63,9 @@ class ReplicaSet {
   size_t thread_count() const;
   bool pooled_target_reached();
   std::vector<ReplicaPart> checkpoint_parts();
-  // Takes every replica's checkpoint now and writes the file on the root while the replicas run on.
+  // Over ranks: takes every replica's checkpoint now; the root writes the file behind the run.
   void write_checkpoint();
-  void finish_checkpoint();  // waits for the file being written; rethrows its failure
+  std::vector<unsigned char> checkpoint_image(Replica& r);
   const Ranks& ranks() const;
 
   Scene scene_;
@@ -73,8 +73,7 @@ class ReplicaSet {
   std::vector<std::unique_ptr<Replica>> local_;  // this rank's replicas, by index
   StopReason stop_ = StopReason::Running;
   double wall_seconds_ = 0, wall0_ = 0;
-  std::thread checkpoint_writer_;
-  std::string checkpoint_failure_;
+  std::unique_ptr<ReplicaCheckpoints> checkpoints_;
   long collisions0_ = 0;
 };
 

@@ -36,12 +36,22 @@ else
   "$G" "${long[@]}" -o "$T/int2.h5" --resume "$T/int.h5" >/dev/null 2>>"$T/log"
   "$G" "${long[@]}" -o "$T/long.h5" >/dev/null 2>>"$T/log"
   check "an interrupted run resumed equals the uninterrupted run" "same '$T/long.h5' '$T/int2.h5'"
+  "$G" "${long[@]}" -o "$T/kill.h5" >/dev/null 2>>"$T/log" & p=$!
+  sleep 0.8; kill -KILL $p 2>/dev/null; wait $p 2>/dev/null
+  check "a killed run leaves its periodic checkpoint" "[ -f '$T/kill.h5.checkpoint' ] && [ ! -f '$T/kill.h5' ]"
+  "$G" "${long[@]}" -o "$T/kill2.h5" --resume "$T/kill.h5.checkpoint" >/dev/null 2>>"$T/log"
+  check "resumed from the periodic checkpoint it equals the uninterrupted run" "same '$T/long.h5' '$T/kill2.h5'"
   "$G" compare "$T/t2.h5" --json >"$T/cmp.json" 2>>"$T/log"; rc=$?
   check "compare reads the pooled run" "[ $rc -eq 0 ] && grep -q chi2 '$T/cmp.json'"
   cp "$S" "$T/base.toml"
   printf '[sweep]\nscene = "base.toml"\nrun = ["simulate"]\n[grid]\n"simulation.replicas" = [2]\n"simulation.collisions" = [200000]\n' >"$T/sw.toml"
   "$G" sweep "$T/sw.toml" >/dev/null 2>>"$T/log"; rc=$?
   check "a sweep point runs its replicas" "[ $rc -eq 0 ] && /usr/bin/python3 -c 'import h5py,sys; sys.exit(0 if \"replicas\" in h5py.File(\"$T/sw.d/point_00000/run.h5\") and h5py.File(\"$T/sw.h5\")[\"/summary/sim.replicas_pooled\"][0] == 2 else 1)'"
+  col=(simulate "$S" --replicas 4 --set simulation.tc=0 --set simulation.collisions=600000 --set measure.warmup=500)
+  "$G" "${col[@]}" --set system.alpha=0.6 -o "$T/col.h5" --json >"$T/col.json" 2>"$T/col.err"; rc=$?
+  check "a collapsed replica is reported and the others kept (exit 0)" "[ $rc -eq 0 ] && grep -q 'failed and is left out' '$T/col.err' && /usr/bin/python3 -c 'import h5py,json,sys; j=json.load(open(\"$T/col.json\")); f=h5py.File(\"$T/col.h5\"); bad=[k for k in f[\"/replicas\"] if k != \"pooled\" and \"failure\" in f[\"/replicas\"][k].attrs]; sys.exit(0 if j[\"replicas_failed\"]==1 and j[\"replicas_pooled\"]==3 and len(bad)==1 and len(f[\"/replicas/pooled\"])==3 else 1)'"
+  "$G" "${col[@]}" --set system.alpha=0.5 -o "$T/col2.h5" --json >"$T/col2.json" 2>/dev/null; rc=$?
+  check "every replica collapsed: exit 1 with the cause" "[ $rc -eq 1 ] && grep -q 'every replica failed' '$T/col2.json'"
   "$G" simulate "$S" -o "$T/bad.h5" --replicas 0 >/dev/null 2>"$T/e"; rc=$?
   check "--replicas 0 is refused (exit 2, one line)" "[ $rc -eq 2 ] && [ \$(wc -l <'$T/e') -eq 1 ] && grep -q replicas '$T/e'"
   "$G" simulate "$S" -o "$T/bad.h5" --resume "$T/t2.h5" >/dev/null 2>"$T/e"; rc=$?
