@@ -5,6 +5,7 @@
 
 #include <climits>
 #include <cstdlib>
+#include <exception>
 
 #include "core/error.hpp"
 
@@ -71,36 +72,54 @@ long Ranks::sum(long v) const {
   return v;
 }
 
-void Ranks::broadcast([[maybe_unused]] std::string& s) const {
+void Ranks::broadcast([[maybe_unused]] std::string& s, [[maybe_unused]] int from) const {
 #ifdef GRANFLUX_MPI
   if (!active()) return;
   long n = static_cast<long>(s.size());
-  MPI_Bcast(&n, 1, MPI_LONG, 0, MPI_COMM_WORLD);
+  MPI_Bcast(&n, 1, MPI_LONG, from, MPI_COMM_WORLD);
   s.resize(static_cast<size_t>(n));
-  if (n > 0) MPI_Bcast(s.data(), static_cast<int>(n), MPI_CHAR, 0, MPI_COMM_WORLD);
+  if (n > 0) MPI_Bcast(s.data(), static_cast<int>(n), MPI_CHAR, from, MPI_COMM_WORLD);
 #endif
+}
+
+void Ranks::agree(const std::function<void()>& f) const {
+  std::exception_ptr failure;
+  std::string message;
+  try {
+    f();
+  } catch (const std::exception& e) {
+    failure = std::current_exception(), message = e.what();
+  }
+  if (!active()) {
+    if (failure) std::rethrow_exception(failure);
+    return;
+  }
+  const long first = -max(failure ? -static_cast<long>(rank_) : -static_cast<long>(size_));
+  if (first >= size_) return;
+  broadcast(message, static_cast<int>(first));
+  if (failure) std::rethrow_exception(failure);
+  throw ComputeError(fmt::format("rank {}: {}", first, message));
 }
 
 std::vector<std::vector<unsigned char>> Ranks::gather(
     const std::vector<unsigned char>& mine) const {
   if (!active()) return {mine};
 #ifdef GRANFLUX_MPI
-  if (mine.size() > static_cast<size_t>(INT_MAX))
-    throw ComputeError(fmt::format("rank {}: {} bytes to send at once (MPI allows {})", rank_,
-                                   mine.size(), INT_MAX));
-  const int n = static_cast<int>(mine.size());
-  std::vector<int> sizes(is_root() ? size_ : 0), offsets(sizes.size());
-  MPI_Gather(&n, 1, MPI_INT, sizes.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
-  std::vector<unsigned char> all;
-  if (is_root()) {
-    long total = 0;
-    for (int r = 0; r < size_; ++r) offsets[r] = static_cast<int>(total), total += sizes[r];
-    if (total > INT_MAX)
-      throw ComputeError(fmt::format("{} bytes gathered at once (MPI allows {})", total, INT_MAX));
-    all.resize(static_cast<size_t>(total));
-  }
-  MPI_Gatherv(mine.data(), n, MPI_UNSIGNED_CHAR, all.data(), sizes.data(), offsets.data(),
-              MPI_UNSIGNED_CHAR, 0, MPI_COMM_WORLD);
+  // The sizes first, checked by every rank before any data moves.
+  const long n = static_cast<long>(mine.size());
+  std::vector<long> sizes(is_root() ? size_ : 0);
+  MPI_Gather(&n, 1, MPI_LONG, sizes.data(), 1, MPI_LONG, 0, MPI_COMM_WORLD);
+  long total = 0;
+  for (long v : sizes) total += v;
+  total = max(total);
+  if (total > INT_MAX)
+    throw ComputeError(fmt::format("{} bytes gathered at once (MPI allows {})", total, INT_MAX));
+  std::vector<int> counts(sizes.size()), offsets(sizes.size());
+  std::vector<unsigned char> all(is_root() ? static_cast<size_t>(total) : 0);
+  for (size_t r = 0, at = 0; r < sizes.size(); at += static_cast<size_t>(sizes[r]), ++r)
+    counts[r] = static_cast<int>(sizes[r]), offsets[r] = static_cast<int>(at);
+  MPI_Gatherv(mine.data(), static_cast<int>(n), MPI_UNSIGNED_CHAR, all.data(), counts.data(),
+              offsets.data(), MPI_UNSIGNED_CHAR, 0, MPI_COMM_WORLD);
   std::vector<std::vector<unsigned char>> out;
   for (size_t r = 0; r < sizes.size(); ++r)
     out.emplace_back(all.begin() + offsets[r], all.begin() + offsets[r] + sizes[r]);

@@ -2,6 +2,7 @@
 // else one rank. Sweeps hand points out over them (sweeps/sweep_ranks.hpp); replicas of a run are
 // spread over them (runs/replica_set.hpp). A plain run never initialises MPI.
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -27,7 +28,11 @@ class Ranks {
   long max(long v) const;  // over all ranks
   long min(long v) const;
   long sum(long v) const;
-  void broadcast(std::string& s) const;  // root's value on every rank
+  void broadcast(std::string& s, int from = 0) const;  // rank `from`'s value on every rank
+  // Runs f on every rank; when it threw on any rank, every rank throws: the rank's own exception
+  // where it threw, elsewhere a ComputeError with the first failing rank's message. So no rank is
+  // left waiting in a collective that the others have left.
+  void agree(const std::function<void()>& f) const;
   // Every rank's bytes, in rank order, on the root (elsewhere: empty).
   std::vector<std::vector<unsigned char>> gather(const std::vector<unsigned char>& mine) const;
 

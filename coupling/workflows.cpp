@@ -26,7 +26,7 @@ SimulationResult simulate_replicas(const Scene& scene, const SimulateToFile& req
   ranks.broadcast(refused);
   if (!refused.empty()) throw InputError(refused);
   ReplicaSet set(scene, {request.threads, request.check, &ranks, request.output + ".checkpoint"});
-  if (!request.resume.empty()) set.resume(request.resume);
+  if (!request.resume.empty()) ranks.agree([&] { set.resume(request.resume); });
   const RunFunction run = [&set](const std::atomic<int>* stop, const ProgressFunction& progress) {
     set.run(stop, progress);
   };

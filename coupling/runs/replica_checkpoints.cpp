@@ -6,8 +6,12 @@
 namespace granflux {
 
 ReplicaCheckpoints::ReplicaCheckpoints(std::string path, const Scene& scene,
-                                       std::vector<long> indices)
-    : path_(std::move(path)), scene_(scene), indices_(std::move(indices)), last_(indices_.size()) {}
+                                       std::vector<long> indices, std::vector<long> starts)
+    : path_(std::move(path)),
+      scene_(scene),
+      indices_(std::move(indices)),
+      starts_(std::move(starts)),
+      last_(indices_.size()) {}
 
 ReplicaCheckpoints::~ReplicaCheckpoints() {
   if (writer_.joinable()) writer_.join();
@@ -32,16 +36,19 @@ void ReplicaCheckpoints::write_complete_rounds() {
   while (!rounds_.empty()) {
     auto& [round, slot] = *rounds_.begin();
     std::vector<ReplicaPart> parts;
+    bool never = false;
     for (size_t p = 0; p < indices_.size(); ++p) {
       if (slot[p])
         parts.push_back({indices_[p], *slot[p]});
       else if (last_[p] && last_[p]->first <= round)
         parts.push_back({indices_[p], last_[p]->second});
+      else if (starts_[p] >= round)
+        never = true;  // replica p began past this round
       else
         return;  // replica p has yet to reach this round
     }
     rounds_.erase(rounds_.begin());
-    write(std::move(parts));
+    if (!never) write(std::move(parts));
   }
 }
 

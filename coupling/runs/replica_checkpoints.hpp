@@ -18,8 +18,10 @@ namespace granflux {
 
 class ReplicaCheckpoints {
  public:
-  // indices: the replicas' indices, in the order the positions below refer to.
-  ReplicaCheckpoints(std::string path, const Scene& scene, std::vector<long> indices);
+  // indices: the replicas' indices, in the order the positions below refer to; starts: the sample
+  // intervals each has run already (a resumed run's replicas may stand at different rounds).
+  ReplicaCheckpoints(std::string path, const Scene& scene, std::vector<long> indices,
+                     std::vector<long> starts);
   ~ReplicaCheckpoints();
   ReplicaCheckpoints(const ReplicaCheckpoints&) = delete;
   ReplicaCheckpoints& operator=(const ReplicaCheckpoints&) = delete;
@@ -38,7 +40,7 @@ class ReplicaCheckpoints {
   void write_complete_rounds();  // under mu_
   std::string path_;
   Scene scene_;
-  std::vector<long> indices_;
+  std::vector<long> indices_, starts_;
   std::mutex mu_;
   std::map<long, std::vector<std::optional<std::vector<unsigned char>>>> rounds_;
   std::vector<std::optional<std::pair<long, std::vector<unsigned char>>>> last_;

@@ -112,7 +112,12 @@ void write_replica_checkpoints(const std::string& path, const Scene& scene,
       const std::string g = replica_paths::group(p.index);
       for (const char* top : {run_paths::kCheckpoint, run_paths::kSimulation})
         if (part.exists(top)) f.copy_from(part, top, g + top);
-      if (!part.exists(run_paths::kEngineState)) f.attr(g, "failure", "failed");
+      if (!part.exists(run_paths::kEngineState) &&
+          part.has_attr(run_paths::kSimulation, "summary")) {
+        const auto j =
+            nlohmann::json::parse(part.read_attr_string(run_paths::kSimulation, "summary"));
+        if (j.contains("error")) f.attr(g, "failure", j["error"].get<std::string>());
+      }
     }
   });
 }

@@ -149,7 +149,9 @@ RunProgress ReplicaSet::progress() const {
       scene_.simulation.time > 0 ? scene_.simulation.time : std::numeric_limits<double>::infinity();
   for (const auto& r : local_) {
     p.collisions += r->collisions;
-    p.collision_budget += scene_.simulation.collisions;
+    p.collision_budget = p.collision_budget > LONG_MAX - scene_.simulation.collisions
+                             ? LONG_MAX
+                             : p.collision_budget + scene_.simulation.collisions;
     p.time = std::min<double>(p.time, r->time);
   }
   if (local_.empty()) p.time = 0;
@@ -167,7 +169,6 @@ void ReplicaSet::run_leg(const std::atomic<int>* stop,
   std::vector<Replica*> live;
   for (auto& r : local_)
     if (r->live() && r->run->intervals() < leg_end) live.push_back(r.get());
-  if (live.empty()) return;
   const int threads = static_cast<int>(std::min(thread_count(), live.size()));
   std::atomic<size_t> next{0};
   std::mutex mu;
@@ -194,7 +195,8 @@ void ReplicaSet::run_leg(const std::atomic<int>* stop,
           if (r.run->intervals() == until && until % every == 0 && !r.run->mid_interval())
             checkpoints_->hand_in(r.position, until, checkpoint_image(r));
         }
-        if (r.run->ended())
+        // A run stopped inside an interval by a signal has no state to continue from.
+        if (r.run->ended() && (!r.run->mid_interval() || r.run->failed()))
           checkpoints_->hand_in_last(r.position, r.run->intervals(), checkpoint_image(r));
       } catch (...) {
         const std::lock_guard<std::mutex> lock(mu);
@@ -207,7 +209,7 @@ void ReplicaSet::run_leg(const std::atomic<int>* stop,
   };
   std::vector<std::thread> pool;
   for (int t = 0; t < threads; ++t) pool.emplace_back(work);
-  {
+  {  // a rank without a replica to run goes straight to the collective below
     std::unique_lock<std::mutex> lock(mu);
     while (running > 0) {
       cv.wait_for(lock, std::chrono::milliseconds(200));
@@ -238,10 +240,10 @@ void ReplicaSet::run(const std::atomic<int>* stop,
   // Over ranks the checkpoint is a synchronisation point; on threads it is taken behind the run.
   const bool checkpoints = !options_.checkpoint_path.empty() && rk.active();
   if (!options_.checkpoint_path.empty() && !checkpoints_) {
-    std::vector<long> indices;
-    for (const auto& r : local_) indices.push_back(r->index);
-    checkpoints_ =
-        std::make_unique<ReplicaCheckpoints>(options_.checkpoint_path, scene_, std::move(indices));
+    std::vector<long> indices, starts;
+    for (const auto& r : local_) indices.push_back(r->index), starts.push_back(r->run->intervals());
+    checkpoints_ = std::make_unique<ReplicaCheckpoints>(options_.checkpoint_path, scene_,
+                                                        std::move(indices), std::move(starts));
     if (!rk.active())
       for (auto& r : local_)
         if (!r->failed_part.empty()) checkpoints_->hand_in_last(r->position, -1, r->failed_part);
@@ -253,12 +255,22 @@ void ReplicaSet::run(const std::atomic<int>* stop,
     r->collisions = p.collisions, r->time = p.time;
     collisions0_ += p.collisions;
   }
-  for (;;) {
-    long round = LONG_MAX;
+  for (bool first = true;; first = false) {
+    long round = LONG_MAX, last = 0;
     for (const auto& r : local_)
-      if (r->live()) round = std::min(round, r->run->intervals());
-    round = rk.min(round);
+      if (r->live())
+        round = std::min(round, r->run->intervals()), last = std::max(last, r->run->intervals());
+    round = rk.min(round), last = rk.max(last);
     if (round == LONG_MAX) break;  // every replica has ended
+    // A run resumed with every replica at a check round that was not checked yet (stopped or killed
+    // there) checks it now, as the uninterrupted run did.
+    if (first && target && round > 0 && round == last && next_target_check(round - 1) == round &&
+        pooled_target_reached()) {
+      stop_ = StopReason::TargetReached;
+      for (auto& r : local_)
+        if (r->failed_part.empty()) r->run->end_with(stop_);
+      break;
+    }
     long leg_end = LONG_MAX;
     if (target) leg_end = next_target_check(round);
     if (checkpoints)
@@ -281,16 +293,20 @@ void ReplicaSet::run(const std::atomic<int>* stop,
     }
     if (checkpoints && leg_end % sim.checkpoint_every == 0) write_checkpoint();
   }
-  if (checkpoints_) checkpoints_->finish();
+  rk.agree([&] {
+    if (checkpoints_) checkpoints_->finish();
+  });
   wall_seconds_ += now_seconds() - wall0_;
 }
 
 bool ReplicaSet::pooled_target_reached() {
   const Ranks& rk = ranks();
   long blocks = 0;
+  auto measured = [](const Replica& r) -> const Measurement* {  // failed replicas are not pooled
+    return r.failed_part.empty() && !r.run->failed() ? r.run->measurement() : nullptr;
+  };
   for (const auto& r : local_)
-    if (r->failed_part.empty() && r->run->measurement())
-      blocks += static_cast<long>(r->run->measurement()->blocks().blocks());
+    if (const Measurement* m = measured(*r)) blocks += static_cast<long>(m->blocks().blocks());
   if (rk.sum(blocks) < 32) return false;
   auto reached_by = [this](const Measurement& pooled) {
     const BlockEstimate e = target_estimate(pooled, to_string(scene_.measure.target));
@@ -300,7 +316,7 @@ bool ReplicaSet::pooled_target_reached() {
   if (!rk.active()) {  // in place: the blocks are copied once, into the pooled series
     std::vector<const BlockSeries*> parts;
     for (const auto& r : local_) {
-      const Measurement* m = r->failed_part.empty() ? r->run->measurement() : nullptr;
+      const Measurement* m = measured(*r);
       if (m && m->blocks().blocks() > 0) parts.push_back(&m->blocks());
     }
     Measurement pooled(measurement_config(scene_));  // no histograms: the target needs none
@@ -309,16 +325,17 @@ bool ReplicaSet::pooled_target_reached() {
   }
   std::vector<ReplicaPart> mine;
   for (const auto& r : local_) {
-    const Measurement* m = r->failed_part.empty() ? r->run->measurement() : nullptr;
+    const Measurement* m = measured(*r);
     if (m && m->blocks().blocks() > 0) mine.push_back({r->index, doubles_as_bytes(m->state())});
   }
   const std::vector<ReplicaPart> all = unpack_parts(rk.gather(pack_parts(mine)));
   long reached = 0;  // decided on the root, known to all by the maximum over ranks
-  if (rk.is_root()) {
+  rk.agree([&] {
+    if (!rk.is_root()) return;
     std::vector<std::vector<double>> states;
     for (const auto& p : all) states.push_back(bytes_as_doubles(p.image));
     reached = reached_by(pooled_measurement(scene_, states)) ? 1 : 0;
-  }
+  });
   return rk.max(reached) > 0;
 }
 
@@ -373,29 +390,28 @@ SimulationResult ReplicaSet::write(const std::string& path) {
       }
     }
   };
-  {
+  rk.agree([&] {
     std::vector<std::thread> pool;
     for (size_t t = 1; t < std::min(local_.size(), thread_count()); ++t) pool.emplace_back(work);
     work();
     for (auto& t : pool) t.join();
-  }
-  if (failure) std::rethrow_exception(failure);
+    if (failure) std::rethrow_exception(failure);
+  });
   const std::vector<ReplicaPart> all = unpack_parts(rk.gather(pack_parts(mine)));
   SimulationResult pooled;
-  std::string error;
-  if (rk.is_root()) {
-    try {
-      pooled = write_replicated_run(path, {scene_, stop_, wall_seconds_}, all);
-      std::error_code ec;  // the file holds every replica's final checkpoint
-      if (pooled.resumable && !options_.checkpoint_path.empty())
-        std::filesystem::remove(options_.checkpoint_path, ec);
-    } catch (const std::exception& e) {
-      error = e.what();
-    }
-  }
-  rk.broadcast(error);
-  if (!error.empty()) throw ComputeError(error);
-  if (!rk.is_root()) pooled.stop = stop_, pooled.stopped = to_string(stop_);
+  rk.agree([&] {
+    if (!rk.is_root()) return;
+    pooled = write_replicated_run(path, {scene_, stop_, wall_seconds_}, all);
+    std::error_code ec;  // the file holds every replica's final checkpoint
+    if (pooled.resumable && !options_.checkpoint_path.empty())
+      std::filesystem::remove(options_.checkpoint_path, ec);
+  });
+  // Every rank ends as the root does (its exit code).
+  std::string failure_text = pooled.failure;
+  rk.broadcast(failure_text);
+  if (!rk.is_root())
+    pooled.stop = failure_text.empty() ? stop_ : StopReason::Failed,
+    pooled.stopped = to_string(pooled.stop), pooled.failure = failure_text;
   return pooled;
 }
 

@@ -108,6 +108,7 @@ class SimulationRun {
   }
   // Stopped inside a sample interval (a failure, a signal not answered in time): no checkpoint.
   bool mid_interval() const { return mid_interval_; }
+  bool failed() const { return stop_reason_ == StopReason::Failed; }
   RunProgress progress() const;
 
   // Analyses the measurement and collects the summary.

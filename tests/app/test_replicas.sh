@@ -22,6 +22,14 @@ if [ "$MODE" = mpi ]; then
     "$G" simulate "$S" --replicas 3 $W --set simulation.collisions=600000 -o "$T/mpi3.h5" >/dev/null 2>>"$T/log"
   "$G" simulate "$S" --replicas 3 $W --set simulation.collisions=600000 -o "$T/t3.h5" --threads 1 >/dev/null 2>>"$T/log"
   check "3 replicas on 2 ranks equal 3 on one thread" "same '$T/t3.h5' '$T/mpi3.h5'"
+  ASAN_OPTIONS=detect_leaks=0 timeout 300 mpirun -x ASAN_OPTIONS --allow-run-as-root --oversubscribe -n 3 \
+    "$G" simulate "$S" --replicas 2 $W --set simulation.collisions=600000 -o "$T/mpi23.h5" >/dev/null 2>>"$T/log"; rc=$?
+  check "2 replicas on 3 ranks (one idle) equal 2 threads" "[ $rc -eq 0 ] && same '$T/t2.h5' '$T/mpi23.h5'"
+  tgt=(simulate "$S" --replicas 2 --set 'measure.target="q_outer"' --set measure.target_rel_error=0.003 --set simulation.collisions=100000000)
+  ASAN_OPTIONS=detect_leaks=0 timeout 300 mpirun -x ASAN_OPTIONS --allow-run-as-root --oversubscribe -n 2 \
+    "$G" "${tgt[@]}" -o "$T/mpit.h5" >/dev/null 2>>"$T/log"; rc=$?
+  "$G" "${tgt[@]}" -o "$T/tt.h5" --threads 2 >/dev/null 2>>"$T/log"
+  check "a pooled target over 2 ranks stops where 2 threads do" "[ $rc -eq 0 ] && same '$T/tt.h5' '$T/mpit.h5'"
 else
   run -o "$T/t1.h5" --threads 1
   check "the same file on 1 thread as on 2" "same '$T/t2.h5' '$T/t1.h5'"
@@ -41,6 +49,12 @@ else
   check "a killed run leaves its periodic checkpoint" "[ -f '$T/kill.h5.checkpoint' ] && [ ! -f '$T/kill.h5' ]"
   "$G" "${long[@]}" -o "$T/kill2.h5" --resume "$T/kill.h5.checkpoint" >/dev/null 2>>"$T/log"
   check "resumed from the periodic checkpoint it equals the uninterrupted run" "same '$T/long.h5' '$T/kill2.h5'"
+  tgt=(simulate "$S" --replicas 2 --set 'measure.target="q_outer"' --set measure.target_rel_error=0.003 --set simulation.collisions=100000000)
+  "$G" "${tgt[@]}" -o "$T/tt.h5" >/dev/null 2>>"$T/log"
+  "$G" "${tgt[@]}" -o "$T/ti.h5" >/dev/null 2>>"$T/log" & p=$!
+  sleep 0.4; kill -INT $p 2>/dev/null; wait $p; rc=$?
+  "$G" "${tgt[@]}" -o "$T/ti2.h5" --resume "$T/ti.h5" >/dev/null 2>>"$T/log"
+  check "a pooled target run interrupted and resumed stops where the uninterrupted one does" "[ $rc -eq 130 ] && same '$T/tt.h5' '$T/ti2.h5'"
   "$G" compare "$T/t2.h5" --json >"$T/cmp.json" 2>>"$T/log"; rc=$?
   check "compare reads the pooled run" "[ $rc -eq 0 ] && grep -q chi2 '$T/cmp.json'"
   cp "$S" "$T/base.toml"
