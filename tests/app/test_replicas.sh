@@ -39,20 +39,23 @@ else
   check "a finished run resumed to a larger budget equals the straight run" "same '$T/t2.h5' '$T/res.h5'"
   long=(simulate "$S" --replicas 2 $W --set simulation.collisions=2000000)
   "$G" "${long[@]}" -o "$T/int.h5" >/dev/null 2>>"$T/log" & p=$!
-  sleep 0.4; kill -INT $p 2>/dev/null; wait $p; rc=$?
+  for _ in $(seq 1200); do [ -f "$T/int.h5.checkpoint" ] && break; sleep 0.05; done  # under way
+  kill -INT $p 2>/dev/null; wait $p; rc=$?
   check "SIGINT stops the replicas (exit 130)" "[ $rc -eq 130 ]"
   "$G" "${long[@]}" -o "$T/int2.h5" --resume "$T/int.h5" >/dev/null 2>>"$T/log"
   "$G" "${long[@]}" -o "$T/long.h5" >/dev/null 2>>"$T/log"
   check "an interrupted run resumed equals the uninterrupted run" "same '$T/long.h5' '$T/int2.h5'"
   "$G" "${long[@]}" -o "$T/kill.h5" >/dev/null 2>>"$T/log" & p=$!
-  sleep 0.8; kill -KILL $p 2>/dev/null; wait $p 2>/dev/null
+  for _ in $(seq 1200); do [ -f "$T/kill.h5.checkpoint" ] && break; sleep 0.05; done  # the first one
+  kill -KILL $p 2>/dev/null; wait $p 2>/dev/null
   check "a killed run leaves its periodic checkpoint" "[ -f '$T/kill.h5.checkpoint' ] && [ ! -f '$T/kill.h5' ]"
   "$G" "${long[@]}" -o "$T/kill2.h5" --resume "$T/kill.h5.checkpoint" >/dev/null 2>>"$T/log"
   check "resumed from the periodic checkpoint it equals the uninterrupted run" "same '$T/long.h5' '$T/kill2.h5'"
-  tgt=(simulate "$S" --replicas 2 --set 'measure.target="q_outer"' --set measure.target_rel_error=0.003 --set simulation.collisions=100000000)
+  tgt=(simulate "$S" --replicas 2 --set 'measure.target="q_outer"' --set measure.target_rel_error=0.002 --set simulation.collisions=100000000)
   "$G" "${tgt[@]}" -o "$T/tt.h5" >/dev/null 2>>"$T/log"
   "$G" "${tgt[@]}" -o "$T/ti.h5" >/dev/null 2>>"$T/log" & p=$!
-  sleep 0.4; kill -INT $p 2>/dev/null; wait $p; rc=$?
+  for _ in $(seq 1200); do [ -f "$T/ti.h5.checkpoint" ] && break; sleep 0.05; done
+  kill -INT $p 2>/dev/null; wait $p; rc=$?
   "$G" "${tgt[@]}" -o "$T/ti2.h5" --resume "$T/ti.h5" >/dev/null 2>>"$T/log"
   check "a pooled target run interrupted and resumed stops where the uninterrupted one does" "[ $rc -eq 130 ] && same '$T/tt.h5' '$T/ti2.h5'"
   "$G" compare "$T/t2.h5" --json >"$T/cmp.json" 2>>"$T/log"; rc=$?
