@@ -6,7 +6,7 @@ add_library(granflux_coupling
             runs/run_setup.cpp runs/run_observer.cpp ${GRANFLUX_RUN_OBSERVER_SOURCES} runs/simulation_file.cpp
             runs/checkpoint.cpp runs/observables_file.cpp runs/run_data.cpp runs/simulation_run.cpp
             runs/simulation_result.cpp runs/snapshot_file.cpp runs/stripe_samples.cpp
-            runs/replica_set.cpp runs/replica_checkpoints.cpp runs/replica_file.cpp runs/replica_scatter.cpp ranks.cpp
+            runs/run_summary.cpp runs/replica_set.cpp runs/replica_checkpoints.cpp runs/replica_file.cpp runs/replica_scatter.cpp ranks.cpp
             compare/theory_stripes.cpp compare/compare.cpp compare/comparison_record.cpp compare/chi2_test.cpp
             compare/closure_ranking.cpp compare/measured_boundary.cpp compare/local_flux.cpp compare/local_eos.cpp
             compare/transport_fit.cpp compare/run_fit.cpp compare/region_flux.cpp

@@ -45,12 +45,6 @@ Ranks::~Ranks() {
 #endif
 }
 
-void Ranks::barrier() const {
-#ifdef GRANFLUX_MPI
-  if (active()) MPI_Barrier(MPI_COMM_WORLD);
-#endif
-}
-
 long Ranks::max(long v) const {
 #ifdef GRANFLUX_MPI
   if (active()) MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_LONG, MPI_MAX, MPI_COMM_WORLD);

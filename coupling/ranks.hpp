@@ -24,7 +24,6 @@ class Ranks {
   int rank() const { return rank_; }
   int size() const { return size_; }
 
-  void barrier() const;
   long max(long v) const;  // over all ranks
   long min(long v) const;
   long sum(long v) const;

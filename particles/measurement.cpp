@@ -80,6 +80,15 @@ void Measurement::end_block(const Engine& e) {
   t_block_ = e.time();
 }
 
+Measurement Measurement::with_blocks(BlockSeries b) const {
+  Measurement m(cfg_);
+  m.histogram_ = histogram_;
+  m.totals_at_block_start_ = totals_at_block_start_;
+  m.t_start_ = t_start_, m.t_block_ = t_block_;
+  m.blocks_ = std::move(b);
+  return m;
+}
+
 // Saved only at block boundaries, where the observers' running sums are empty.
 std::vector<double> Measurement::state() const {
   std::vector<double> s = {t_start_, t_block_, histogram_vmax()};

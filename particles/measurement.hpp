@@ -67,6 +67,8 @@ class Measurement final : public Observer {
   const StripeGrid& grid() const { return grid_; }
   const BlockSeries& blocks() const { return blocks_; }
   void replace_blocks(BlockSeries b) { blocks_ = std::move(b); }
+  // This measurement with other blocks, without copying its own (pooled replicas).
+  Measurement with_blocks(BlockSeries b) const;
   double histogram_vmax() const { return histogram_ ? histogram_->v_max() : 0.0; }
   // Offsets of each part in a block's sums (npos when the part is absent).
   static constexpr size_t npos = static_cast<size_t>(-1);

@@ -73,20 +73,26 @@ std::vector<ReplicaPart> unpack_parts(const std::vector<std::vector<unsigned cha
   return parts;
 }
 
+Measurement pooled_measurement(const std::vector<const Measurement*>& parts) {
+  if (parts.empty()) throw ComputeError("pooling the measurements of no replica");
+  std::vector<const BlockSeries*> blocks;
+  for (const Measurement* m : parts) {
+    if (m->histogram_vmax() != parts.front()->histogram_vmax())
+      throw ComputeError("replicas measured histograms on different bins");
+    blocks.push_back(&m->blocks());
+  }
+  return parts.front()->with_blocks(BlockSeries::pooled(blocks));
+}
+
 Measurement pooled_measurement(const Scene& scene, const std::vector<std::vector<double>>& states) {
-  if (states.empty()) throw ComputeError("pooling the measurements of no replica");
   std::vector<Measurement> m;
   for (const auto& s : states) {
     m.emplace_back(measurement_config(scene));
     m.back().restore(s);
-    if (m.back().histogram_vmax() != m.front().histogram_vmax())
-      throw ComputeError("replicas measured histograms on different bins");
   }
-  std::vector<const BlockSeries*> parts;
-  for (const auto& x : m) parts.push_back(&x.blocks());
-  Measurement pooled = m.front();
-  pooled.replace_blocks(BlockSeries::pooled(parts));
-  return pooled;
+  std::vector<const Measurement*> parts;
+  for (const auto& x : m) parts.push_back(&x);
+  return pooled_measurement(parts);
 }
 
 std::shared_ptr<Measurement> read_pooled_measurement(const H5File& f, const Scene& scene) {
@@ -223,7 +229,7 @@ SimulationResult write_replicated_run(const std::string& path, const ReplicatedR
   }
   SimulationResult out;
   std::vector<const Replica*> ran, pooled;
-  std::vector<std::vector<double>> states;
+  std::vector<Measurement> measured;  // each pooled replica's, restored once
   for (const Replica& r : replicas) {
     if (!r.failure.empty()) {
       out.warnings.push_back(fmt::format("replica {} failed and is left out of the pooled run: {}",
@@ -238,7 +244,7 @@ SimulationResult write_replicated_run(const std::string& path, const ReplicatedR
     Measurement m(measurement_config(scene));
     m.restore(r.state);
     if (m.blocks().blocks() == 0) continue;
-    pooled.push_back(&r), states.push_back(r.state);
+    pooled.push_back(&r), measured.push_back(std::move(m));
   }
   out.stop = run.stop == StopReason::Running ? StopReason::Finished : run.stop;
   if (ran.empty()) {
@@ -261,8 +267,10 @@ SimulationResult write_replicated_run(const std::string& path, const ReplicatedR
   add_pooled_numbers(s, ran);
   s.add("seed", static_cast<long>(scene.simulation.seed), "", "seed");
   std::optional<Measurement> m;
-  if (!states.empty()) {
-    m.emplace(pooled_measurement(scene, states));
+  if (!measured.empty()) {
+    std::vector<const Measurement*> parts;
+    for (const Measurement& x : measured) parts.push_back(&x);
+    m.emplace(pooled_measurement(parts));
     out.warmup = pooled_warmup(pooled);
     out.profiles = analyse_measurement(*m, {symmetric_driving(scene), true});
     std::vector<MeasuredProfiles> each;
@@ -272,25 +280,11 @@ SimulationResult write_replicated_run(const std::string& path, const ReplicatedR
     out.warnings.push_back("no replica completed a measurement block; no /observables written");
   }
   const MeasureSpec& spec = scene.measure;
-  if (spec.enabled && spec.target != MeasureTarget::None) {
-    const BlockEstimate t = m ? target_estimate(*m, to_string(spec.target)) : BlockEstimate{};
-    const double rel = t.error / std::max(std::abs(t.value), 1e-300);
-    s.add("target", std::string(to_string(spec.target)), "", "target");
-    s.add("target_rel_error", spec.target_rel_error, "1", "  relative error asked");
-    s.add("target_value", t.value, "", "  value");
-    s.add("target_error", t.error, "", "  error");
-    s.add("reached_rel_error", rel, "1", "  relative error reached");
-    s.add("target_reached", out.stop == StopReason::TargetReached, "", "  reached");
-  }
-  if (out.profiles) {
-    s.add("measure_blocks", static_cast<long>(out.profiles->blocks), "", "measurement blocks");
-    s.add("warmup", std::string(to_string(out.warmup.method)), "", "warm-up");
-    s.add("warmup_duration", out.warmup.duration, "a / v0", "warm-up duration (longest replica)");
-    for (const auto& c : out.profiles->checks) {
-      s.add(fmt::format("checks.{}.pass", c.name), c.pass).in_text = false;
-      s.add(fmt::format("checks.{}.max_abs_z", c.name), c.max_abs_z).in_text = false;
-    }
-  }
+  if (spec.enabled && spec.target != MeasureTarget::None)
+    add_target_items(s, spec, m ? target_estimate(*m, to_string(spec.target)) : BlockEstimate{},
+                     out.stop == StopReason::TargetReached);
+  if (out.profiles)
+    add_measurement_items(s, *out.profiles, out.warmup, "warm-up duration (longest replica)");
 
   H5File f(path, H5File::Mode::Create);
   write_scene_and_program(f, scene);

@@ -28,7 +28,9 @@ std::vector<unsigned char> pack_parts(const std::vector<ReplicaPart>& parts);
 // Every rank's packed parts, in replica order.
 std::vector<ReplicaPart> unpack_parts(const std::vector<std::vector<unsigned char>>& packed);
 
-// The measurement of replicas pooled (their states, in replica order; all measured).
+// The measurement of replicas pooled (in replica order; all measured, on the same histogram bins).
+Measurement pooled_measurement(const std::vector<const Measurement*>& parts);
+// The same from their states (checkpoint layout).
 Measurement pooled_measurement(const Scene& scene, const std::vector<std::vector<double>>& states);
 // The pooled measurement of a replicated run file (what load_run analyses).
 std::shared_ptr<Measurement> read_pooled_measurement(const H5File& f, const Scene& scene);

@@ -24,7 +24,6 @@
 #include "coupling/runs/replica_checkpoints.hpp"
 #include "coupling/runs/replica_file.hpp"
 #include "coupling/runs/run_paths.hpp"
-#include "coupling/runs/run_setup.hpp"
 #include "particles/measurement.hpp"
 #include "particles/profiles.hpp"
 
@@ -314,14 +313,12 @@ bool ReplicaSet::pooled_target_reached() {
     return e.converged && rel < scene_.measure.target_rel_error;
   };
   if (!rk.active()) {  // in place: the blocks are copied once, into the pooled series
-    std::vector<const BlockSeries*> parts;
+    std::vector<const Measurement*> parts;
     for (const auto& r : local_) {
       const Measurement* m = measured(*r);
-      if (m && m->blocks().blocks() > 0) parts.push_back(&m->blocks());
+      if (m && m->blocks().blocks() > 0) parts.push_back(m);
     }
-    Measurement pooled(measurement_config(scene_));  // no histograms: the target needs none
-    pooled.replace_blocks(BlockSeries::pooled(parts));
-    return reached_by(pooled);
+    return reached_by(pooled_measurement(parts));
   }
   std::vector<ReplicaPart> mine;
   for (const auto& r : local_) {

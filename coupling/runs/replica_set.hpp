@@ -51,9 +51,6 @@ class ReplicaSet {
   // pooled result there (elsewhere: the result of this rank's replicas, not written).
   SimulationResult write(const std::string& path);
 
-  const Scene& scene() const { return scene_; }
-  long replicas() const { return scene_.simulation.replicas; }
-
  private:
   struct Replica;
   // This rank's running replicas until `leg_end` sample intervals, on the thread pool.

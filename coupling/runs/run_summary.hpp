@@ -2,6 +2,11 @@
 // and how replicas pool them: extensive counts add, rates and means over the run are weighted by
 // each replica's duration (the pooled totals over the pooled time), the CPU rate by CPU time.
 #pragma once
+#include "core/block_average.hpp"
+#include "core/result_record.hpp"
+#include "core/scene.hpp"
+#include "coupling/runs/checkpoint.hpp"
+#include "particles/profiles.hpp"
 
 namespace granflux {
 
@@ -32,5 +37,13 @@ inline constexpr SummaryItem kRunSummary[] = {
     {"tc", "a / v0", "TC model duration", Pooling::First},
     {"tc_elastic_collisions", "", "collisions made elastic by the TC model", Pooling::Sum},
 };
+
+// The accuracy target's items (measure.target): its estimate e and whether it stopped the run.
+void add_target_items(ResultRecord& s, const MeasureSpec& spec, const BlockEstimate& e,
+                      bool reached);
+// The measurement's items: its blocks, the warm-up (labelled warmup_label) and each check's pass
+// and max|z|.
+void add_measurement_items(ResultRecord& s, const MeasuredProfiles& p, const WarmupInfo& w,
+                           const std::string& warmup_label);
 
 }  // namespace granflux

@@ -86,23 +86,9 @@ SimulationResult SimulationRun::result() {
   const MeasureSpec& spec = scene_.measure;
   if (spec.target != MeasureTarget::None) {
     if (r.profiles) mc.target = target_estimate(*mc.m, to_string(spec.target));
-    const double rel = mc.target.error / std::max(std::abs(mc.target.value), 1e-300);
-    s.add("target", std::string(to_string(spec.target)), "", "target");
-    s.add("target_rel_error", spec.target_rel_error, "1", "  relative error asked");
-    s.add("target_value", mc.target.value, "", "  value");
-    s.add("target_error", mc.target.error, "", "  error");
-    s.add("reached_rel_error", rel, "1", "  relative error reached");
-    s.add("target_reached", mc.target_reached, "", "  reached");
+    add_target_items(s, spec, mc.target, mc.target_reached);
   }
-  if (r.profiles) {
-    s.add("measure_blocks", static_cast<long>(r.profiles->blocks), "", "measurement blocks");
-    s.add("warmup", std::string(to_string(r.warmup.method)), "", "warm-up");
-    s.add("warmup_duration", r.warmup.duration, "a / v0", "warm-up duration");
-    for (const auto& c : r.profiles->checks) {
-      s.add(fmt::format("checks.{}.pass", c.name), c.pass).in_text = false;
-      s.add(fmt::format("checks.{}.max_abs_z", c.name), c.max_abs_z).in_text = false;
-    }
-  }
+  if (r.profiles) add_measurement_items(s, *r.profiles, r.warmup, "warm-up duration");
   return r;
 }
 

@@ -1,11 +1,12 @@
 // Replicas pooled into one run: the pooled file equals a pooling made by hand from separate runs of
-// the replicas' scenes, the bits do not depend on the thread count, and the pooled error bars agree
-// with the scatter of independent replicas.
+// the replicas' scenes, the bits do not depend on the thread count, the pooled error bars agree
+// with the scatter of independent replicas, and the scatter check holds on synthetic replicas.
 #include <gsl/gsl_cdf.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "core/h5file.hpp"
 #include "core/scene_edit.hpp"
 #include "coupling/runs/replica_file.hpp"
+#include "coupling/runs/replica_scatter.hpp"
 #include "coupling/runs/replica_set.hpp"
 #include "coupling/runs/run_data.hpp"
 #include "coupling/runs/run_paths.hpp"
@@ -180,4 +182,36 @@ TEST(Replicas, RefusesHistogramsOnAutomaticBinsAndSnapshots) {
   EXPECT_THROW(simulate_to_file(h, {temp("replicas_h.h5"), {}, "", false}), InputError);
   const Scene s = edited(box(2), {{"simulation.snapshot_every", 5.0, ""}});
   EXPECT_THROW(simulate_to_file(s, {temp("replicas_s.h5"), {}, "", false}), InputError);
+}
+
+// The scatter check on synthetic replicas of known truth: values drawn about one mean with their
+// stated errors give chi2/dof within 4 of its standard deviation sqrt(2/dof) of 1 and pass; a
+// scatter 1.5 times the stated errors (chi2/dof about 2.25) fails.
+TEST(Replicas, ScatterCheckOnSyntheticReplicasOfKnownTruth) {
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> z;
+  auto replicas = [&](double inflate) {
+    std::vector<MeasuredProfiles> out(6);
+    for (size_t k = 0; k < out.size(); ++k) {
+      const double s = 0.01 * (1.0 + 0.3 * k);  // unequal errors, as replicas of unequal length
+      for (const char* name : {"n", "T", "q_x"}) {
+        MeasuredValue v;
+        v.name = name;
+        for (int i = 0; i < 40; ++i) {
+          BlockEstimate e;
+          e.value = 1.0 + i + inflate * s * z(rng), e.error = s;
+          v.v.push_back(e);
+        }
+        out[k].profiles.push_back(v);
+      }
+    }
+    return out;
+  };
+  const BalanceCheck ok = replica_scatter(replicas(1.0));
+  EXPECT_EQ(ok.dof, 3 * 40 * 5);
+  EXPECT_NEAR(ok.chi2_per_dof, 1.0, 4 * std::sqrt(2.0 / ok.dof));
+  EXPECT_TRUE(ok.pass);
+  const BalanceCheck wide = replica_scatter(replicas(1.5));
+  EXPECT_GT(wide.chi2_per_dof, 1.0 + 4 * std::sqrt(2.0 / wide.dof));
+  EXPECT_FALSE(wide.pass);
 }
