@@ -18,8 +18,9 @@ namespace {
 
 int print_ranking(const std::vector<std::string>& runs, double wall_layer,
                   std::optional<BoundaryFamily> boundary, int groups, const std::string& eos,
-                  bool json) {
-  const std::vector<ClosureRank> rows = rank_closures(runs, wall_layer, boundary, groups, eos);
+                  const std::vector<std::string>& extra, bool json) {
+  const std::vector<ClosureRank> rows =
+      rank_closures(runs, wall_layer, boundary, groups, eos, extra);
   if (json) {
     nlohmann::json out = nlohmann::json::array();
     for (const auto& r : rows)
@@ -98,6 +99,7 @@ std::function<int()> add_closures(CLI::App& app) {
   auto boundary = std::make_shared<std::string>();
   auto groups = std::make_shared<int>(0);
   auto eos = std::make_shared<std::string>();
+  auto extra = std::make_shared<std::vector<std::string>>();
   cmd->add_flag("--json", *json, "Print the list as JSON on stdout");
   cmd->add_option("--against", *against,
                   "Rank the closures by their bulk chi^2/dof against these runs");
@@ -114,14 +116,20 @@ std::function<int()> add_closures(CLI::App& app) {
       "--eos", *eos,
       "With --against: every closure uses this closure's equation of state (closure.eos), so that "
       "transport is ranked alone");
+  cmd->add_option("--closure", *extra,
+                  "With --against: also rank these (learnt:FILE from granflux learn; judged only "
+                  "on runs it was not learnt from)");
   cmd->footer(
       "Examples:\n  granflux closures\n  granflux closures --against fig2_run.h5 --boundary "
       "measured\n"
-      "  granflux closures --against run1.h5 run2.h5 --eos garzo-dufty");
-  return [cmd, json, against, layer, boundary, groups, eos]() -> int {
+      "  granflux closures --against run1.h5 run2.h5 --eos garzo-dufty\n"
+      "  granflux closures --against held_out.h5 --closure learnt:learnt.h5 --boundary measured");
+  return [cmd, json, against, layer, boundary, groups, eos, extra]() -> int {
     if (!cmd->parsed()) return -1;
     if (!boundary->empty() && against->empty())
       throw InputError(fmt::format("--boundary {}: only with --against RUN...", *boundary));
+    if (!extra->empty() && against->empty())
+      throw InputError(fmt::format("--closure {}: only with --against RUN...", extra->front()));
     if (!eos->empty() && against->empty())
       throw InputError(fmt::format("--eos {}: only with --against RUN...", *eos));
     const auto list = registered_closures();
@@ -136,7 +144,8 @@ std::function<int()> add_closures(CLI::App& app) {
     }
     std::optional<BoundaryFamily> family;
     if (!boundary->empty()) family = parse_choice<BoundaryFamily>(*boundary, "--boundary");
-    if (!against->empty()) return print_ranking(*against, *layer, family, *groups, *eos, *json);
+    if (!against->empty())
+      return print_ranking(*against, *layer, family, *groups, *eos, *extra, *json);
     if (*json) {
       nlohmann::json out = nlohmann::json::array();
       for (const auto& c : list)

@@ -51,6 +51,7 @@ class Closure {
   std::string describe_terms() const;
 
  protected:
+  void correct_pstar(PhiCorrection f) { eos_.correct_pstar(std::move(f)); }
   virtual Transport<double> raw(double n, double T) const = 0;
   virtual Transport<AD> raw(const AD& n, const AD& T) const = 0;
 

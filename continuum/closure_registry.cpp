@@ -43,7 +43,15 @@ std::vector<ClosureInfo> registered_closures() {
   return out;
 }
 
+bool is_learnt(const std::string& name) {
+  return name == "learnt" || name.rfind("learnt:", 0) == 0;
+}
+
 void register_closure(const ClosureInfo& info, ClosureMaker make) {
+  if (is_learnt(info.name))
+    throw InputError(fmt::format(
+        "closure name \"{}\" is reserved for learnt closures (learnt:FILE); choose another",
+        info.name));
   for (const auto& e : entries())
     if (e.info().name == info.name)
       throw InputError(fmt::format(
@@ -59,6 +67,7 @@ void unregister_closure(const std::string& name) {
 
 namespace {
 std::unique_ptr<Closure> make_named(const ClosureParams& p, const char* key) {
+  if (is_learnt(p.spec.name)) return make_learnt(p);
   std::vector<std::string> names;
   for (const auto& e : entries()) {
     ClosureInfo info = e.info();
@@ -72,8 +81,9 @@ std::unique_ptr<Closure> make_named(const ClosureParams& p, const char* key) {
       runtime = it->second.make;
   }
   if (runtime) return runtime(p);
-  throw InputError(fmt::format("scene: {} = \"{}\" is not a registered closure (allowed: {})", key,
-                               p.spec.name, fmt::join(names, ", ")));
+  throw InputError(
+      fmt::format("scene: {} = \"{}\" is not a registered closure (allowed: {}, or learnt:FILE)",
+                  key, p.spec.name, fmt::join(names, ", ")));
 }
 }  // namespace
 

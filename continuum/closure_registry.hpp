@@ -24,6 +24,10 @@ void unregister_closure(const std::string& name);
 std::unique_ptr<Closure> make_closure(const ClosureParams& p);
 std::unique_ptr<Closure> make_closure(const Scene& scene);
 
+// closure.name = "learnt:FILE" (or "learnt" with closure.file): the closure `granflux learn` wrote.
+std::unique_ptr<Closure> make_learnt(const ClosureParams& p);
+bool is_learnt(const std::string& closure_name);
+
 #define GRANFLUX_CLOSURE(id)                                  \
   std::unique_ptr<Closure> make_##id(const ClosureParams& p); \
   ClosureInfo info_##id();

@@ -1,9 +1,11 @@
 // Equation of state p = n T p*(phi), p* = 1 + (1 + alpha) phi chi(phi) (docs/design.md §4), and its
-// inversion n(T, P) at fixed pressure with exact derivatives by the implicit-function theorem.
+// inversion n(T, P) at fixed pressure with exact derivatives by the implicit-function theorem. A
+// learnt closure multiplies p* by 1 + f(phi) (phi_correction.hpp).
 #pragma once
 #include <cmath>
 
 #include "continuum/pair_correlation.hpp"
+#include "continuum/phi_correction.hpp"
 #include "core/units.hpp"
 
 namespace granflux {
@@ -14,14 +16,22 @@ class EquationOfState {
 
   template <class S>
   S pstar(const S& phi) const {
-    return 1.0 + (1.0 + alpha_) * phi * chi<S>(chi_, phi);
+    S base = 1.0 + (1.0 + alpha_) * phi * chi<S>(chi_, phi);
+    if (!correction_.active()) return base;
+    return base * (1.0 + correction_.eval(phi));
   }
   // d(phi p*)/d phi
   template <class S>
   S dphi_pstar(const S& phi) const {
     S c = chi<S>(chi_, phi);
-    return 1.0 + (1.0 + alpha_) * phi * c * (2.0 + phi * dlog_chi<S>(chi_, phi));
+    S base = 1.0 + (1.0 + alpha_) * phi * c * (2.0 + phi * dlog_chi<S>(chi_, phi));
+    if (!correction_.active()) return base;
+    S p = 1.0 + (1.0 + alpha_) * phi * c;
+    return base * (1.0 + correction_.eval(phi)) + phi * p * correction_.eval(phi, true);
   }
+  // p* -> p* (1 + f(phi)) from now on.
+  void correct_pstar(PhiCorrection f) { correction_ = std::move(f); }
+  const PhiCorrection& pstar_correction() const { return correction_; }
   template <class S>
   S pressure(const S& n, const S& T) const {
     return n * T * pstar<S>(S(area_fraction(1.0)) * n);
@@ -33,6 +43,9 @@ class EquationOfState {
 
   // phi with phi p*(phi) = (pi/4) P/T; returns a negative value if no root below phi_max exists.
   double invert_phi(double P_over_T) const;
+  // Whether phi p*(phi) rises on [0, phi_max) (on a grid of 2000 points): P(n) at fixed T then has
+  // one root. Always true without a correction.
+  bool monotone() const;
 
   // n(T, P) as any scalar type: the root in double, then one Newton step in S, which carries the
   // exact first derivatives because the residual vanishes at the root.
@@ -66,8 +79,10 @@ class EquationOfState {
       return x.value();
     }
   }
+  double invert_base(double t) const;
   double alpha_;
   ChiKind chi_;
+  PhiCorrection correction_;
 };
 
 }  // namespace granflux

@@ -14,6 +14,10 @@ void write_scene_and_program(H5File& f, const Scene& scene) {
   f.group(file_paths::kScene);
   f.attr(file_paths::kScene, "text", scene.echo());
   f.attr(file_paths::kScene, "path", scene.path);
+  write_program(f);
+}
+
+void write_program(H5File& f) {
   f.group(file_paths::kProgram);
   f.attr(file_paths::kProgram, "name", std::string("granflux"));
   f.attr(file_paths::kProgram, "version", std::string(kVersion));

@@ -15,6 +15,8 @@ inline constexpr const char* kProgram = "/program";
 }  // namespace file_paths
 
 void write_scene_and_program(H5File& file, const Scene& scene);
+// /program alone (a file made from many scenes, such as a learnt closure's).
+void write_program(H5File& file);
 
 // The scene stored in `file` (its text re-parsed with the stored overrides, then `extra`), named
 // origin in messages. Throws InputError when the file holds no /scene.

@@ -199,7 +199,12 @@ void H5File::attr(const std::string& object, const std::string& name, long value
         fmt::format("attribute '{}' on '{}'", name, object));
 }
 
-std::vector<double> H5File::read(const std::string& path) const {
+std::vector<double> H5File::read(const std::string& path) const { return read_numbers(path, 1); }
+std::vector<double> H5File::read_array(const std::string& path) const {
+  return read_numbers(path, 32);
+}
+
+std::vector<double> H5File::read_numbers(const std::string& path, int max_rank) const {
   if (!exists(path))
     throw InputError(fmt::format("HDF5 '{}': dataset '{}' not found", path_, path));
   const hid_t obj = H5Oopen(id_, path.c_str(), H5P_DEFAULT);
@@ -214,15 +219,15 @@ std::vector<double> H5File::read(const std::string& path) const {
   H5Tclose(type);
   herr_t rc = 0;
   std::vector<double> out;
-  if (numeric && rank <= 1 && n >= 0) {
+  if (numeric && rank <= max_rank && n >= 0) {
     out.resize(static_cast<size_t>(n));
     if (n > 0) rc = H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data());
   }
   H5Sclose(space);
   H5Dclose(ds);
-  if (!numeric || rank > 1 || n < 0 || rc < 0)
-    throw InputError(
-        fmt::format("HDF5 '{}': '{}' is not a readable 1D dataset of numbers", path_, path));
+  if (!numeric || rank > max_rank || n < 0 || rc < 0)
+    throw InputError(fmt::format("HDF5 '{}': '{}' is not a readable {}dataset of numbers", path_,
+                                 path, max_rank == 1 ? "1D " : ""));
   return out;
 }
 
@@ -243,6 +248,34 @@ std::string H5File::read_attr_string(const std::string& object, const std::strin
         fmt::format("HDF5 '{}': attribute '{}' of '{}' is not a string", path_, name, object));
   while (!s.empty() && s.back() == '\0') s.pop_back();
   return s;
+}
+
+std::vector<std::string> H5File::read_attr_strings(const std::string& object,
+                                                   const std::string& name) const {
+  hid_t a = H5Aopen_by_name(id_, object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT);
+  if (a < 0)
+    throw InputError(
+        fmt::format("HDF5 '{}': attribute '{}' of '{}' not found", path_, name, object));
+  hid_t type = H5Aget_type(a), space = H5Aget_space(a);
+  const bool fixed = H5Tget_class(type) == H5T_STRING && H5Tis_variable_str(type) == 0 &&
+                     H5Sget_simple_extent_ndims(space) == 1;
+  const size_t width = fixed ? H5Tget_size(type) : 0;
+  const hssize_t count = fixed ? H5Sget_simple_extent_npoints(space) : 0;
+  std::string packed(width * static_cast<size_t>(std::max<hssize_t>(count, 0)), '\0');
+  const herr_t rc = fixed && !packed.empty() ? H5Aread(a, type, packed.data()) : 0;
+  H5Tclose(type);
+  H5Sclose(space);
+  H5Aclose(a);
+  if (!fixed || rc < 0)
+    throw InputError(fmt::format("HDF5 '{}': attribute '{}' of '{}' is not a list of strings",
+                                 path_, name, object));
+  std::vector<std::string> out;
+  for (hssize_t i = 0; i < count; ++i) {
+    std::string v = packed.substr(static_cast<size_t>(i) * width, width);
+    while (!v.empty() && v.back() == '\0') v.pop_back();
+    out.push_back(v);
+  }
+  return out;
 }
 
 double H5File::read_attr_double(const std::string& object, const std::string& name) const {

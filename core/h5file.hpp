@@ -42,10 +42,15 @@ class H5File {
             const std::vector<std::string>& values);
 
   std::vector<double> read(const std::string& path) const;
+  // A numeric dataset of any rank, row-major (shape() gives its shape).
+  std::vector<double> read_array(const std::string& path) const;
   // The shape of a numeric dataset (InputError naming the path when it is not one).
   std::vector<size_t> shape(const std::string& path) const;
   std::string read_attr_string(const std::string& object, const std::string& name) const;
   double read_attr_double(const std::string& object, const std::string& name) const;
+  // A 1D attribute of fixed-width strings (as attr(object, name, vector<string>) writes it).
+  std::vector<std::string> read_attr_strings(const std::string& object,
+                                             const std::string& name) const;
   bool exists(const std::string& path) const;
   bool has_attr(const std::string& object, const std::string& name) const;
   const std::string& path() const { return path_; }
@@ -55,6 +60,7 @@ class H5File {
   void copy_from(const H5File& src, const std::string& from, const std::string& to);
 
  private:
+  std::vector<double> read_numbers(const std::string& path, int max_rank) const;
   void check(herr_t rc, const std::string& what) const;
   static std::recursive_mutex& hdf5_mutex();
   static hid_t create_in_memory(const std::string& name);

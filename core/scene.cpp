@@ -237,6 +237,14 @@ void read_scene_table(const toml::table& root, Scene& s) {
   s.closure.kappa = cl.real("kappa", 0.0);
   s.closure.mu_value = cl.real("mu_value", 0.0);
   s.closure.base = cl.string("base", s.closure.base);
+  s.closure.file = cl.string("file", "");
+  if (!s.closure.file.empty() && s.closure.name != "learnt")
+    throw InputError(fmt::format(
+        "scene: closure.file = \"{}\" applies to closure.name = \"learnt\" (not \"{}\")",
+        s.closure.file, s.closure.name));
+  if (s.closure.name == "learnt" && s.closure.file.empty())
+    throw InputError(
+        "scene: closure.name = \"learnt\" needs closure.file (the file of `granflux learn`)");
   if (s.closure.name == "constant") {
     if (!cl.has("kappa"))
       throw InputError("scene: key 'closure.kappa' is required for the constant closure (> 0)");

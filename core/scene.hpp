@@ -34,6 +34,8 @@ struct ClosureSpec {
   double kappa = 0.0;
   double mu_value = 0.0;
   std::string base = "jenkins-richman";
+  // 'learnt' closure: the file `granflux learn` wrote (closure.name = "learnt:FILE" says the same).
+  std::string file;
 };
 
 // Wall boundary-condition family of the continuum problem (docs/design.md §5).

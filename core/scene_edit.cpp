@@ -48,6 +48,7 @@ const Field kFields[] = {
     GRANFLUX_FIELD("closure.kappa", s.closure.kappa),
     GRANFLUX_FIELD("closure.mu_value", s.closure.mu_value),
     GRANFLUX_FIELD("closure.base", s.closure.base),
+    GRANFLUX_FIELD("closure.file", s.closure.file),
     GRANFLUX_CHOICE("boundary.family", s.bc.family),
     GRANFLUX_FIELD("boundary.eta_left", s.bc.eta_left),
     GRANFLUX_FIELD("boundary.eta_right", s.bc.eta_right),

@@ -87,6 +87,10 @@ const std::map<std::string, Meaning>& meanings() {
       {"closure.mu_value", {"constant closure: mu", nullptr}},
       {"closure.base",
        {"constant closure: the closure giving zeta and the equation of state", nullptr}},
+      {"closure.file",
+       {"learnt closure (closure.name = \"learnt\"): the file of granflux learn; the same as "
+        "closure.name = \"learnt:FILE\"",
+        "\"\""}},
       {"boundary.family",
        {"wall condition of the continuum problem (design notes, boundary families)", nullptr}},
       {"boundary.eta_left", {"flux-efficiency family: q(left) = eta v_drive P/2", nullptr}},

@@ -86,6 +86,14 @@ RunFit fit_to_file(const RunData& run, const std::string& output, int groups,
   return r;
 }
 
+LearnResult learn_to_file(const std::vector<std::string>& runs, const std::string& output,
+                          const LearnOptions& options) {
+  const OutputGuard guard(output, runs);
+  LearnResult r = learn_closure(runs, options);
+  r.save(output);
+  return r;
+}
+
 ResultRecord ClosureComparison::record() const {
   ResultRecord rec = comparison.record();
   if (eos) eos->add_to(rec);

@@ -13,6 +13,7 @@
 #include "coupling/compare/local_eos.hpp"
 #include "coupling/compare/local_flux.hpp"
 #include "coupling/compare/run_fit.hpp"
+#include "coupling/learn/learn.hpp"
 #include "coupling/runs/simulation_run.hpp"
 
 namespace granflux {
@@ -41,6 +42,11 @@ SteadySolution solve_to_file(const Scene& scene, const std::string& output,
 // and writes its /fit file.
 RunFit fit_to_file(const RunData& run, const std::string& output, int groups,
                    const std::string& closure = "");
+
+// Guards `output` (which must not be one of the runs), learns a closure from the runs and writes
+// it.
+LearnResult learn_to_file(const std::vector<std::string>& runs, const std::string& output,
+                          const LearnOptions& options);
 
 // One closure judged against a run: the theory scene (the run's, with the closure and the edits),
 // the comparison of its profiles, and the local tests.

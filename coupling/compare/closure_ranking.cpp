@@ -7,9 +7,11 @@
 #include <cmath>
 
 #include "continuum/closure_registry.hpp"
+#include "continuum/learnt_model.hpp"
 #include "core/error.hpp"
 #include "coupling/compare/compare.hpp"
 #include "coupling/compare/local_eos.hpp"
+#include "coupling/learn/learn_data.hpp"
 
 namespace granflux {
 
@@ -29,13 +31,39 @@ double chi2_dof_error(const std::vector<double>& values, int points) {
 
 std::vector<ClosureRank> rank_closures(const std::vector<std::string>& runs, double wall_layer,
                                        std::optional<BoundaryFamily> boundary, int groups,
-                                       const std::string& eos) {
+                                       const std::string& eos,
+                                       const std::vector<std::string>& extra) {
   if (wall_layer < 0) throw InputError(fmt::format("--wall-layer {}: must be >= 0", wall_layer));
+  std::vector<ClosureInfo> closures;
+  for (const auto& info : registered_closures())
+    if (info.name != "constant") closures.push_back(info);
+  for (const auto& name : extra) {
+    if (name == "constant")
+      throw InputError("--closure constant: it needs fitted numbers (granflux fit), not ranked");
+    if (std::any_of(closures.begin(), closures.end(),
+                    [&](const ClosureInfo& c) { return c.name == name; }))
+      continue;
+    ClosureInfo info{name, "", ""};
+    if (is_learnt(name)) {
+      const LearntModel m = LearntModel::read(name.substr(name.find(':') + 1));
+      for (const auto& path : runs)
+        if (m.learnt_from(run_fingerprint(load_run(path).scene)))
+          throw InputError(fmt::format(
+              "--closure {}: it was learnt from {} (same scene and seed); a learnt closure is "
+              "judged only on runs it was not learnt from",
+              name, path));
+      info.status = fmt::format("learnt from {} runs ({} corrected)", m.run_paths.size(), m.base);
+    } else {
+      ClosureParams p;
+      p.spec.name = name;
+      info.status = make_closure(p)->status();
+    }
+    closures.push_back(info);
+  }
   std::vector<ClosureRank> rows;
   std::vector<std::vector<Chi2Result>> tests, eos_tests;
   std::vector<double> amp_w, amp_wy;
-  for (const auto& info : registered_closures()) {
-    if (info.name == "constant") continue;
+  for (const auto& info : closures) {
     rows.push_back({}), tests.emplace_back(), eos_tests.emplace_back(), amp_w.push_back(0),
         amp_wy.push_back(0);
     rows.back().name = info.name, rows.back().status = info.status;

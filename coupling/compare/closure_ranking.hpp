@@ -46,9 +46,12 @@ double chi2_dof_error(const std::vector<double>& values, int points);
 // boundary: the theory's boundary family (none: each run's own); measured ranks by the
 // inner-interval test. groups: of the covariance (stripe_samples.hpp; 0 = its default). eos: a
 // closure whose equation of state every closure uses (closure.eos; "" = each its own), so that the
-// ranking is by transport alone.
+// ranking is by transport alone. extra: closures ranked beside them (learnt:FILE, or a closure
+// registered at run time); a learnt closure is judged only on runs it was not learnt from (an
+// InputError names a run it was learnt from).
 std::vector<ClosureRank> rank_closures(const std::vector<std::string>& runs, double wall_layer,
                                        std::optional<BoundaryFamily> boundary = {}, int groups = 0,
-                                       const std::string& eos = "");
+                                       const std::string& eos = "",
+                                       const std::vector<std::string>& extra = {});
 
 }  // namespace granflux

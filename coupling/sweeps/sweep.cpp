@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "core/error.hpp"
+#include "core/fingerprint.hpp"
 #include "core/scene.hpp"
 #include "core/toml_table.hpp"
 
@@ -137,9 +138,7 @@ void check_points(SweepSpec& spec) {
       throw InputError(fmt::format("sweep point {} ({}): {}", p.index, p.label(), e.what()));
     }
     echo += fmt::format("\n# run: simulate {} solve {}\n", spec.simulate, spec.solve);
-    uint64_t h = 1469598103934665603ULL;  // FNV-1a: stable across builds and platforms
-    for (unsigned char c : echo) h = (h ^ c) * 1099511628211ULL;
-    p.fingerprint = fmt::format("{:016x}", h);
+    p.fingerprint = fingerprint(echo);
   }
 }
 
