@@ -78,6 +78,8 @@ std::function<int()> add_learn(CLI::App& app) {
                   "auto (cross-validation decides), learnt, or base (mu kept at the base's)");
   cmd->add_option("--wall-layer", args->options.wall_layer,
                   "Diameters next to each wall not learnt from (default 2)");
+  cmd->add_option("--max-anisotropy", args->options.max_anisotropy,
+                  "Stripes with |T_xx/T_yy - 1| above this are not learnt from (default 0.2)");
   cmd->add_option("--groups", args->options.groups,
                   "Jackknife groups of blocks (default: automatic)");
   cmd->add_option("--max-degree-phi", args->options.max_degree_phi,

@@ -27,6 +27,9 @@ std::unique_ptr<Closure> make_closure(const Scene& scene);
 // closure.name = "learnt:FILE" (or "learnt" with closure.file): the closure `granflux learn` wrote.
 std::unique_ptr<Closure> make_learnt(const ClosureParams& p);
 bool is_learnt(const std::string& closure_name);
+// The largest alpha the scene's closure accepts: 1, or a learnt closure's alpha_hi (where the
+// solver's continuation in alpha may start).
+double largest_alpha(const ClosureSpec& spec);
 
 #define GRANFLUX_CLOSURE(id)                                  \
   std::unique_ptr<Closure> make_##id(const ClosureParams& p); \

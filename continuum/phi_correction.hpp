@@ -1,8 +1,10 @@
 // A smooth factor 1 + f(phi) on one coefficient of a base closure: f = sum_i c_i P_i(u), Legendre
 // polynomials in u = 2 (phi - lo)/(hi - lo) - 1 on the range [lo, hi] it was learnt on. Outside
-// that range f is held at its edge value (and df/dphi = 0): a learnt correction is not
-// extrapolated.
+// that range f levels off from its edge e = -1 or 1: f(e) + f'(e) w tanh((u - e)/w), w = 0.2, so
+// that f is bounded (a learnt correction is not extrapolated) and once differentiable (a held
+// value's kink makes the collocation solver refine its mesh without end).
 #pragma once
+#include <cmath>
 #include <type_traits>
 #include <vector>
 
@@ -23,6 +25,7 @@ void legendre(const S& u, size_t n, std::vector<S>& P, std::vector<S>& dP) {
 }
 
 struct PhiCorrection {
+  static constexpr double kEdgeWidth = 0.2;  // in u: how far past an edge f still changes
   double lo = 0, hi = 1;
   std::vector<double> c;  // empty: no correction (the base coefficient, bit for bit)
 
@@ -39,13 +42,16 @@ struct PhiCorrection {
     } else {
       v = phi.value();
     }
-    if (v < lo || v > hi) {  // held at the edge: a constant (no derivative)
-      if (slope) return S(0.0);
+    if (v < lo || v > hi) {
+      const double e = v < lo ? -1.0 : 1.0;
       std::vector<double> P, dP;
-      legendre<double>(v < lo ? -1.0 : 1.0, c.size(), P, dP);
-      double f = 0;
-      for (size_t i = 0; i < c.size(); ++i) f += c[i] * P[i];
-      return S(f);
+      legendre<double>(e, c.size(), P, dP);
+      double fe = 0, dfe = 0;
+      for (size_t i = 0; i < c.size(); ++i) fe += c[i] * P[i], dfe += c[i] * dP[i];
+      using std::tanh;
+      const S t = tanh((2.0 * (phi - lo) / (hi - lo) - 1.0 - e) / kEdgeWidth);
+      if (slope) return dfe * (1.0 - t * t) * (2.0 / (hi - lo));
+      return fe + dfe * kEdgeWidth * t;
     }
     const S u = 2.0 * (phi - lo) / (hi - lo) - 1.0;
     std::vector<S> P, dP;

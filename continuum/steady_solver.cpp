@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -94,7 +95,8 @@ SolveReport solve_from(const Scene& scene, const Guess* warm, bool nested) {
   // 1. Continuation in alpha: from the warm start's alpha if there is one (a scan's previous
   // point),
   //    otherwise from a near-elastic, nearly flat profile.
-  const double alpha_easy = 0.995;
+  // A learnt closure is refused beyond the alpha range it was learnt on.
+  const double alpha_easy = std::min(0.995, largest_alpha(scene.closure));
   const bool from_warm =
       warm && !warm->empty() && std::isfinite(warm->alpha) && warm->alpha != scene.alpha;
   std::string reason = direct.error;

@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "core/file_header.hpp"
 #include "coupling/compare/run_fit.hpp"
+#include "coupling/learn/learn.hpp"
 #include "coupling/runs/replica_file.hpp"
 #include "coupling/runs/run_paths.hpp"
 #include "coupling/runs/simulation_file.hpp"
@@ -221,6 +222,42 @@ void bind_runs(py::module_& m) {
                         py::arg("kappa_eff") = kappa_eff);
       },
       py::arg("run"), py::arg("groups"), py::arg("closure") = "", py::arg("output") = "");
+
+  m.def(
+      "_learn",
+      [](const std::vector<std::string>& runs, const std::string& output, const LearnOptions& o) {
+        LearnResult r;
+        {
+          py::gil_scoped_release nogil;
+          r = learn_to_file(runs, output, o);
+        }
+        py::dict curves;
+        for (const ReducedCurves& c : r.curves) {
+          py::dict q;
+          for (size_t i = 0; i < c.value.size(); ++i) {
+            py::dict by;
+            for (size_t j = 0; j < c.closures.size(); ++j)
+              by[py::str(c.closures[j])] = to_numpy(c.value[i][j]);
+            by["learnt_error"] = to_numpy(c.learnt_error[i]);
+            q[py::str(kReducedQuantities[i])] = by;
+          }
+          q["phi"] = to_numpy(c.phi);
+          curves[py::float_(c.alpha)] = q;
+        }
+        return py::dict(py::arg("summary_json") = r.record().json().dump(),
+                        py::arg("curves") = curves);
+      },
+      py::arg("runs"), py::arg("output"), py::arg("options"));
+  py::class_<LearnOptions>(m, "_LearnOptions")
+      .def(py::init<>())
+      .def_readwrite("base", &LearnOptions::base)
+      .def_readwrite("wall_layer", &LearnOptions::wall_layer)
+      .def_readwrite("max_anisotropy", &LearnOptions::max_anisotropy)
+      .def_readwrite("groups", &LearnOptions::groups)
+      .def_readwrite("max_degree_phi", &LearnOptions::max_degree_phi)
+      .def_readwrite("max_degree_alpha", &LearnOptions::max_degree_alpha)
+      .def_readwrite("prior_width", &LearnOptions::prior_width)
+      .def_readwrite("mu", &LearnOptions::mu);
 }
 
 }  // namespace granflux::python

@@ -23,6 +23,9 @@ set_tests_properties(cli PROPERTIES LABELS quick)
 add_test(NAME reliability COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/test_reliability.sh $<TARGET_FILE:granflux>
                                   ${PROJECT_SOURCE_DIR} $<IF:$<BOOL:${GRANFLUX_SANITIZE}>,sanitize,plain>)
 set_tests_properties(reliability PROPERTIES LABELS quick)
+add_test(NAME learn COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/test_learn.sh $<TARGET_FILE:granflux>
+  ${PROJECT_SOURCE_DIR})
+set_tests_properties(learn PROPERTIES LABELS quick)
 add_test(NAME snapshots COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/test_snapshots.sh $<TARGET_FILE:granflux>
                                 ${PROJECT_SOURCE_DIR})
 set_tests_properties(snapshots PROPERTIES LABELS quick)
@@ -42,6 +45,7 @@ granflux_test(test_fit_identifiability quick granflux_coupling coupling/test_fit
 granflux_test(test_verdicts long granflux_coupling coupling/test_verdicts.cpp)
 granflux_test(test_chi2 quick granflux_coupling coupling/test_chi2.cpp)
 granflux_test(test_local_eos quick granflux_coupling coupling/test_local_eos.cpp)
+granflux_test(test_learn quick granflux_coupling coupling/test_learn.cpp)
 granflux_test(test_estimators quick granflux_coupling coupling/test_estimators.cpp)
 granflux_test(test_round_trips quick granflux_coupling coupling/test_round_trips.cpp)
 granflux_test(test_region_flux quick granflux_coupling coupling/test_region_flux.cpp)

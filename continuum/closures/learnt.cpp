@@ -1,7 +1,8 @@
 // A closure learnt from runs (learnt_model.hpp): kappa (both parts), mu, zeta and p* of the base
 // closure, each times 1 + f(phi) with f the learnt correction at the scene's alpha. Derivatives
-// stay exact (AutoDiff through the Legendre series). Outside the learnt phi range each f is held at
-// its edge value (said in the status of every result); outside the alpha range it is refused.
+// stay exact (AutoDiff through the Legendre series). Outside the learnt phi range each f levels off
+// from its edge value (phi_correction.hpp; said in the status of every result); outside the alpha
+// range it is refused.
 #include <fmt/format.h>
 
 #include "continuum/closure_registry.hpp"
@@ -35,7 +36,7 @@ class LearntClosure : public GenericClosure<LearntClosure> {
     return fmt::format(
         "learnt from {} runs: {} x (1 + correction): p* {}, zeta {}, kappa {}, mu {} (mu: {}); "
         "learnt on phi in [{:.4g}, {:.4g}], alpha in [{:.4g}, {:.4g}]; outside that phi range "
-        "each correction is held at its edge value; base: {}",
+        "each correction levels off from its edge value within 0.1 of the range; base: {}",
         model_.run_paths.size(), model_.base, degrees(model_.pstar), degrees(model_.zeta),
         degrees(model_.kappa), degrees(model_.mu), model_.mu_from, model_.phi_lo, model_.phi_hi,
         model_.alpha_lo, model_.alpha_hi, base_->status());
@@ -64,13 +65,23 @@ class LearntClosure : public GenericClosure<LearntClosure> {
 
 }  // namespace
 
-std::unique_ptr<Closure> make_learnt(const ClosureParams& p) {
-  const std::string& name = p.spec.name;
-  const std::string file = name.rfind("learnt:", 0) == 0 ? name.substr(7) : p.spec.file;
+namespace {
+std::string learnt_file(const ClosureSpec& spec) {
+  const std::string file = spec.name.rfind("learnt:", 0) == 0 ? spec.name.substr(7) : spec.file;
   if (file.empty())
     throw InputError(
         "scene: closure.name = \"learnt\" needs closure.file, or name the file: "
         "\"learnt:FILE\"");
+  return file;
+}
+}  // namespace
+
+double largest_alpha(const ClosureSpec& spec) {
+  return is_learnt(spec.name) ? LearntModel::read(learnt_file(spec)).alpha_hi : 1.0;
+}
+
+std::unique_ptr<Closure> make_learnt(const ClosureParams& p) {
+  const std::string file = learnt_file(p.spec);
   LearntModel m = LearntModel::read(file);
   const double tol = 1e-9;
   if (p.alpha < m.alpha_lo - tol || p.alpha > m.alpha_hi + tol)

@@ -128,11 +128,11 @@ std::vector<Basis> candidates(const LearnOptions& o, const Basis& range, Functio
 
 }  // namespace
 
-LearnResult learn_closure(const std::vector<LearnRun>& runs, const LearnOptions& o) {
+LearnResult learn_closure(const std::vector<LearnRun>& given, const LearnOptions& o) {
   const auto start = std::chrono::steady_clock::now();
-  if (runs.size() < 2)
+  if (given.size() < 2)
     throw InputError(fmt::format("learn: {} run given; cross-validation over runs needs at least 2",
-                                 runs.size()));
+                                 given.size()));
   if (o.base == "constant" || is_learnt(o.base))
     throw InputError(
         fmt::format("--base {}: must be a built-in closure (garzo-dufty, ...)", o.base));
@@ -146,6 +146,17 @@ LearnResult learn_closure(const std::vector<LearnRun>& runs, const LearnOptions&
     throw InputError(fmt::format("--prior-width {}: must be > 0", o.prior_width));
   LearnResult res;
   res.options = o;
+  std::vector<LearnRun> runs;
+  for (const LearnRun& r : given)
+    if (r.mean.empty())
+      res.skipped.push_back(r.path + ": " + r.skipped);
+    else
+      runs.push_back(r);
+  if (runs.size() < 2)
+    throw InputError(
+        fmt::format("learn: {} of {} runs have 3 or more bulk stripes with |T_xx/T_yy - 1| <= {:g} "
+                    "(--max-anisotropy); cross-validation over runs needs at least 2",
+                    runs.size(), given.size(), o.max_anisotropy));
   LearntModel& m = res.model;
   m.base = o.base, m.chi = to_string(runs[0].scene.closure.chi);
   std::set<std::string> seen;
@@ -252,8 +263,11 @@ LearnResult learn_closure(const std::vector<LearnRun>& runs, const LearnOptions&
 
 LearnResult learn_closure(const std::vector<std::string>& paths, const LearnOptions& o) {
   const auto start = std::chrono::steady_clock::now();
+  if (!(o.max_anisotropy > 0))
+    throw InputError(fmt::format("--max-anisotropy {}: must be > 0", o.max_anisotropy));
   std::vector<LearnRun> runs;
-  for (const auto& p : paths) runs.push_back(learn_run(load_run(p), o.wall_layer, o.groups));
+  for (const auto& p : paths)
+    runs.push_back(learn_run(load_run(p), o.wall_layer, o.groups, o.max_anisotropy));
   LearnResult res = learn_closure(runs, o);
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return res;

@@ -19,7 +19,10 @@ namespace granflux {
 struct LearnOptions {
   std::string base = "garzo-dufty";
   double wall_layer = 2.0;  // stripes this close to a wall are not learnt from
-  int groups = 0;           // jackknife groups (0: automatic, stripe_samples.hpp)
+  // Stripes with |T_xx/T_yy - 1| above this are not learnt from: the normal-stress difference is
+  // a Burnett effect no local closure has.
+  double max_anisotropy = 0.2;
+  int groups = 0;  // jackknife groups (0: automatic, stripe_samples.hpp)
   int max_degree_phi = 5, max_degree_alpha = 3;
   double prior_width = 1.0;  // of each coefficient's Gaussian prior
   std::string mu = "auto";   // auto (cross-validation decides) | learnt | base
@@ -59,6 +62,7 @@ struct LearnResult {
   LearntModel model;
   std::vector<LearntReport> reports;  // pstar, zeta, transport
   std::vector<ReducedCurves> curves;  // one per alpha learnt from
+  std::vector<std::string> skipped;   // runs given but not learnt from, with the reason
   LearnOptions options;
   double seconds = 0;
   ResultRecord record() const;

@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "core/error.hpp"
 #include "core/fingerprint.hpp"
 #include "coupling/compare/compare.hpp"
@@ -11,12 +13,13 @@ namespace granflux {
 
 std::string run_fingerprint(const Scene& scene) { return fingerprint(scene.echo()); }
 
-LearnRun learn_run(const RunData& run, double wall_layer, int groups) {
-  return learn_run(run.scene, observed_with_samples(run, groups), wall_layer, run.path);
+LearnRun learn_run(const RunData& run, double wall_layer, int groups, double max_anisotropy) {
+  return learn_run(run.scene, observed_with_samples(run, groups), wall_layer, run.path,
+                   max_anisotropy);
 }
 
 LearnRun learn_run(const Scene& scene, const Observed& o, double wall_layer,
-                   const std::string& path) {
+                   const std::string& path, double max_anisotropy) {
   if (o.T.empty() || o.n.empty() || o.q.empty() || o.zeta.empty() || o.p.empty())
     throw InputError(fmt::format(
         "{}: learning needs the measured T, n, q_x, zeta and p_xx (observers = \"paper\" and "
@@ -45,16 +48,27 @@ LearnRun learn_run(const Scene& scene, const Observed& o, double wall_layer,
     s.p = v(4, k), s.dT = (v(0, k + 1) - v(0, k - 1)) / h, s.dn = (v(1, k + 1) - v(1, k - 1)) / h;
     return s;
   };
-  std::vector<int> used;
+  auto local = [&](int k) {
+    return o.anisotropy.empty() || std::abs(o.anisotropy[k]) <= max_anisotropy;
+  };
+  std::vector<int> used, local_used;
   for (int k = 1; k + 1 < K; ++k)
     if (bulk[k] && o.f[k - 1] >= full && o.f[k] >= full && o.f[k + 1] >= full && o.n[k] > 0 &&
         o.T[k] > 0 && o.T_err[k] > 0 && o.n_err[k] > 0 && o.q_err[k] > 0 && o.zeta_err[k] > 0 &&
-        o.p_err[k] > 0)
+        o.p_err[k] > 0) {
       used.push_back(k);
+      if (local(k)) local_used.push_back(k);
+    }
   if (used.size() < 3)
     throw InputError(
         fmt::format("{}: fewer than 3 bulk stripes at least {:g} from the walls (--wall-layer)",
                     path, wall_layer));
+  if (local_used.size() < 3) {
+    r.skipped = fmt::format("{} of {} bulk stripes with |T_xx/T_yy - 1| <= {:g}", local_used.size(),
+                            used.size(), max_anisotropy);
+    return r;
+  }
+  used = local_used;
   for (int k : used) r.mean.push_back(state(k, -1));
   r.loo.assign(G, {});
   for (int g = 0; g < G; ++g)

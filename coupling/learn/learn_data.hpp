@@ -20,17 +20,22 @@ struct LearnRun {
   Scene scene;
   std::vector<StripeState> mean;              // per used stripe
   std::vector<std::vector<StripeState>> loo;  // [g][stripe]: leave group g out
+  std::string skipped;  // why no stripe is used (mean empty): too anisotropic everywhere
   int groups() const { return static_cast<int>(loo.size()); }
 };
 
 // The fingerprint of a run by its scene (text and overrides: seed and budget included).
 std::string run_fingerprint(const Scene& scene);
 
-// Stripes at least wall_layer from both walls whose neighbours are fully reachable (for T', n').
-// InputError without measured T, n, q_x, zeta and p_xx, or with fewer than 8 stored blocks.
-LearnRun learn_run(const RunData& run, double wall_layer, int groups = 0);
+// Stripes at least wall_layer from both walls whose neighbours are fully reachable (for T', n')
+// and whose normal-stress anisotropy |T_xx/T_yy - 1| is at most max_anisotropy (where a local
+// closure can hold; not tested when T_xx, T_yy were not measured); a run with fewer than 3 such
+// stripes comes back without stripes and with `skipped` saying why. InputError without measured
+// T, n, q_x, zeta and p_xx, with fewer than 8 stored blocks, or fewer than 3 bulk stripes.
+LearnRun learn_run(const RunData& run, double wall_layer, int groups = 0,
+                   double max_anisotropy = 1e300);
 // The same from measured stripes with jackknife pseudo-values (synthetic data: tests).
 LearnRun learn_run(const Scene& scene, const Observed& obs, double wall_layer,
-                   const std::string& path = "synthetic");
+                   const std::string& path = "synthetic", double max_anisotropy = 1e300);
 
 }  // namespace granflux

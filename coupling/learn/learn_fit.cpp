@@ -85,17 +85,46 @@ LinearFit fit_linear(const std::vector<const LinearRun*>& runs, double prior_wid
   std::vector<Eigen::MatrixXd> W(runs.size());
   for (int it = 0; it < std::max(iterations, 1); ++it) {
     Eigen::MatrixXd A = Eigen::MatrixXd::Identity(P, P) / (prior_width * prior_width);
-    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(P);
+    Eigen::MatrixXd Sxx = Eigen::MatrixXd::Zero(P, P);
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(P), Sxy = Eigen::VectorXd::Zero(P);
     for (size_t i = 0; i < runs.size(); ++i) {
-      W[i] = residual_precision(*runs[i], fit.c);
+      const LinearRun& r = *runs[i];
+      W[i] = residual_precision(r, fit.c);
       if (P == 0) continue;
-      A += runs[i]->X.transpose() * W[i] * runs[i]->X;
-      rhs += runs[i]->X.transpose() * W[i] * runs[i]->y;
+      A += r.X.transpose() * W[i] * r.X;
+      rhs += r.X.transpose() * W[i] * r.y;
+      // The regressors' noise shared with y (both hold the measured gradients): its covariances
+      // from the centred pseudo-values, subtracted from the normal equations (Fuller 1987, §2.2),
+      // without which the fit is pulled towards the noise.
+      const Eigen::Index G = r.Yp.rows(), K = r.Yp.cols();
+      if (G < 2) continue;
+      Eigen::MatrixXd Xbar = Eigen::MatrixXd::Zero(K, P);
+      for (Eigen::Index g = 0; g < G; ++g) Xbar += r.Xp.middleRows(g * K, K) / double(G);
+      const Eigen::RowVectorXd ybar = r.Yp.colwise().mean();
+      const double norm = 1.0 / (double(G) * double(G - 1));
+      for (Eigen::Index g = 0; g < G; ++g) {
+        const Eigen::MatrixXd D = r.Xp.middleRows(g * K, K) - Xbar;
+        const Eigen::VectorXd e = (r.Yp.row(g) - ybar).transpose();
+        Sxx += norm * D.transpose() * W[i] * D;
+        Sxy += norm * D.transpose() * W[i] * e;
+      }
     }
     if (P == 0) break;
-    const Eigen::LDLT<Eigen::MatrixXd> ldlt(A);
-    fit.c = ldlt.solve(rhs);
-    fit.covariance = ldlt.solve(Eigen::MatrixXd::Identity(P, P));
+    const Eigen::MatrixXd H = A - Sxx;
+    const Eigen::LDLT<Eigen::MatrixXd> ldlt(H);
+    // Where the noise in the regressors is as large as their signal the correction would not
+    // leave a positive-definite system: plain weighted least squares then.
+    if (ldlt.info() == Eigen::Success && ldlt.isPositive() && (ldlt.vectorD().array() > 0).all()) {
+      fit.c = ldlt.solve(rhs - Sxy);
+      const Eigen::MatrixXd Hi = ldlt.solve(Eigen::MatrixXd::Identity(P, P));
+      fit.covariance = Hi * A * Hi;  // sandwich: the score's covariance is A
+      fit.corrected = true;
+    } else {
+      const Eigen::LDLT<Eigen::MatrixXd> plain(A);
+      fit.c = plain.solve(rhs);
+      fit.covariance = plain.solve(Eigen::MatrixXd::Identity(P, P));
+      fit.corrected = false;
+    }
   }
   fit.chi2 = 0;
   for (const LinearRun* r : runs) fit.chi2 += run_chi2(*r, fit.c);

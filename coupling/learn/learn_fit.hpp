@@ -3,7 +3,8 @@
 // and zeta; -kappa_base T' and -mu_base n' for the heat flux). Weighted least squares with each
 // run's covariance of the residual r = y - X c from its jackknife pseudo-values (shrunk when the
 // groups are few, chi2_test.hpp), a Gaussian prior of width `prior_width` on every coefficient,
-// iterated so that the covariance is the residual's at the fitted c. Runs are independent. The
+// iterated so that the covariance is the residual's at the fitted c, and corrected for the noise
+// the regressors share with y (the measured gradients; Fuller 1987). Runs are independent. The
 // basis size is chosen by cross-validation over runs: each run predicted by the fit to the others.
 #pragma once
 #include <Eigen/Dense>
@@ -43,6 +44,7 @@ struct LinearFit {
   Eigen::MatrixXd covariance;
   double chi2 = 0;  // with the estimated covariance at the fitted c
   int points = 0, parameters = 0;
+  bool corrected = false;  // the errors-in-variables correction applied (else plain least squares)
   int dof() const { return points - parameters; }
 };
 LinearFit fit_linear(const std::vector<const LinearRun*>& runs, double prior_width,

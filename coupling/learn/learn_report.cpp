@@ -74,6 +74,8 @@ ResultRecord LearnResult::record() const {
   r.add("alpha_lo", model.alpha_lo, "1", "learnt alpha range: from");
   r.add("alpha_hi", model.alpha_hi, "1", "learnt alpha range: to");
   r.add("mu_from", model.mu_from, "", "mu");
+  r.add("max_anisotropy", options.max_anisotropy, "1",
+        "stripes with |T_xx/T_yy - 1| above this not learnt from");
   for (const LearntReport& rep : reports) {
     const CrossValidation& cv = rep.candidates[rep.chosen];
     const std::string n = rep.name;
@@ -89,6 +91,9 @@ ResultRecord LearnResult::record() const {
           n + ": held-out chi2 per stripe (cross-validation over runs)");
     if (!rep.why.empty()) r.add(n + ".note", rep.why, "", n + ": note");
   }
+  std::string skip;
+  for (const auto& s : skipped) skip += (skip.empty() ? "" : "; ") + s;
+  r.add("skipped", skip.empty() ? std::string("none") : skip, "", "runs given but not learnt from");
   r.add("seconds", seconds, "s", "time to read the runs and learn");
   return r;
 }
@@ -100,6 +105,7 @@ void LearnResult::save(const std::string& path) const {
   f.group("/learnt/summary");
   record().write_attributes(f, "/learnt/summary");
   f.attr("/learnt/summary", "wall_layer", options.wall_layer);
+  f.attr("/learnt/summary", "max_anisotropy", options.max_anisotropy);
   f.attr("/learnt/summary", "prior_width", options.prior_width);
   for (const LearntReport& rep : reports) {
     const std::string g = "/learnt/cross_validation/" + rep.name;

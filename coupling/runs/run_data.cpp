@@ -146,6 +146,10 @@ Observed observed_from(const MeasuredProfiles& p) {
   take("q_x", o.q, o.q_err);
   take("zeta", o.zeta, o.zeta_err);
   take("p_xx", o.p, o.p_err);
+  const MeasuredValue *xx = p.profile("T_xx"), *yy = p.profile("T_yy");
+  if (xx && yy)
+    for (size_t k = 0; k < xx->v.size(); ++k)
+      o.anisotropy.push_back(yy->v[k].value > 0 ? xx->v[k].value / yy->v[k].value - 1 : 0);
   if (const MeasuredValue* m = p.global("T0")) o.T0 = m->v[0].value, o.T0_err = m->v[0].error;
   if (const MeasuredValue* m = p.global("pressure")) o.P = m->v[0].value, o.P_err = m->v[0].error;
   return o;

@@ -37,6 +37,7 @@ struct Observed {
   StripeGrid grid;
   std::vector<double> f;  // reachable fraction of each stripe
   std::vector<double> T, T_err, n, n_err, q, q_err, zeta, zeta_err, p, p_err;
+  std::vector<double> anisotropy;  // T_xx/T_yy - 1 (empty when T_xx, T_yy were not measured)
   double T0 = 0, T0_err = 0, P = 0, P_err = 0;
   StripeSamples
       samples;  // jackknife pseudo-values for the covariance (none: the errors as independent)

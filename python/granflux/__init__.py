@@ -47,7 +47,7 @@ from ._core import InputError, NoSolution
 
 __version__ = _core.__version__
 __all__ = ["InputError", "NoSolution", "Scene", "solve", "Solution", "closures", "Closure", "PythonClosure",
-           "simulate", "load_run", "Run", "Profile", "compare", "Comparison", "fit", "Fit"]
+           "simulate", "load_run", "Run", "Profile", "compare", "Comparison", "fit", "Fit", "learn", "Learnt"]
 
 InputError.__doc__ = ("Bad input (a scene key, an argument, a file): the one-line message of the command "
                       "line's exit code 2. A ValueError.")
@@ -515,3 +515,42 @@ def fit(run, groups=16, closure=None, output=None):
     d = _core._fit(run._measured("fit"), int(groups), "" if closure is None else str(closure),
                    "" if output is None else _os.fspath(output))
     return Fit(_json.loads(d["summary_json"]), d["kappa_eff"])
+
+
+class Learnt:
+    """A closure learnt from runs (granflux learn). summary: the dict of granflux learn --json (base,
+    ranges, each function's degrees, chi2/dof and cross-validation); closure: the name to use it by
+    ("learnt:FILE", e.g. solve(scene, closure=learnt.closure)); curves: {alpha: {"phi": array,
+    "pstar" | "zeta" | "kappa" | "mu": {closure: array, "learnt_error": array}}}, the reduced
+    coefficients beside jenkins-richman, garzo-dufty and elastic-enskog."""
+
+    def __init__(self, summary, curves, path):
+        self.summary, self.curves, self.path = summary, curves, path
+        self.closure = "learnt:" + path
+
+    def __repr__(self):
+        s = self.summary
+        return (f"<granflux.Learnt {self.path}: {s.get('runs')} runs, base {s.get('base')}, "
+                f"phi [{s.get('phi_lo', 0):.3g}, {s.get('phi_hi', 0):.3g}], "
+                f"alpha [{s.get('alpha_lo')}, {s.get('alpha_hi')}]>")
+
+
+def learn(runs, output, base="garzo-dufty", mu="auto", wall_layer=2.0, max_anisotropy=0.2, groups=0,
+          max_degree_phi=5, max_degree_alpha=3, prior_width=1.0):
+    """Learns a closure from runs (Run objects or run files), as granflux learn, and writes it to output.
+    The options are granflux learn's (--base, --mu, --wall-layer, --max-anisotropy, --groups,
+    --max-degree-phi, --max-degree-alpha, --prior-width). Returns a Learnt."""
+    paths = []
+    for r in runs:
+        if isinstance(r, Run):
+            if r.path is None:
+                raise InputError("learn: a run not kept on disk (simulate(..., output=None)); give its file")
+            r = r.path
+        paths.append(_os.fspath(r))
+    o = _core._LearnOptions()
+    o.base, o.mu, o.wall_layer, o.max_anisotropy = str(base), str(mu), float(wall_layer), float(max_anisotropy)
+    o.groups, o.max_degree_phi, o.max_degree_alpha = int(groups), int(max_degree_phi), int(max_degree_alpha)
+    o.prior_width = float(prior_width)
+    out = _os.fspath(output)
+    d = _core._learn(paths, out, o)
+    return Learnt(_json.loads(d["summary_json"]), d["curves"], out)

@@ -43,7 +43,9 @@ def main():
         handles = [plt.Line2D([], [], color="k", ls=s, lw=0.9, label=n) for n, s in STYLES.items()]
         axes[0].legend(fontsize=7, loc="upper left")
         axes[3].legend(handles=handles, fontsize=7, loc="best")
-        fig.suptitle(f"closure learnt from {f['/learnt'].attrs['base']} (band: one standard error)",
+        base = f["/learnt"].attrs["base"]
+        base = base.decode() if isinstance(base, bytes) else base
+        fig.suptitle(f"closure learnt as corrections to {base} (band: one standard error)",
                      fontsize=10)
         fig.tight_layout()
         fig.savefig(out, dpi=120)
