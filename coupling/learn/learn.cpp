@@ -82,10 +82,43 @@ void set_function(LearntModel& m, Function fn, const Basis& b, const LinearFit& 
   }
 }
 
-// Why a correction cannot be used: 1 + f must stay positive on the learnt range, and p* must keep
-// the pressure rising with density, at every alpha learnt from ("" when it can).
+// The largest |correlation| between the kappa and mu corrections f_kappa(phi, alpha) and
+// f_mu(phi, alpha) over a 9 x alphas grid of the learnt range, and where it is.
+double kappa_mu_correlation(const LearntModel& m, const std::vector<double>& alphas, double* at_phi,
+                            double* at_alpha) {
+  const size_t K = m.kappa.size(), M = m.mu.size();
+  double worst = 0;
+  for (double a : alphas)
+    for (int i = 0; i <= 8; ++i) {
+      const double phi = m.phi_lo + (m.phi_hi - m.phi_lo) * i / 8.0;
+      const std::vector<double> bk = m.basis(m.kappa, phi, a), bm = m.basis(m.mu, phi, a);
+      double vk = 0, vm = 0, ckm = 0;
+      for (size_t r = 0; r < K; ++r)
+        for (size_t c = 0; c < K; ++c) vk += bk[r] * m.kappa.covariance[r * K + c] * bk[c];
+      for (size_t r = 0; r < M; ++r)
+        for (size_t c = 0; c < M; ++c) vm += bm[r] * m.mu.covariance[r * M + c] * bm[c];
+      for (size_t r = 0; r < K; ++r)
+        for (size_t c = 0; c < M; ++c) ckm += bk[r] * m.kappa_mu_covariance[r * M + c] * bm[c];
+      const double corr = vk > 0 && vm > 0 ? std::abs(ckm) / std::sqrt(vk * vm) : 0;
+      if (corr > worst) worst = corr, *at_phi = phi, *at_alpha = a;
+    }
+  return worst;
+}
+
+// Why a correction cannot be used: 1 + f must stay positive on the learnt range, p* must keep the
+// pressure rising with density, at every alpha learnt from, and with --mu auto a learnt mu must be
+// told apart from kappa ("" when it can).
 std::string invalid(const LearntModel& m, Function fn, const std::vector<double>& alphas,
-                    ChiKind chi) {
+                    ChiKind chi, const LearnOptions& o) {
+  if (fn == kTransport && o.mu == "auto" && m.mu.size() > 0) {
+    double phi = 0, alpha = 0;
+    const double r = kappa_mu_correlation(m, alphas, &phi, &alpha);
+    if (r > kMaxKappaMuCorrelation)
+      return fmt::format(
+          "kappa and mu not separately identifiable (their corrections correlate at {:.3f} at phi "
+          "= {:.3g}, alpha = {:g}; above {:g})",
+          r, phi, alpha, kMaxKappaMuCorrelation);
+  }
   const LearntFunction& lf = fn == kPstar ? m.pstar : fn == kZeta ? m.zeta : m.kappa;
   for (double a : alphas) {
     for (int i = 0; i <= 200; ++i) {
@@ -221,7 +254,7 @@ LearnResult learn_closure(const std::vector<LearnRun>& given, const LearnOptions
       const LinearFit f = fit_linear(all, o.prior_width);
       LearntModel trial = m;
       set_function(trial, fn, b, f);
-      const std::string bad = invalid(trial, fn, distinct, runs[0].scene.closure.chi);
+      const std::string bad = invalid(trial, fn, distinct, runs[0].scene.closure.chi, o);
       if (!bad.empty()) {
         rep.why += (rep.why.empty() ? "" : "; ") + fmt::format("degree ({}, {}) passed over: {}",
                                                                b.degree_phi, b.degree_alpha, bad);
@@ -251,6 +284,10 @@ LearnResult learn_closure(const std::vector<LearnRun>& given, const LearnOptions
         m.mu_from = o.base + "'s (its mu vanishes: no correction can be learnt)";
       else if (o.mu == "base")
         m.mu_from = o.base + "'s (--mu base)";
+      else if (best_other >= 0 && best_other < rep.candidates[rep.chosen].chi2)
+        m.mu_from = o.base + "'s: learnt together with kappa it predicts held-out runs better" +
+                    with + ", but kappa and mu are not separately identifiable from these runs " +
+                    "(the learnt kappa is an effective conductivity)";
       else
         m.mu_from = o.base + "'s: learning mu as well does not predict held-out runs better" + with;
     }

@@ -16,6 +16,10 @@
 
 namespace granflux {
 
+// With --mu auto, mu is learnt only where its correction and kappa's correlate at most this much
+// (else their split is the runs' noise and kappa is learnt as an effective conductivity).
+inline constexpr double kMaxKappaMuCorrelation = 0.95;
+
 struct LearnOptions {
   std::string base = "garzo-dufty";
   double wall_layer = 2.0;  // stripes this close to a wall are not learnt from

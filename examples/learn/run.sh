@@ -2,7 +2,7 @@
 # A closure learnt from the Fig. 2 geometry (train.toml: 5 alpha x 3 Lx) and judged on boxes it never
 # saw (held_out.toml: other Lx, other N at the same lambda, an alpha between the learnt ones), beside
 # jenkins-richman, garzo-dufty and elastic-enskog, with measured and with exact-flux walls.
-#   quick: 1e6 collisions per run (about two minutes on 2 cores);  full: 4e6 collisions per run
+#   quick: 1e6 collisions per run (about a minute on 2 cores);  full: 4e6 collisions per run
 # usage: examples/learn/run.sh [quick|full] [OUTDIR]   (needs the release build: cmake --preset release)
 source "$(dirname "$0")/../figure_common.sh"
 if [ "$mode" = quick ]; then coll=1000000; else coll=4000000; fi
@@ -17,18 +17,22 @@ for s in train held_out; do
 done
 train=("$w"/train.d/point_*/run.h5)
 held=("$w"/held_out.d/point_*/run.h5)
+# learnt.h5: mu learnt only where it can be told apart from kappa (--mu auto); learnt_mu.h5: mu
+# learnt regardless, for its prediction of the heat flux (kappa and mu then trade off).
 "$G" learn "${train[@]}" -o "$w/learnt.h5" --png "$w/learnt.png" --json >"$w/learnt.json"
+"$G" learn "${train[@]}" -o "$w/learnt_mu.h5" --mu learnt --json >"$w/learnt_mu.json"
+L=(--closure "learnt:$w/learnt.h5" --closure "learnt:$w/learnt_mu.h5")
 # The aim is judged at alpha = 0.9: the first four held-out points; the fifth (alpha = 0.85) separately.
 for b in measured exact-flux; do
-  "$G" closures --against "${held[@]:0:4}" --closure "learnt:$w/learnt.h5" --boundary $b --json \
+  "$G" closures --against "${held[@]:0:4}" "${L[@]}" --boundary $b --json \
     >"$w/held_out_a09_$b.json"
-  "$G" closures --against "${held[4]}" --closure "learnt:$w/learnt.h5" --boundary $b --json \
+  "$G" closures --against "${held[4]}" "${L[@]}" --boundary $b --json \
     >"$w/held_out_a085_$b.json"
 done
 # T0 and the wall pressure with exact-flux walls: the learnt closure's theory against each held-out run.
 for r in "${held[@]}"; do
   d="$(dirname "$r")"
-  "$G" compare "$r" --closure "learnt:$w/learnt.h5" --closure garzo-dufty -o "$d/compare.h5" --json \
+  "$G" compare "$r" "${L[@]}" --closure garzo-dufty -o "$d/compare.h5" --json \
     >"$d/compare.json"
 done
 /usr/bin/python3 "$here/summarise.py" "$w" | tee "$w/summary.txt"

@@ -15,6 +15,12 @@ def load(path):
         return json.load(f)
 
 
+def label(closure):
+    if not closure.startswith("learnt:"):
+        return closure
+    return "learnt, mu learnt" if closure.endswith("learnt_mu.h5") else "learnt"
+
+
 def main(w):
     learnt = load(os.path.join(w, "learnt.json"))
     print(f"learnt from {learnt['runs']} runs in {learnt['seconds']:.1f} s; base {learnt['base']}; "
@@ -25,6 +31,9 @@ def main(w):
         print(f"  {fn:9s} degree ({r['degree_phi']}, {r['degree_alpha']}), {r['points']} stripes, "
               f"fit chi2/dof {r['chi2_dof']:.2f}, held-out chi2 per stripe {r['cv_chi2_point']:.2f}")
     print(f"  mu: {learnt['mu_from']}")
+    mu = load(os.path.join(w, "learnt_mu.json"))["transport"]
+    print(f"  with --mu learnt: transport degree ({mu['degree_phi']}, {mu['degree_alpha']}), "
+          f"fit chi2/dof {mu['chi2_dof']:.2f}, held-out chi2 per stripe {mu['cv_chi2_point']:.2f}")
     print()
     for tag, title in (("a09", "alpha = 0.9, Lx = 20, 30, 14 and N = 128 (4 runs)"),
                        ("a085", "alpha = 0.85, Lx = 20 (1 run)")):
@@ -33,7 +42,7 @@ def main(w):
               f"{'p':>9s} {'kappa res.':>10s}  EOS amplitude")
         for b in ("measured", "exact-flux"):
             for c in load(os.path.join(w, f"held_out_{tag}_{b}.json")):
-                name = "learnt" if c["closure"].startswith("learnt:") else c["closure"]
+                name = label(c["closure"])
                 if c["error"]:
                     print(f"  {name:24s} {b:10s} failed: {c['error']}")
                     continue
@@ -43,13 +52,13 @@ def main(w):
                       f"{e['amplitude']:.4f} +- {e['amplitude_error']:.4f}")
         print()
     print("exact-flux walls: theory against measurement, (theory - measured)/measured")
-    print(f"  {'run':12s} {'closure':12s} {'T0':>8s} {'P':>8s}")
+    print(f"  {'run':12s} {'closure':18s} {'T0':>8s} {'P':>8s}")
     for d in sorted(glob.glob(os.path.join(w, "held_out.d", "point_*"))):
         for c in load(os.path.join(d, "compare.json")):
-            name = "learnt" if c["closure"].startswith("learnt:") else c["closure"]
+            name = label(c["closure"])
             t0 = c["T0_theory"] / c["T0_measured"] - 1
             p = c["P_theory"] / c["P_measured"] - 1
-            print(f"  {os.path.basename(d):12s} {name:12s} {100 * t0:+7.2f}% {100 * p:+7.2f}%")
+            print(f"  {os.path.basename(d):12s} {name:18s} {100 * t0:+7.2f}% {100 * p:+7.2f}%")
 
 
 if __name__ == "__main__":
