@@ -36,6 +36,7 @@ void print_learn(const LearnResult& r, const std::string& out) {
     if (!rep.why.empty()) fmt::print("    note: {}\n", rep.why);
   }
   fmt::print("  mu: {}\n", m.mu_from);
+  for (const std::string& s : r.skipped) fmt::print("  not learnt from: {}\n", s);
   fmt::print(
       "  (chi2 with each run's jackknife covariance; held-out: each run predicted by the fit to "
       "the others; {} s)\n",

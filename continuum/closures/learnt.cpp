@@ -36,7 +36,7 @@ class LearntClosure : public GenericClosure<LearntClosure> {
     return fmt::format(
         "learnt from {} runs: {} x (1 + correction): p* {}, zeta {}, kappa {}, mu {} (mu: {}); "
         "learnt on phi in [{:.4g}, {:.4g}], alpha in [{:.4g}, {:.4g}]; outside that phi range "
-        "each correction levels off from its edge value within 0.1 of the range; base: {}",
+        "each correction levels off from its edge value over a width of 0.1 of the range; base: {}",
         model_.run_paths.size(), model_.base, degrees(model_.pstar), degrees(model_.zeta),
         degrees(model_.kappa), degrees(model_.mu), model_.mu_from, model_.phi_lo, model_.phi_hi,
         model_.alpha_lo, model_.alpha_hi, base_->status());

@@ -127,6 +127,13 @@ std::string invalid(const LearntModel& m, Function fn, const std::vector<double>
         return fmt::format("1 + f of {} falls below 0.05 at phi = {:.3g}, alpha = {:g}", lf.name,
                            phi, a);
     }
+    // Past the range f levels off monotonically (phi_correction.hpp): its limits bound it there.
+    const PhiCorrection pc = m.at(lf, a);
+    const double span = m.phi_hi - m.phi_lo;
+    for (double far : {m.phi_lo - 100 * span, m.phi_hi + 100 * span})
+      if (pc.active() && !(1 + pc.eval(far) > 0.05))
+        return fmt::format("1 + f of {} levels off below 0.05 past phi = {:.3g}, alpha = {:g}",
+                           lf.name, far < m.phi_lo ? m.phi_lo : m.phi_hi, a);
     if (fn == kPstar) {
       EquationOfState eos(a, chi);
       eos.correct_pstar(m.at(m.pstar, a));
@@ -146,10 +153,12 @@ std::vector<Basis> candidates(const LearnOptions& o, const Basis& range, Functio
     if (o.mu != "base" && mu_learnable) factor_sets.push_back({true, true});
     if (o.mu != "learnt" || !mu_learnable) factor_sets.push_back({true, false});
   }
+  Basis none = range;  // no correction: the same for every factor set, so tried once
+  none.factors = factor_sets.back(), none.degree_phi = -1, none.degree_alpha = 0;
+  out.push_back(none);
   for (const auto& fs : factor_sets) {
     Basis b = range;
-    b.factors = fs, b.degree_phi = -1, b.degree_alpha = 0;
-    out.push_back(b);
+    b.factors = fs;
     for (int dp = 0; dp <= o.max_degree_phi; ++dp)
       for (int da = 0; da <= std::min(o.max_degree_alpha, alphas - 1); ++da) {
         b.degree_phi = dp, b.degree_alpha = da;
@@ -166,6 +175,8 @@ LearnResult learn_closure(const std::vector<LearnRun>& given, const LearnOptions
   if (given.size() < 2)
     throw InputError(fmt::format("learn: {} run given; cross-validation over runs needs at least 2",
                                  given.size()));
+  if (!(o.max_anisotropy > 0))
+    throw InputError(fmt::format("--max-anisotropy {}: must be > 0", o.max_anisotropy));
   if (o.base == "constant" || is_learnt(o.base))
     throw InputError(
         fmt::format("--base {}: must be a built-in closure (garzo-dufty, ...)", o.base));
@@ -245,6 +256,7 @@ LearnResult learn_closure(const std::vector<LearnRun>& given, const LearnOptions
       order.push_back({rep.candidates.back().chi2, rep.candidates.size() - 1});
     }
     std::sort(order.begin(), order.end());
+    bool mu_unidentifiable = false;  // a better-predicting mu-learning basis was refused for it
     for (const auto& [cv, idx] : order) {
       const Basis& b = rep.candidates[idx].basis;
       std::vector<LinearRun> lin;
@@ -258,11 +270,12 @@ LearnResult learn_closure(const std::vector<LearnRun>& given, const LearnOptions
       if (!bad.empty()) {
         rep.why += (rep.why.empty() ? "" : "; ") + fmt::format("degree ({}, {}) passed over: {}",
                                                                b.degree_phi, b.degree_alpha, bad);
+        mu_unidentifiable |= bad.rfind("kappa and mu not separately identifiable", 0) == 0;
         continue;
       }
       m = trial;
       rep.chosen = static_cast<int>(idx), rep.points = f.points, rep.parameters = f.parameters,
-      rep.chi2 = f.chi2;
+      rep.chi2 = f.chi2, rep.errors_in_variables = f.corrected;
       break;
     }
     if (rep.chosen < 0)
@@ -278,16 +291,19 @@ LearnResult learn_closure(const std::vector<LearnRun>& given, const LearnOptions
                          : fmt::format(" (held-out chi2 {:.1f} against {:.1f} with mu {})",
                                        rep.candidates[rep.chosen].chi2, best_other,
                                        b.factors[1] ? "kept at the base's" : "learnt too");
-      if (b.factors[1])
+      if (m.mu.size() > 0)
         m.mu_from = "learnt" + with;
       else if (!mu_learnable)
         m.mu_from = o.base + "'s (its mu vanishes: no correction can be learnt)";
       else if (o.mu == "base")
         m.mu_from = o.base + "'s (--mu base)";
-      else if (best_other >= 0 && best_other < rep.candidates[rep.chosen].chi2)
+      else if (mu_unidentifiable && best_other >= 0 && best_other < rep.candidates[rep.chosen].chi2)
         m.mu_from = o.base + "'s: learnt together with kappa it predicts held-out runs better" +
                     with + ", but kappa and mu are not separately identifiable from these runs " +
                     "(the learnt kappa is an effective conductivity)";
+      else if (best_other >= 0 && best_other < rep.candidates[rep.chosen].chi2)
+        m.mu_from = o.base + "'s: the bases learning mu that predict held-out runs better" + with +
+                    " were passed over (see the note)";
       else
         m.mu_from = o.base + "'s: learning mu as well does not predict held-out runs better" + with;
     }

@@ -42,6 +42,7 @@ struct LearntReport {
   std::vector<CrossValidation> candidates;  // in the order tried
   int chosen = -1;                          // index into candidates
   std::string why;                          // of the choice, when not the lowest CV chi2
+  bool errors_in_variables = false;  // the chosen fit's errors-in-variables correction applied
 };
 
 // Reduced coefficients against phi at one alpha: the learnt closure (with its standard error) and

@@ -110,11 +110,13 @@ LinearFit fit_linear(const std::vector<const LinearRun*>& runs, double prior_wid
       }
     }
     if (P == 0) break;
+    const Eigen::MatrixXd prior = Eigen::MatrixXd::Identity(P, P) / (prior_width * prior_width);
     const Eigen::MatrixXd H = A - Sxx;
-    const Eigen::LDLT<Eigen::MatrixXd> ldlt(H);
-    // Where the noise in the regressors is as large as their signal the correction would not
-    // leave a positive-definite system: plain weighted least squares then.
-    if (ldlt.info() == Eigen::Success && ldlt.isPositive() && (ldlt.vectorD().array() > 0).all()) {
+    const Eigen::LDLT<Eigen::MatrixXd> ldlt(H), data(A - prior - Sxx);
+    // Where the noise in the regressors is as large as their signal the data's corrected system
+    // is not positive definite (the prior must not hide that): plain weighted least squares then.
+    if (ldlt.info() == Eigen::Success && data.info() == Eigen::Success &&
+        (data.vectorD().array() > 0).all() && (ldlt.vectorD().array() > 0).all()) {
       fit.c = ldlt.solve(rhs - Sxy);
       const Eigen::MatrixXd Hi = ldlt.solve(Eigen::MatrixXd::Identity(P, P));
       fit.covariance = Hi * A * Hi;  // sandwich: the score's covariance is A

@@ -89,6 +89,12 @@ ResultRecord LearnResult::record() const {
     r.add(n + ".chi2_dof", rep.chi2_dof(), "1", n + ": chi2/dof of the fit (estimated covariance)");
     r.add(n + ".cv_chi2_point", cv.points > 0 ? cv.chi2 / cv.points : 0.0, "1",
           n + ": held-out chi2 per stripe (cross-validation over runs)");
+    if (rep.parameters > 0)
+      r.add(n + ".errors_in_variables",
+            std::string(rep.errors_in_variables ? "corrected"
+                                                : "not corrected (regressor noise as large as "
+                                                  "their signal: plain least squares)"),
+            "", n + ": the fit's correction for the noise the regressors share with y");
     if (!rep.why.empty()) r.add(n + ".note", rep.why, "", n + ": note");
   }
   std::string skip;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/error.hpp"
 #include "core/file_header.hpp"
@@ -149,7 +150,8 @@ Observed observed_from(const MeasuredProfiles& p) {
   const MeasuredValue *xx = p.profile("T_xx"), *yy = p.profile("T_yy");
   if (xx && yy)
     for (size_t k = 0; k < xx->v.size(); ++k)
-      o.anisotropy.push_back(yy->v[k].value > 0 ? xx->v[k].value / yy->v[k].value - 1 : 0);
+      o.anisotropy.push_back(yy->v[k].value > 0 ? xx->v[k].value / yy->v[k].value - 1
+                                                : std::numeric_limits<double>::quiet_NaN());
   if (const MeasuredValue* m = p.global("T0")) o.T0 = m->v[0].value, o.T0_err = m->v[0].error;
   if (const MeasuredValue* m = p.global("pressure")) o.P = m->v[0].value, o.P_err = m->v[0].error;
   return o;
