@@ -3,6 +3,7 @@
 // jackknife noise at a run's size, are learnt back within the stated errors; a learnt closure with
 // no correction solves bit for bit as its base; alpha outside the learnt range is refused and phi
 // outside it levels off continuously.
+#include <gsl/gsl_cdf.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -105,13 +106,18 @@ std::vector<LearnRun> synthetic_runs_set(double rel, unsigned seed) {
 
 // Recovered within the stated errors: over 10 noise seeds the pulls (learnt - truth)/error at two
 // points inside the data have a mean within 3 sigma of 0 and a spread within the 0.1 %-99.9 %
-// range of a unit normal's sample s.d. (chi2 with 9 dof); and the errors are small enough to see
-// a 3 % error in p* and zeta, 15 % in kappa, 60 % in mu (the test's power). The pulls' mean and
-// s.d. are printed: the estimator's bias and spread in units of its own error.
+// range of a unit normal's sample s.d. (chi2 with 9 dof; 2 seeds in the sanitizer build); and the
+// errors are small enough to see a 3 % error in p* and zeta, 15 % in kappa, 60 % in mu (the test's
+// power). The pulls' mean and s.d. are printed: the estimator's bias and spread in units of its own
+// error.
 TEST(Learn, RecoversAKnownClosureWithinItsStatedErrors) {
   LearnOptions o;
   o.max_degree_phi = 3, o.max_degree_alpha = 1, o.mu = "learnt";
+#ifdef __SANITIZE_ADDRESS__
+  const int seeds = 2;  // the sanitizer build checks memory, not statistics: 30 times slower
+#else
   const int seeds = 10;
+#endif
   const std::pair<double, double> points[] = {{0.3, 0.85}, {0.45, 0.95}};
   const char* names[] = {"pstar", "zeta", "kappa", "mu"};
   const Bilinear* truths[] = {&kPstar, &kZeta, &kKappa, &kMu};
@@ -151,9 +157,10 @@ TEST(Learn, RecoversAKnownClosureWithinItsStatedErrors) {
       std::printf(
           "%s at phi %.2f, alpha %.2f: pull mean %+.2f, s.d. %.2f over %d seeds; error %.4f\n",
           names[f], points[p].first, points[p].second, mean, std::sqrt(var), seeds, mean_err[f][p]);
+      const double dof = seeds - 1;
       EXPECT_LT(std::abs(mean), 3.0 / std::sqrt(double(seeds))) << names[f];
-      EXPECT_GT(std::sqrt(var), 0.36) << names[f];
-      EXPECT_LT(std::sqrt(var), 1.76) << names[f];
+      EXPECT_GT(std::sqrt(var), std::sqrt(gsl_cdf_chisq_Pinv(0.001, dof) / dof)) << names[f];
+      EXPECT_LT(std::sqrt(var), std::sqrt(gsl_cdf_chisq_Pinv(0.999, dof) / dof)) << names[f];
     }
 }
 
