@@ -154,6 +154,9 @@ std::function<int()> add_closures(CLI::App& app) {
       return 0;
     }
     for (const auto& c : list) fmt::print("{:<16} [{}]\n    {}\n", c.name, c.status, c.description);
+    fmt::print(
+        "learnt:FILE      [learnt from runs]\n    A closure granflux learn wrote: a built-in "
+        "closure times corrections in (phi, alpha) (closure.name = \"learnt:FILE\")\n");
     return 0;
   };
 }
