@@ -73,22 +73,27 @@ std::function<int()> add_learn(CLI::App& app) {
                   "Result files of `granflux simulate` (observers paper and p_xx), two or more")
       ->required();
   cmd->add_option("-o,--output", args->output, "HDF5 file of the learnt closure")->required();
-  cmd->add_option("--base", args->options.base,
-                  "Closure the corrections multiply (default garzo-dufty)");
+  cmd->add_option("--base", args->options.base, "Closure the corrections multiply")
+      ->capture_default_str();
   cmd->add_option("--mu", args->options.mu,
-                  "auto (cross-validation decides), learnt, or base (mu kept at the base's)");
+                  "auto (cross-validation decides), learnt, or base (mu kept at the base's)")
+      ->capture_default_str();
   cmd->add_option("--wall-layer", args->options.wall_layer,
-                  "Diameters next to each wall not learnt from (default 2)");
+                  "Diameters next to each wall not learnt from")
+      ->capture_default_str();
   cmd->add_option("--max-anisotropy", args->options.max_anisotropy,
-                  "Stripes with |T_xx/T_yy - 1| above this are not learnt from (default 0.2)");
+                  "Stripes with |T_xx/T_yy - 1| above this are not learnt from")
+      ->capture_default_str();
   cmd->add_option("--groups", args->options.groups,
                   "Jackknife groups of blocks (default: automatic)");
-  cmd->add_option("--max-degree-phi", args->options.max_degree_phi,
-                  "Largest degree in phi tried (default 5)");
+  cmd->add_option("--max-degree-phi", args->options.max_degree_phi, "Largest degree in phi tried")
+      ->capture_default_str();
   cmd->add_option("--max-degree-alpha", args->options.max_degree_alpha,
-                  "Largest degree in alpha tried (default 3)");
+                  "Largest degree in alpha tried")
+      ->capture_default_str();
   cmd->add_option("--prior-width", args->options.prior_width,
-                  "Width of each coefficient's Gaussian prior (default 1)");
+                  "Width of each coefficient's Gaussian prior")
+      ->capture_default_str();
   cmd->add_option("--png", args->png,
                   "Also plot p*, zeta*, kappa*, mu* against phi beside the published closures");
   cmd->add_flag("--json", args->json, "Print the summary as JSON on stdout");

@@ -30,8 +30,6 @@ struct PhiCorrection {
   std::vector<double> c;  // empty: no correction (the base coefficient, bit for bit)
 
   bool active() const { return !c.empty(); }
-  bool inside(double phi) const { return phi >= lo && phi <= hi; }
-  double u_of(double phi) const { return 2 * (phi - lo) / (hi - lo) - 1; }
 
   // f(phi), or its derivative df/dphi when `slope`.
   template <class S>
@@ -42,22 +40,34 @@ struct PhiCorrection {
     } else {
       v = phi.value();
     }
+    const double scale = 2.0 / (hi - lo);
     if (v < lo || v > hi) {
       const double e = v < lo ? -1.0 : 1.0;
-      std::vector<double> P, dP;
-      legendre<double>(e, c.size(), P, dP);
-      double fe = 0, dfe = 0;
-      for (size_t i = 0; i < c.size(); ++i) fe += c[i] * P[i], dfe += c[i] * dP[i];
+      const double fe = series<double>(e, false, 1.0), dfe = series<double>(e, true, 1.0);
       using std::tanh;
       const S t = tanh((2.0 * (phi - lo) / (hi - lo) - 1.0 - e) / kEdgeWidth);
-      if (slope) return dfe * (1.0 - t * t) * (2.0 / (hi - lo));
+      if (slope) return dfe * (1.0 - t * t) * scale;
       return fe + dfe * kEdgeWidth * t;
     }
-    const S u = 2.0 * (phi - lo) / (hi - lo) - 1.0;
-    std::vector<S> P, dP;
-    legendre<S>(u, c.size(), P, dP);
-    S f = S(0.0);
-    for (size_t i = 0; i < c.size(); ++i) f += c[i] * (slope ? dP[i] * (2.0 / (hi - lo)) : P[i]);
+    return series<S>(2.0 * (phi - lo) / (hi - lo) - 1.0, slope, scale);
+  }
+
+ private:
+  // sum_i c_i P_i(u), or sum_i c_i P_i'(u) scale, by the recurrences of legendre() without
+  // storing the P_i (this runs in the solver's residual at every point).
+  template <class S>
+  S series(const S& u, bool slope, double scale) const {
+    if (c.empty()) return S(0.0);
+    S p0(1.0), p1 = u, d0(0.0), d1(1.0);
+    S f = c[0] * (slope ? d0 * scale : p0);
+    if (c.size() > 1) f += c[1] * (slope ? d1 * scale : p1);
+    for (size_t k = 1; k + 1 < c.size(); ++k) {
+      const double kk = static_cast<double>(k);
+      const S p2 = ((2 * kk + 1) * u * p1 - kk * p0) / (kk + 1);
+      const S d2 = d0 + (2 * kk + 1) * p1;
+      f += c[k + 1] * (slope ? d2 * scale : p2);
+      p0 = p1, p1 = p2, d0 = d1, d1 = d2;
+    }
     return f;
   }
 };

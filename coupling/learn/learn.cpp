@@ -316,8 +316,6 @@ LearnResult learn_closure(const std::vector<LearnRun>& given, const LearnOptions
 
 LearnResult learn_closure(const std::vector<std::string>& paths, const LearnOptions& o) {
   const auto start = std::chrono::steady_clock::now();
-  if (!(o.max_anisotropy > 0))
-    throw InputError(fmt::format("--max-anisotropy {}: must be > 0", o.max_anisotropy));
   std::vector<LearnRun> runs;
   for (const auto& p : paths)
     runs.push_back(learn_run(load_run(p), o.wall_layer, o.groups, o.max_anisotropy));

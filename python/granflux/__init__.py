@@ -535,11 +535,11 @@ class Learnt:
                 f"alpha [{s.get('alpha_lo')}, {s.get('alpha_hi')}]>")
 
 
-def learn(runs, output, base="garzo-dufty", mu="auto", wall_layer=2.0, max_anisotropy=0.2, groups=0,
-          max_degree_phi=5, max_degree_alpha=3, prior_width=1.0):
+def learn(runs, output, base=None, mu=None, wall_layer=None, max_anisotropy=None, groups=None,
+          max_degree_phi=None, max_degree_alpha=None, prior_width=None):
     """Learns a closure from runs (Run objects or run files), as granflux learn, and writes it to output.
     The options are granflux learn's (--base, --mu, --wall-layer, --max-anisotropy, --groups,
-    --max-degree-phi, --max-degree-alpha, --prior-width). Returns a Learnt."""
+    --max-degree-phi, --max-degree-alpha, --prior-width); None keeps its default. Returns a Learnt."""
     paths = []
     for r in runs:
         if isinstance(r, Run):
@@ -548,9 +548,13 @@ def learn(runs, output, base="garzo-dufty", mu="auto", wall_layer=2.0, max_aniso
             r = r.path
         paths.append(_os.fspath(r))
     o = _core._LearnOptions()
-    o.base, o.mu, o.wall_layer, o.max_anisotropy = str(base), str(mu), float(wall_layer), float(max_anisotropy)
-    o.groups, o.max_degree_phi, o.max_degree_alpha = int(groups), int(max_degree_phi), int(max_degree_alpha)
-    o.prior_width = float(prior_width)
+    given = {"base": (base, str), "mu": (mu, str), "wall_layer": (wall_layer, float),
+             "max_anisotropy": (max_anisotropy, float), "groups": (groups, int),
+             "max_degree_phi": (max_degree_phi, int), "max_degree_alpha": (max_degree_alpha, int),
+             "prior_width": (prior_width, float)}
+    for name, (value, kind) in given.items():
+        if value is not None:
+            setattr(o, name, kind(value))
     out = _os.fspath(output)
     d = _core._learn(paths, out, o)
     return Learnt(_json.loads(d["summary_json"]), d["curves"], out)
